@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// divsep: the command line of the divsep CGAL add-on.
+//
+//   divsep info IN.wkt [--svg F] [--json F] [--list] [--points-per-edge K] [--vertex-model strong|paper] [--margin M]
+//   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
+//
+// Exit codes: 0 success, 1 invalid input (the message names the problem), 2 usage error.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Separation_lower_bound_2.h>
+#include <CGAL/Separation_lower_bound_2/IO/JSON.h>
+
+#include <boost/program_options.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace po = boost::program_options;
+namespace SLB = CGAL::Separation_lower_bound_2;
+typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+typedef K::FT FT;
+
+namespace {
+
+const char* const version_text = "divsep 0.1.0 (CGAL " CGAL_STR(CGAL_VERSION) ")";
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+const char* const main_help =
+  "divsep: how many pieces must a divisible polygon B be cut into to be separated from an\n"
+  "interlocked atomic polygon A? Exact arithmetic throughout.\n"
+  "\n"
+  "Usage: divsep COMMAND [ARGS] [OPTIONS]      (divsep COMMAND --help for details)\n"
+  "\n"
+  "Commands:\n"
+  "  info IN.wkt            the instance: A, B, contact segments and classified contact points,\n"
+  "                         as exact rationals; optional SVG figure and JSON\n"
+  "  generate leaves N      WKT of the paper's Theorem 3 shape with N notches\n"
+  "\n"
+  "Input: WKT POLYGON (A; B is the square box around A minus A) or MULTIPOLYGON (A, then B with\n"
+  "holes). Decimals are read exactly (0.1 is 1/10); n/d rationals are accepted too.\n"
+  "Exit codes: 0 success, 1 invalid input, 2 usage error.\n";
+
+// Parses the options of one command; throws Usage_error for anything po rejects.
+po::variables_map parse(const std::vector<std::string>& args, const po::options_description& visible,
+                        const po::options_description& hidden, const po::positional_options_description& pos)
+{
+  po::options_description all;
+  all.add(visible).add(hidden);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch(const po::error& e) {
+    throw Usage_error(e.what());
+  }
+  return vm;
+}
+
+std::ofstream open_output(const std::string& path)
+{
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if(p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+  std::ofstream out(path, std::ios::binary);
+  if(!out) throw SLB::Invalid_input("cannot write '" + path + "'");
+  return out;
+}
+
+SLB::Vertex_model vertex_model_of(const std::string& s)
+{
+  if(s == "strong") return SLB::Vertex_model::strong;
+  if(s == "paper") return SLB::Vertex_model::paper;
+  throw Usage_error("--vertex-model must be 'strong' or 'paper', not '" + s + "'");
+}
+
+FT margin_of(const po::variables_map& vm)
+{
+  if(!vm.count("margin")) return SLB::Interlocked_pair_2<K>::default_margin();
+  FT m;
+  try {
+    m = SLB::parse_exact_number<FT>(vm["margin"].as<std::string>());
+  } catch(const SLB::Invalid_input& e) {
+    throw Usage_error(std::string("--margin: ") + e.what());
+  }
+  if(!(m > 0)) throw Usage_error("--margin must be positive");
+  return m;
+}
+
+std::string point_text(const K::Point_2& p)
+{
+  return "(" + SLB::to_exact_string(p.x()) + ", " + SLB::to_exact_string(p.y()) + ")";
+}
+
+int command_info(const std::vector<std::string>& args)
+{
+  po::options_description opts("divsep info IN.wkt [options]\n\n"
+    "Reads an instance exactly, validates it, and prints A, B, the contact segments\n"
+    "(the 1-dimensional parts of the boundary of A touching B), isolated contact points, and\n"
+    "the sampled contact points by kind (edge / convex / concave), all as exact rationals.\n\nOptions");
+  opts.add_options()
+    ("help,h", "this help")
+    ("svg", po::value<std::string>(), "write an SVG figure of the instance to this file")
+    ("json", po::value<std::string>(), "write the instance and its contacts as JSON (format divsep-info-1)")
+    ("list", "also print every contact segment and contact point")
+    ("points-per-edge,k", po::value<int>()->default_value(3), "points sampled per contact segment (K >= 2)")
+    ("vertex-model", po::value<std::string>()->default_value("strong"), "convex vertices: strong | paper")
+    ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10");
+  po::options_description hidden;
+  hidden.add_options()("input", po::value<std::string>(), "input file");
+  po::positional_options_description pos;
+  pos.add("input", 1);
+  const po::variables_map vm = parse(args, opts, hidden, pos);
+  if(vm.count("help")) { std::cout << opts << "\n"; return 0; }
+  if(!vm.count("input")) throw Usage_error("info needs an input file (divsep info --help)");
+  const int k = vm["points-per-edge"].as<int>();
+  if(k < 2) throw Usage_error("--points-per-edge must be at least 2");
+  const SLB::Vertex_model model = vertex_model_of(vm["vertex-model"].as<std::string>());
+  const std::string input = vm["input"].as<std::string>();
+
+  const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
+  const auto points = SLB::sample_contact_points(pair, static_cast<std::size_t>(k), model);
+  std::size_t by_kind[3] = {0, 0, 0};
+  for(const auto& c : points) ++by_kind[static_cast<int>(c.kind)];
+
+  const auto& a = pair.atomic();
+  const auto& b = pair.divisible();
+  std::cout << "instance: " << input << "\n";
+  std::cout << "atomic A: " << a.size() << " vertices, area " << SLB::to_exact_string(a.area()) << "\n";
+  std::cout << "divisible B: outer ring " << b.outer_boundary().size() << " vertices, " << b.number_of_holes()
+            << " hole(s), area " << SLB::to_exact_string(pair.divisible_area());
+  if(pair.has_default_divisible())
+    std::cout << " (B = square box around A minus A, margin " << SLB::to_exact_string(pair.margin()) << ")";
+  std::cout << "\n";
+  std::cout << "contact segments: " << pair.contacts().segments.size()
+            << ", isolated contact points: " << pair.contacts().points.size() << "\n";
+  std::cout << "contact points (K = " << k << ", vertex model " << SLB::to_string(model) << "): " << points.size()
+            << " = " << by_kind[0] << " edge + " << by_kind[1] << " convex + " << by_kind[2] << " concave\n";
+  if(vm.count("list")) {
+    for(const auto& s : pair.contacts().segments)
+      std::cout << "  segment on edge " << s.edge << ": " << point_text(s.segment.source()) << " -> "
+                << point_text(s.segment.target()) << "\n";
+    for(const auto& c : pair.contacts().points)
+      std::cout << "  isolated contact " << point_text(c.point)
+                << (c.vertex ? " at vertex " + std::to_string(*c.vertex) : " on edge " + std::to_string(c.edge)) << "\n";
+    for(const auto& c : points) {
+      std::cout << "  point " << c.id << " " << SLB::to_string(c.kind) << " " << point_text(c.point) << " normals";
+      for(const auto& n : c.normals) std::cout << " " << point_text(K::Point_2(n.x(), n.y()));
+      std::cout << "\n";
+    }
+  }
+  if(vm.count("svg")) {
+    const std::string path = vm["svg"].as<std::string>();
+    std::ofstream out = open_output(path);
+    SLB::write_instance_svg(out, pair, points, std::filesystem::path(input).filename().string() + ": " +
+                            std::to_string(points.size()) + " contact points, K = " + std::to_string(k) +
+                            ", " + SLB::to_string(model) + " vertex model");
+    std::cout << "figure: " << path << "\n";
+  }
+  if(vm.count("json")) {
+    namespace J = SLB::JSON;
+    const std::string path = vm["json"].as<std::string>();
+    std::ofstream out = open_output(path);
+    out << "{\n  \"format\": \"divsep-info-1\",\n  \"input\": " << J::quote(input) << ",\n"
+        << "  \"atomic\": " << J::ring(a.container()) << ",\n"
+        << "  \"divisible\": {\"outer\": " << J::ring(b.outer_boundary().container()) << ", \"holes\": [";
+    for(auto h = b.holes_begin(); h != b.holes_end(); ++h) out << (h == b.holes_begin() ? "" : ",") << J::ring(h->container());
+    out << "]},\n  \"default_divisible\": " << (pair.has_default_divisible() ? "true" : "false") << ",\n"
+        << "  \"areas\": {\"atomic\": " << J::number(a.area()) << ", \"divisible\": " << J::number(pair.divisible_area())
+        << "},\n  \"contact_segments\": [";
+    for(std::size_t i = 0; i < pair.contacts().segments.size(); ++i) {
+      const auto& s = pair.contacts().segments[i];
+      out << (i ? "," : "") << "\n    {\"edge\": " << s.edge << ", \"from\": " << J::pair(s.segment.source())
+          << ", \"to\": " << J::pair(s.segment.target()) << "}";
+    }
+    out << "\n  ],\n  \"isolated_contacts\": [";
+    for(std::size_t i = 0; i < pair.contacts().points.size(); ++i) {
+      const auto& c = pair.contacts().points[i];
+      out << (i ? "," : "") << "\n    {\"point\": " << J::pair(c.point) << ", \"vertex\": "
+          << (c.vertex ? std::to_string(*c.vertex) : "null") << "}";
+    }
+    out << "\n  ],\n  \"vertex_model\": " << J::quote(SLB::to_string(model)) << ",\n  \"points_per_edge\": " << k
+        << ",\n  \"contacts\": ";
+    J::write_contacts(out, points);
+    out << "\n}\n";
+    std::cout << "json: " << path << "\n";
+  }
+  return 0;
+}
+
+int command_generate(const std::vector<std::string>& args)
+{
+  po::options_description opts("divsep generate leaves N [options]\n\n"
+    "Writes the WKT POLYGON of the paper's Theorem 3 family: N narrow notches around the unit\n"
+    "circle, every notch tip a concave vertex exactly on the circle (finite decimals), the\n"
+    "other vertices exact 6-decimal points. Surrounded by material, B needs >= N pieces.\n\nOptions");
+  opts.add_options()
+    ("help,h", "this help")
+    ("opening", po::value<double>()->default_value(0), "notch opening in degrees, in (0, 360/N); 0: 180/N")
+    ("depth", po::value<double>()->default_value(1.5), "notch depth (the tips are on the unit circle)")
+    ("output,o", po::value<std::string>(), "write to this file instead of standard output");
+  po::options_description hidden;
+  hidden.add_options()("family", po::value<std::string>(), "")("n", po::value<int>(), "");
+  po::positional_options_description pos;
+  pos.add("family", 1).add("n", 1);
+  const po::variables_map vm = parse(args, opts, hidden, pos);
+  if(vm.count("help")) { std::cout << opts << "\n"; return 0; }
+  if(!vm.count("family")) throw Usage_error("generate needs a family: divsep generate leaves N");
+  if(vm["family"].as<std::string>() != "leaves")
+    throw Usage_error("unknown family '" + vm["family"].as<std::string>() + "' (known: leaves)");
+  if(!vm.count("n")) throw Usage_error("generate leaves needs the number of notches N");
+  SLB::Leaves_options lo;
+  lo.opening_degrees = vm["opening"].as<double>();
+  lo.depth = vm["depth"].as<double>();
+  const int n = vm["n"].as<int>();
+  if(n < 2 || n > 1000) throw Usage_error("N must be between 2 and 1000");
+  CGAL::Polygon_2<K> p;
+  try {
+    p = SLB::generate_leaves_2<K>(n, lo);
+  } catch(const SLB::Invalid_input& e) {
+    throw Usage_error(e.what()); // only the parameters can be wrong here
+  }
+  std::ostringstream wkt;
+  SLB::write_polygon_wkt(wkt, p);
+  if(vm.count("output")) {
+    std::ofstream out = open_output(vm["output"].as<std::string>());
+    out << wkt.str() << "\n";
+  } else {
+    std::cout << wkt.str() << "\n";
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if(args.empty()) { std::cerr << main_help; return 2; }
+    const std::string command = args.front();
+    args.erase(args.begin());
+    if(command == "--help" || command == "-h" || command == "help") { std::cout << main_help; return 0; }
+    if(command == "--version") { std::cout << version_text << "\n"; return 0; }
+    if(command == "info") return command_info(args);
+    if(command == "generate") return command_generate(args);
+    throw Usage_error("unknown command '" + command + "' (divsep --help lists the commands)");
+  } catch(const Usage_error& e) {
+    std::cerr << "divsep: usage error: " << e.what() << "\n";
+    return 2;
+  } catch(const SLB::Invalid_input& e) {
+    std::cerr << "divsep: invalid input: " << e.what() << "\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "divsep: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

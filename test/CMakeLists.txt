@@ -1,0 +1,87 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+find_package(Catch2 2 REQUIRED)
+
+# Catch2's main is compiled once; each test program is one translation unit (CGAL on Epeck is
+# expensive to compile: keep their number small).
+add_library(divsep_catch_main OBJECT catch_main.cpp)
+target_link_libraries(divsep_catch_main PUBLIC Catch2::Catch2)
+
+set(DIVSEP_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(divsep_add_test name source)
+  add_executable(${name} ${source} $<TARGET_OBJECTS:divsep_catch_main>)
+  target_link_libraries(${name} PRIVATE divsep::divsep Catch2::Catch2 divsep_warnings)
+  target_compile_definitions(${name} PRIVATE DIVSEP_DATA_DIR="${DIVSEP_DATA_DIR}" DIVSEP_TEST_DATA="${DIVSEP_TEST_DATA}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+divsep_add_test(test_input_model Separation_lower_bound_2/test_input_model.cpp)
+
+# --- example programs ---
+add_test(NAME example_contacts_2 COMMAND contacts_2)
+set_tests_properties(example_contacts_2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "A has 64 vertices, 64 contact segments, [0-9]+ contact points")
+
+# --- the command line: exit codes and messages ---
+set(DIVSEP $<TARGET_FILE:divsep_cli>)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+
+function(divsep_cli_test name code)
+  # remaining arguments: extra -D definitions for check_command.cmake, then "--", then the divsep arguments
+  set(defs)
+  set(cmd)
+  set(seen_sep OFF)
+  foreach(a IN LISTS ARGN)
+    if(a STREQUAL "--")
+      set(seen_sep ON)
+    elseif(seen_sep)
+      list(APPEND cmd ${a})
+    else()
+      list(APPEND defs ${a})
+    endif()
+  endforeach()
+  string(REPLACE ";" "@@" cmd_arg "${DIVSEP};${cmd}")
+  add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${cmd_arg}" -DEXPECT_CODE=${code} ${defs}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_command.cmake)
+endfunction()
+
+divsep_cli_test(help 0 -DSTDOUT_MATCH=Commands -- --help)
+divsep_cli_test(version 0 -DSTDOUT_MATCH=divsep -- --version)
+divsep_cli_test(no_arguments 2 -- )
+divsep_cli_test(unknown_command 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=unknown -- frobnicate)
+divsep_cli_test(info_help 0 -DSTDOUT_MATCH=points-per-edge -- info --help)
+divsep_cli_test(info_no_input 2 -DONE_LINE_STDERR=ON -- info)
+divsep_cli_test(info_unknown_option 2 -DONE_LINE_STDERR=ON -- info ${DIVSEP_DATA_DIR}/cavity.wkt --bogus)
+divsep_cli_test(info_bad_k 2 -DONE_LINE_STDERR=ON -- info ${DIVSEP_DATA_DIR}/cavity.wkt --points-per-edge 1)
+divsep_cli_test(info_bad_k_text 2 -DONE_LINE_STDERR=ON -- info ${DIVSEP_DATA_DIR}/cavity.wkt --points-per-edge three)
+divsep_cli_test(info_bad_model 2 -DONE_LINE_STDERR=ON -- info ${DIVSEP_DATA_DIR}/cavity.wkt --vertex-model weak)
+divsep_cli_test(info_bad_margin 2 -DONE_LINE_STDERR=ON -- info ${DIVSEP_DATA_DIR}/cavity.wkt --margin -1)
+divsep_cli_test(info_missing_file 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=cannot.open -- info ${DIVSEP_TEST_DATA}/no_such_file.wkt)
+divsep_cli_test(info_cavity 0 "-DSTDOUT_MATCH=22 = 20 edge \\+ 0 convex \\+ 2 concave" -- info ${DIVSEP_DATA_DIR}/cavity.wkt)
+divsep_cli_test(info_cavity_paper 0 "-DSTDOUT_MATCH=16 = 8 edge \\+ 6 convex \\+ 2 concave" -- info ${DIVSEP_DATA_DIR}/cavity.wkt --vertex-model paper)
+divsep_cli_test(info_cavity_k5 0 "-DSTDOUT_MATCH=38 = 36 edge \\+ 0 convex \\+ 2 concave" -- info ${DIVSEP_DATA_DIR}/cavity.wkt -k 5)
+divsep_cli_test(info_mammoth_files 0 "-DEXPECT_FILES=${OUT}/mammoth.svg@@${OUT}/mammoth.json"
+  -- info ${DIVSEP_DATA_DIR}/mammoth.wkt --svg ${OUT}/mammoth.svg --json ${OUT}/mammoth.json --list)
+divsep_cli_test(generate_help 0 -DSTDOUT_MATCH=opening -- generate --help)
+divsep_cli_test(generate_leaves 0 -DSTDOUT_MATCH=^POLYGON -- generate leaves 5)
+divsep_cli_test(generate_leaves_file 0 "-DEXPECT_FILES=${OUT}/leaves7.wkt" -- generate leaves 7 --opening 20 -o ${OUT}/leaves7.wkt)
+divsep_cli_test(generate_unknown_family 2 -DONE_LINE_STDERR=ON -- generate petals 5)
+divsep_cli_test(generate_no_n 2 -DONE_LINE_STDERR=ON -- generate leaves)
+divsep_cli_test(generate_bad_n 2 -DONE_LINE_STDERR=ON -- generate leaves 1)
+divsep_cli_test(generate_too_wide 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=opening -- generate leaves 5 --opening 72)
+# the generated file is a valid instance with 7 concave notch tips
+divsep_cli_test(info_generated 0 "-DSTDOUT_MATCH=\\+ 7 concave" -- info ${OUT}/leaves7.wkt)
+set_tests_properties(cli_info_generated PROPERTIES DEPENDS cli_generate_leaves_file)
+
+# every bad input: exit code 1 and a one-line message naming the problem
+foreach(bad touching_self:not.simple bowtie:not.simple two_vertices:fewer.than.3 zero_area:zero.area
+            nan:not.a.finite inf:not.a.finite huge_exponent:absurd.exponent malformed:expected
+            truncated:truncated binary:not.WKT.text empty:empty.input overlap:overlap
+            not_touching:does.not.touch atomic_with_hole:has.holes three_polygons:3.polygons
+            linestring:expected.POLYGON polygon_z:not.supported polygon_empty:EMPTY
+            trailing_text:unexpected.text hole_outside:outside)
+  string(REPLACE ":" ";" parts ${bad})
+  list(GET parts 0 file)
+  list(GET parts 1 pattern)
+  divsep_cli_test(bad_${file} 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=${pattern} -- info ${DIVSEP_TEST_DATA}/bad/${file}.wkt)
+endforeach()
