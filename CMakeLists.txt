@@ -36,6 +36,16 @@ target_include_directories(divsep INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(divsep INTERFACE cxx_std_17)
 target_link_libraries(divsep INTERFACE CGAL::CGAL)
+# GLPK (through CGAL's GLPK_mixed_integer_program_traits) solves the LP whose dual certifies
+# the LP lower bound; without it that bound is simply not offered.
+find_package(GLPK QUIET)
+include(CGAL_GLPK_support)
+if(TARGET CGAL::GLPK_support)
+  target_link_libraries(divsep INTERFACE CGAL::GLPK_support)
+  set(DIVSEP_HAS_GLPK ON)
+else()
+  message(STATUS "GLPK not found: the certified LP lower bound is disabled")
+endif()
 
 # Install rules and a package config: find_package(divsep) then link divsep::divsep.
 include(GNUInstallDirs)

@@ -2,6 +2,8 @@
 // divsep: the command line of the divsep CGAL add-on.
 //
 //   divsep info IN.wkt [--svg F] [--json F] [--list] [--points-per-edge K] [--vertex-model strong|paper] [--margin M]
+//   divsep lower-bound IN.wkt [--method graphical] [--vertex-model strong|paper] [--points-per-edge K]
+//                     [--cover exact|lp|greedy] [--time-limit S] [--json F] [--svg F] [--arrangement-svg F]
 //   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
 //
 // Exit codes: 0 success, 1 invalid input (the message names the problem), 2 usage error.
@@ -9,6 +11,8 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Separation_lower_bound_2.h>
 #include <CGAL/Separation_lower_bound_2/IO/JSON.h>
+#include <CGAL/Separation_lower_bound_2/IO/lower_bound_io.h>
+#include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
 
 #include <boost/program_options.hpp>
 
@@ -42,6 +46,8 @@ const char* const main_help =
   "Commands:\n"
   "  info IN.wkt            the instance: A, B, contact segments and classified contact points,\n"
   "                         as exact rationals; optional SVG figure and JSON\n"
+  "  lower-bound IN.wkt     a proven lower bound on the number of pieces of B, with its\n"
+  "                         certificate (cover sets and their motions), checked exactly\n"
   "  generate leaves N      WKT of the paper's Theorem 3 shape with N notches\n"
   "\n"
   "Input: WKT POLYGON (A; B is the square box around A minus A) or MULTIPOLYGON (A, then B with\n"
@@ -195,6 +201,97 @@ int command_info(const std::vector<std::string>& args)
   return 0;
 }
 
+int command_lower_bound(const std::vector<std::string>& args)
+{
+  po::options_description opts("divsep lower-bound IN.wkt [options]\n\n"
+    "A lower bound on the number of pieces B must be cut into (paper Section II-A, exactly):\n"
+    "contact points, the arrangement of their normal lines, the feasible set of every candidate\n"
+    "motion, the maximal sets, then minimum set cover. The certificate (each cover set with its\n"
+    "motion) is re-checked exactly before anything is printed.\n\nOptions");
+  opts.add_options()
+    ("help,h", "this help")
+    ("method", po::value<std::string>()->default_value("graphical"), "graphical (the normal-line arrangement)")
+    ("vertex-model", po::value<std::string>()->default_value("strong"), "convex vertices: strong | paper")
+    ("points-per-edge,k", po::value<int>()->default_value(3), "points sampled per contact segment (K >= 2)")
+    ("cover", po::value<std::string>()->default_value("exact"), "exact | lp | greedy")
+    ("time-limit", po::value<double>()->default_value(600), "seconds for the exact search; then the best proven bound")
+    ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10")
+    ("json", po::value<std::string>(), "write the result (format divsep-lower-bound-1)")
+    ("all-sets", "with --json: also list every maximal set with its motion")
+    ("svg", po::value<std::string>(), "write a figure of the cover (sets, centres, directions)")
+    ("arrangement-svg", po::value<std::string>(), "write a figure of the normal-line arrangement");
+  po::options_description hidden;
+  hidden.add_options()("input", po::value<std::string>(), "input file");
+  po::positional_options_description pos;
+  pos.add("input", 1);
+  const po::variables_map vm = parse(args, opts, hidden, pos);
+  if(vm.count("help")) { std::cout << opts << "\n"; return 0; }
+  if(!vm.count("input")) throw Usage_error("lower-bound needs an input file (divsep lower-bound --help)");
+  const std::string method = vm["method"].as<std::string>();
+  if(method == "algebraic") throw Usage_error("--method algebraic is not implemented yet; use graphical");
+  if(method != "graphical") throw Usage_error("--method must be 'graphical', not '" + method + "'");
+  SLB::Lower_bound_options o;
+  o.vertex_model = vertex_model_of(vm["vertex-model"].as<std::string>());
+  const int k = vm["points-per-edge"].as<int>();
+  if(k < 2) throw Usage_error("--points-per-edge must be at least 2");
+  o.points_per_edge = static_cast<std::size_t>(k);
+  const std::string cover = vm["cover"].as<std::string>();
+  if(cover == "exact") o.cover.solver = SLB::Set_cover::Solver::exact;
+  else if(cover == "lp") o.cover.solver = SLB::Set_cover::Solver::lp;
+  else if(cover == "greedy") o.cover.solver = SLB::Set_cover::Solver::greedy;
+  else throw Usage_error("--cover must be exact, lp or greedy, not '" + cover + "'");
+  o.cover.time_limit_seconds = vm["time-limit"].as<double>();
+  if(!(o.cover.time_limit_seconds >= 0)) throw Usage_error("--time-limit must be >= 0");
+  const std::string input = vm["input"].as<std::string>();
+
+  const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
+  std::cerr << "divsep: computing the lower bound of " << input << " ...\n";
+  const SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(pair, o);
+  const std::string problem = SLB::check_lower_bound_2(r);
+  if(!problem.empty()) {
+    std::cerr << "divsep: internal error: the certificate does not check: " << problem << "\n";
+    return 3;
+  }
+  std::cout << "instance: " << input << "\n"
+            << "method: " << r.method << ", vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
+            << "contact points: " << r.contacts.size() << ", normal lines: " << r.lines
+            << ", arrangement vertices: " << r.arrangement_vertices << "\n"
+            << "candidate motions: " << r.candidate_motions << ", distinct sets: " << r.distinct_sets
+            << ", maximal sets: " << r.maximal_sets.size() << "\n"
+            << "lower bound: " << r.lower_bound << (r.cover.optimal ? " (exact minimum cover" : " (proven bound, cover not proven minimum")
+            << ", solver " << r.cover.solver << (r.cover.timed_out ? ", time limit reached" : "") << ")\n"
+            << "bounds: exact " << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "-")
+            << ", lp_dual " << (r.cover.has_lp ? std::to_string(r.cover.lp_bound) : "-")
+            << ", greedy_over_H " << r.cover.greedy_over_H << " (greedy cover " << r.cover.greedy_size << ")\n";
+  for(std::size_t i = 0; i < r.cover.cover.size(); ++i) {
+    const auto& m = r.maximal_motions[r.cover.cover[i]];
+    std::cout << "  set " << i + 1 << ": " << r.maximal_sets[r.cover.cover[i]].count() << " contacts, ";
+    if(m.is_rotation()) std::cout << (m.sign > 0 ? "ccw" : "cw") << " rotation about " << point_text(m.center) << "\n";
+    else std::cout << "translation along " << point_text(K::Point_2(m.direction.x(), m.direction.y())) << "\n";
+  }
+  std::cout << "certificate: checked exactly\n"
+            << "seconds: " << r.seconds_total << " (contacts " << r.seconds_contacts << ", arrangement " << r.seconds_arrangement
+            << ", candidates " << r.seconds_candidates << ", cover " << r.seconds_cover << ")\n";
+  const std::string name = std::filesystem::path(input).filename().string();
+  if(vm.count("json")) {
+    std::ofstream out = open_output(vm["json"].as<std::string>());
+    SLB::write_lower_bound_json(out, r, vm.count("all-sets") > 0);
+    std::cout << "json: " << vm["json"].as<std::string>() << "\n";
+  }
+  if(vm.count("svg")) {
+    std::ofstream out = open_output(vm["svg"].as<std::string>());
+    SLB::write_lower_bound_svg(out, pair, r, name + ": B needs at least " + std::to_string(r.lower_bound) + " pieces");
+    std::cout << "figure: " << vm["svg"].as<std::string>() << "\n";
+  }
+  if(vm.count("arrangement-svg")) {
+    SLB::Normal_line_arrangement_2<K> arr(r.contacts);
+    std::ofstream out = open_output(vm["arrangement-svg"].as<std::string>());
+    SLB::write_arrangement_svg(out, pair, arr, r.contacts, name);
+    std::cout << "figure: " << vm["arrangement-svg"].as<std::string>() << "\n";
+  }
+  return 0;
+}
+
 int command_generate(const std::vector<std::string>& args)
 {
   po::options_description opts("divsep generate leaves N [options]\n\n"
@@ -250,6 +347,7 @@ int main(int argc, char** argv)
     if(command == "--help" || command == "-h" || command == "help") { std::cout << main_help; return 0; }
     if(command == "--version") { std::cout << version_text << "\n"; return 0; }
     if(command == "info") return command_info(args);
+    if(command == "lower-bound") return command_lower_bound(args);
     if(command == "generate") return command_generate(args);
     throw Usage_error("unknown command '" + command + "' (divsep --help lists the commands)");
   } catch(const Usage_error& e) {

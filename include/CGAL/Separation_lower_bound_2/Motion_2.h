@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_SEPARATION_LOWER_BOUND_2_MOTION_2_H
+#define CGAL_SEPARATION_LOWER_BOUND_2_MOTION_2_H
+
+#include <CGAL/Separation_lower_bound_2/Contact_points_2.h>
+
+#include <CGAL/number_utils.h>
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Separation_lower_bound_2 {
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+An instantaneous planar rigid motion of a piece of B: a rotation about a centre
+(counter-clockwise, `sign = +1`, or clockwise, `sign = -1`) or a translation in
+a direction. Exact.
+*/
+template <class K>
+struct Motion_2
+{
+  enum Type { ROTATION, TRANSLATION };
+  Type type;
+  typename K::Point_2 center;     ///< rotation centre (rotations)
+  int sign;                       ///< +1 counter-clockwise, -1 clockwise (rotations)
+  typename K::Vector_2 direction; ///< translation direction (translations)
+
+  static Motion_2 rotation(const typename K::Point_2& c, int s) { return Motion_2{ROTATION, c, s, typename K::Vector_2(0, 0)}; }
+  static Motion_2 translation(const typename K::Vector_2& d) { return Motion_2{TRANSLATION, typename K::Point_2(0, 0), 0, d}; }
+  bool is_rotation() const { return type == ROTATION; }
+};
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+Sign of the first-order motion of point `p` along the normal `n` under `m`
+(DESIGN §3): for a rotation, `sign * sign(cross(p - c, n))`; for a
+translation, `sign(n . d)`. The constraint (p, n) is satisfied iff it is >= 0.
+This is the reference definition the certificate checker uses; it is written
+with plain exact arithmetic, independently of the arrangement code.
+*/
+template <class K>
+int constraint_sign(const typename K::Point_2& p, const typename K::Vector_2& n, const Motion_2<K>& m)
+{
+  if(m.is_rotation()) {
+    const typename K::FT cross = (p.x() - m.center.x()) * n.y() - (p.y() - m.center.y()) * n.x();
+    return m.sign * static_cast<int>(CGAL::sign(cross));
+  }
+  return static_cast<int>(CGAL::sign(n.x() * m.direction.x() + n.y() * m.direction.y()));
+}
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+True iff contact point `c` may move under `m` without entering A, to first
+order: edge points need their constraint, convex points one of their two
+constraints, concave points both.
+*/
+template <class K>
+bool is_feasible(const Contact_point_2<K>& c, const Motion_2<K>& m)
+{
+  const bool s0 = constraint_sign<K>(c.point, c.normals[0], m) >= 0;
+  switch(c.kind) {
+    case Contact_kind::edge: return s0;
+    case Contact_kind::convex: return s0 || constraint_sign<K>(c.point, c.normals[1], m) >= 0;
+    default: return s0 && constraint_sign<K>(c.point, c.normals[1], m) >= 0;
+  }
+}
+
+} // namespace Separation_lower_bound_2
+} // namespace CGAL
+
+#endif // CGAL_SEPARATION_LOWER_BOUND_2_MOTION_2_H

@@ -1,0 +1,375 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_SEPARATION_LOWER_BOUND_2_NORMAL_LINE_ARRANGEMENT_2_H
+#define CGAL_SEPARATION_LOWER_BOUND_2_NORMAL_LINE_ARRANGEMENT_2_H
+
+#include <CGAL/Separation_lower_bound_2/Contact_points_2.h>
+#include <CGAL/Separation_lower_bound_2/Motion_2.h>
+#include <CGAL/Separation_lower_bound_2/Set_cover.h>
+
+#include <CGAL/Arr_consolidated_curve_data_traits_2.h>
+#include <CGAL/Arr_linear_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <map>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Separation_lower_bound_2 {
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+One constraint of the lower bound: a contact point and one of its normals. Its
+*normal line* passes through the point along the normal; a rotation centre on
+it leaves the constraint exactly satisfied in both directions.
+*/
+template <class K>
+struct Normal_constraint_2
+{
+  std::size_t contact;       ///< index of the contact point
+  typename K::Point_2 point; ///< the contact point
+  typename K::Vector_2 normal;
+};
+
+/// The constraints of the contact points, in order (a point's constraints are consecutive).
+template <class K>
+std::vector<Normal_constraint_2<K>> normal_constraints(const std::vector<Contact_point_2<K>>& contacts)
+{
+  std::vector<Normal_constraint_2<K>> out;
+  for(std::size_t i = 0; i < contacts.size(); ++i)
+    for(const auto& n : contacts[i].normals) out.push_back({i, contacts[i].point, n});
+  return out;
+}
+
+namespace internal {
+
+// Feasibility bits of the contact points from the signs of their constraints (sign >= 0 satisfied
+// for the counter-clockwise sense; the clockwise sense flips every sign).
+template <class K>
+class Feasibility_state
+{
+public:
+  Feasibility_state(const std::vector<Contact_point_2<K>>& contacts, const std::vector<std::size_t>& first_constraint)
+    : m_contacts(contacts), m_first(first_constraint), m_pos(contacts.size()), m_neg(contacts.size())
+  {}
+
+  void update(std::size_t point, const std::vector<signed char>& sign)
+  {
+    const std::size_t k = m_first[point];
+    const signed char a = sign[k];
+    bool pos, neg;
+    switch(m_contacts[point].kind) {
+      case Contact_kind::edge: pos = a >= 0; neg = a <= 0; break;
+      case Contact_kind::convex: pos = a >= 0 || sign[k + 1] >= 0; neg = a <= 0 || sign[k + 1] <= 0; break;
+      default: pos = a >= 0 && sign[k + 1] >= 0; neg = a <= 0 && sign[k + 1] <= 0;
+    }
+    m_pos[point] = pos;
+    m_neg[point] = neg;
+  }
+
+  const Bitset& ccw() const { return m_pos; }
+  const Bitset& cw() const { return m_neg; }
+
+private:
+  const std::vector<Contact_point_2<K>>& m_contacts;
+  const std::vector<std::size_t>& m_first;
+  Bitset m_pos, m_neg;
+};
+
+template <class K>
+std::vector<std::size_t> first_constraints(const std::vector<Contact_point_2<K>>& contacts)
+{
+  std::vector<std::size_t> first;
+  std::size_t k = 0;
+  for(const auto& c : contacts) { first.push_back(k); k += c.normals.size(); }
+  return first;
+}
+
+// Feasible set of every contact under m, from scratch with the reference predicate.
+template <class K>
+Bitset feasible_set(const std::vector<Contact_point_2<K>>& contacts, const Motion_2<K>& m)
+{
+  Bitset b(contacts.size());
+  for(std::size_t i = 0; i < contacts.size(); ++i) b[i] = is_feasible(contacts[i], m);
+  return b;
+}
+
+// Translations along +-tangent of every distinct normal direction.
+template <class K, class F>
+void for_each_translation_candidate(const std::vector<Contact_point_2<K>>& contacts, F f)
+{
+  std::map<typename K::Direction_2, typename K::Vector_2> dirs;
+  for(const auto& c : contacts)
+    for(const auto& n : c.normals) {
+      const typename K::Vector_2 t(-n.y(), n.x());
+      dirs.emplace(typename K::Direction_2(t), t);
+      dirs.emplace(typename K::Direction_2(-t), -t);
+    }
+  for(const auto& d : dirs) {
+    const Motion_2<K> m = Motion_2<K>::translation(d.second);
+    f(m, feasible_set(contacts, m));
+  }
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+The arrangement of the normal lines of a set of contact points (the paper's
+Section II-A, Fig. 2(b)), `CGAL::Arrangement_2` of `CGAL::Arr_linear_traits_2<K>`
+lines, each edge carrying the indices of the constraints whose line contains it
+(concurrent lines meet at one vertex; coincident lines share their edges).
+
+`for_each_candidate()` enumerates the candidate motions of DESIGN §3 with their
+exact feasible sets: both senses of rotation about every vertex, the translations
+along the tangent of every normal and, when no two lines cross, a point of every
+line. Feasibility regions are closed, so the sets at the vertices contain those of
+all faces and edges around them; no "triangle centre" sampling is involved.
+
+The sets along each line are maintained incrementally: between two consecutive
+vertices of a line only the constraints through those vertices change sign, so each
+step costs O(degree) predicate evaluations plus a copy of the bitsets.
+*/
+template <class K>
+class Normal_line_arrangement_2
+{
+public:
+  typedef CGAL::Arr_linear_traits_2<K> Line_traits;
+  typedef CGAL::Arr_consolidated_curve_data_traits_2<Line_traits, std::size_t> Traits;
+  typedef CGAL::Arrangement_2<Traits> Arrangement;
+
+  explicit Normal_line_arrangement_2(const std::vector<Contact_point_2<K>>& contacts)
+    : m_contacts(contacts), m_constraints(normal_constraints(contacts)), m_first(internal::first_constraints(contacts))
+  {
+    std::vector<typename Traits::Curve_2> curves;
+    curves.reserve(m_constraints.size());
+    for(std::size_t k = 0; k < m_constraints.size(); ++k) {
+      const auto& c = m_constraints[k];
+      // the line through the point along the normal, with its coefficients made exact leaves
+      // (short lazy-evaluation DAGs make the sweep several times faster)
+      typename K::FT a = -c.normal.y(), b = c.normal.x(), d = c.normal.y() * c.point.x() - c.normal.x() * c.point.y();
+      CGAL::exact(a); CGAL::exact(b); CGAL::exact(d);
+      curves.push_back(typename Traits::Curve_2(typename K::Line_2(a, b, d), k));
+    }
+    CGAL::insert(m_arr, curves.begin(), curves.end());
+    // vertices with the constraints through them
+    std::unordered_map<const void*, std::size_t> index;
+    for(auto v = m_arr.vertices_begin(); v != m_arr.vertices_end(); ++v) {
+      if(v->is_at_open_boundary()) continue;
+      index[&*v] = m_points.size();
+      m_points.push_back(v->point());
+      std::vector<std::size_t> through;
+      auto he = v->incident_halfedges(), end = he;
+      do {
+        for(auto d = he->curve().data().begin(); d != he->curve().data().end(); ++d) through.push_back(*d);
+      } while(++he != end);
+      std::sort(through.begin(), through.end());
+      through.erase(std::unique(through.begin(), through.end()), through.end());
+      m_through.push_back(std::move(through));
+    }
+    // the constraints sharing a geometric line: the data of any of its edges
+    m_line_rep.assign(m_constraints.size(), m_constraints.size());
+    for(auto e = m_arr.edges_begin(); e != m_arr.edges_end(); ++e) {
+      std::size_t lo = m_constraints.size();
+      for(auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) lo = (std::min)(lo, *d);
+      for(auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) m_line_rep[*d] = (std::min)(m_line_rep[*d], lo);
+    }
+    for(std::size_t k = 0; k < m_line_rep.size(); ++k)
+      if(m_line_rep[k] == m_constraints.size()) m_line_rep[k] = k;
+  }
+
+  const Arrangement& arrangement() const { return m_arr; }
+  const std::vector<Normal_constraint_2<K>>& constraints() const { return m_constraints; }
+  /// Number of distinct normal lines.
+  std::size_t number_of_lines() const
+  {
+    std::size_t c = 0;
+    for(std::size_t k = 0; k < m_line_rep.size(); ++k) c += (m_line_rep[k] == k);
+    return c;
+  }
+  /// Finite vertices (candidate rotation centres).
+  std::size_t number_of_vertices() const { return m_points.size(); }
+  const std::vector<typename K::Point_2>& vertex_points() const { return m_points; }
+
+  /// Calls `f(const Motion_2<K>&, const Bitset&)` for every candidate motion and its feasible set.
+  template <class F>
+  void for_each_candidate(F f) const
+  {
+    const std::size_t nc = m_constraints.size();
+    if(m_points.empty()) { // no two lines cross: a point of every line, both senses
+      for(std::size_t k = 0; k < nc; ++k)
+        if(m_line_rep[k] == k)
+          for(int s : {1, -1}) {
+            const Motion_2<K> m = Motion_2<K>::rotation(m_constraints[k].point, s);
+            f(m, internal::feasible_set(m_contacts, m));
+          }
+    } else {
+      walk_vertices(f);
+    }
+    internal::for_each_translation_candidate(m_contacts, f);
+  }
+
+private:
+  template <class F>
+  void walk_vertices(F f) const
+  {
+    const std::size_t nc = m_constraints.size();
+    std::vector<std::vector<std::size_t>> on_line(nc);
+    for(std::size_t v = 0; v < m_points.size(); ++v)
+      for(std::size_t k : m_through[v])
+        if(m_line_rep[k] == k) on_line[k].push_back(v);
+    std::vector<bool> emitted(m_points.size(), false);
+    std::vector<signed char> sign(nc, 0);
+    std::vector<char> dirty(nc, 0);
+    std::vector<std::size_t> changed;
+    internal::Feasibility_state<K> state(m_contacts, m_first);
+    std::vector<typename K::Point_2> ahead; // a second point of every normal line
+    ahead.reserve(nc);
+    for(const auto& x : m_constraints) ahead.push_back(x.point + x.normal);
+    auto orientation_at = [&](std::size_t k, const typename K::Point_2& c) {
+      return static_cast<signed char>(CGAL::orientation(m_constraints[k].point, ahead[k], c));
+    };
+    auto emit = [&](std::size_t v) {
+      emitted[v] = true;
+      f(Motion_2<K>::rotation(m_points[v], 1), state.ccw());
+      f(Motion_2<K>::rotation(m_points[v], -1), state.cw());
+    };
+    for(std::size_t line = 0; line < nc; ++line) {
+      std::vector<std::size_t>& vs = on_line[line];
+      if(vs.empty()) continue;
+      std::sort(vs.begin(), vs.end(), [&](std::size_t a, std::size_t b) {
+        return CGAL::compare_xy(m_points[a], m_points[b]) == CGAL::SMALLER;
+      });
+      // walk only the stretch between the first and last vertex not yet emitted
+      std::size_t first = 0, last = vs.size();
+      while(first < vs.size() && emitted[vs[first]]) ++first;
+      if(first == vs.size()) continue;
+      while(emitted[vs[last - 1]]) --last;
+      for(std::size_t k = 0; k < nc; ++k) sign[k] = orientation_at(k, m_points[vs[first]]);
+      for(std::size_t i = 0; i < m_contacts.size(); ++i) state.update(i, sign);
+      emit(vs[first]);
+      for(std::size_t j = first + 1; j < last; ++j) {
+        const std::size_t u = vs[j - 1], v = vs[j];
+        changed.clear();
+        for(std::size_t k : m_through[u]) {
+          sign[k] = orientation_at(k, m_points[v]);
+          if(!dirty[k]) { dirty[k] = 1; changed.push_back(k); }
+        }
+        for(std::size_t k : m_through[v]) {
+          sign[k] = 0;
+          if(!dirty[k]) { dirty[k] = 1; changed.push_back(k); }
+        }
+        for(std::size_t k : changed) {
+          dirty[k] = 0;
+          state.update(m_constraints[k].contact, sign);
+        }
+        if(!emitted[v]) emit(v);
+      }
+    }
+  }
+
+  const std::vector<Contact_point_2<K>>& m_contacts;
+  std::vector<Normal_constraint_2<K>> m_constraints;
+  std::vector<std::size_t> m_first;
+  Arrangement m_arr;
+  std::vector<typename K::Point_2> m_points;
+  std::vector<std::vector<std::size_t>> m_through;
+  std::vector<std::size_t> m_line_rep;
+};
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+The paper's enumeration, exactly: every intersection point of two non-parallel
+normal lines, both senses, plus the same translation (and no-crossing) candidates
+as `Normal_line_arrangement_2`, every set evaluated from scratch with the
+reference predicate `is_feasible()`. Quadratic in the number of lines and slow:
+the cross-check of the arrangement walk.
+*/
+template <class K, class F>
+void for_each_pairwise_candidate(const std::vector<Contact_point_2<K>>& contacts, F f)
+{
+  const auto cons = normal_constraints(contacts);
+  bool crossing = false;
+  for(std::size_t a = 0; a < cons.size(); ++a)
+    for(std::size_t b = a + 1; b < cons.size(); ++b) {
+      const typename K::Line_2 la(cons[a].point, cons[a].point + cons[a].normal);
+      const typename K::Line_2 lb(cons[b].point, cons[b].point + cons[b].normal);
+      if(CGAL::parallel(la, lb)) continue;
+      auto inter = CGAL::intersection(la, lb);
+      const typename K::Point_2* c = boost::get<typename K::Point_2>(&*inter);
+      crossing = true;
+      for(int s : {1, -1}) {
+        const Motion_2<K> m = Motion_2<K>::rotation(*c, s);
+        f(m, internal::feasible_set(contacts, m));
+      }
+    }
+  if(!crossing)
+    for(const auto& x : cons)
+      for(int s : {1, -1}) {
+        const Motion_2<K> m = Motion_2<K>::rotation(x.point, s);
+        f(m, internal::feasible_set(contacts, m));
+      }
+  internal::for_each_translation_candidate(contacts, f);
+}
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+Candidate feasible sets reduced to the maximal ones: duplicates merged (the first
+motion found is kept), sets contained in another set dropped.
+*/
+template <class K>
+struct Maximal_family_2
+{
+  std::size_t candidates = 0;            ///< candidate motions evaluated
+  std::size_t distinct = 0;              ///< distinct feasible sets among them
+  std::vector<Motion_2<K>> motions;      ///< one motion per maximal set
+  std::vector<Bitset> sets;              ///< the maximal sets, largest first
+};
+
+/// Collects the candidates of `enumerate(f)` into their maximal family.
+template <class K, class Enumerate>
+Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enumerate)
+{
+  Maximal_family_2<K> out;
+  std::unordered_map<Bitset, std::size_t, Bitset_hash> index;
+  std::vector<Motion_2<K>> motions;
+  std::vector<Bitset> sets;
+  enumerate([&](const Motion_2<K>& m, const Bitset& b) {
+    ++out.candidates;
+    if(b.none()) return;
+    if(index.emplace(b, sets.size()).second) { sets.push_back(b); motions.push_back(m); }
+  });
+  out.distinct = sets.size();
+  std::vector<std::size_t> order(sets.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::vector<std::size_t> size(sets.size());
+  for(std::size_t i = 0; i < sets.size(); ++i) size[i] = sets[i].count();
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+  // a superset of S contains every element of S: test only the kept sets through S's rarest element
+  std::vector<std::vector<std::size_t>> kept_with(number_of_contacts);
+  for(std::size_t i : order) {
+    const Bitset& s = sets[i];
+    std::size_t rare = s.find_first();
+    for(std::size_t e = s.find_first(); e != Bitset::npos; e = s.find_next(e))
+      if(kept_with[e].size() < kept_with[rare].size()) rare = e;
+    bool dominated = false;
+    for(std::size_t j : kept_with[rare])
+      if(s.is_subset_of(out.sets[j])) { dominated = true; break; }
+    if(dominated) continue;
+    const std::size_t id = out.sets.size();
+    out.sets.push_back(s);
+    out.motions.push_back(motions[i]);
+    for(std::size_t e = s.find_first(); e != Bitset::npos; e = s.find_next(e)) kept_with[e].push_back(id);
+  }
+  return out;
+}
+
+} // namespace Separation_lower_bound_2
+} // namespace CGAL
+
+#endif // CGAL_SEPARATION_LOWER_BOUND_2_NORMAL_LINE_ARRANGEMENT_2_H

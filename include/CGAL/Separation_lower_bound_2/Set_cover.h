@@ -1,0 +1,348 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_SEPARATION_LOWER_BOUND_2_SET_COVER_H
+#define CGAL_SEPARATION_LOWER_BOUND_2_SET_COVER_H
+
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Fraction_traits.h>
+#include <CGAL/number_utils.h>
+
+#ifdef CGAL_USE_GLPK
+#include <CGAL/GLPK_mixed_integer_program_traits.h>
+#endif
+
+#include <boost/dynamic_bitset.hpp>
+#include <boost/functional/hash.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Separation_lower_bound_2 {
+
+/// A set of contact points (bit i: contact i).
+typedef boost::dynamic_bitset<std::uint64_t> Bitset;
+
+/// Hash of a bitset, for deduplication.
+struct Bitset_hash
+{
+  std::size_t operator()(const Bitset& b) const { return boost::hash_value(b); }
+};
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+The set-cover engine shared by both lower-bound methods: the minimum number of
+sets of a family covering a universe {0, ..., n-1}, and proven lower bounds on
+that minimum.
+*/
+namespace Set_cover {
+
+/// Which answer is wanted.
+enum class Solver {
+  exact,  ///< branch and bound to a proven optimum (within the time limit), plus the bounds below
+  lp,     ///< greedy cover, certified LP bound and greedy / H(d); no search
+  greedy  ///< greedy cover and greedy / H(d) only
+};
+
+inline const char* to_string(Solver s) { return s == Solver::exact ? "exact" : (s == Solver::lp ? "lp" : "greedy"); }
+
+struct Options
+{
+  Solver solver = Solver::exact;
+  double time_limit_seconds = 60; ///< for the branch and bound; the bounds are computed first
+};
+
+/*!
+The answer. `lower_bound` is always proven: the optimum when `optimal`, else the
+best of the certified LP bound and greedy / H(d). `cover` is the best cover found
+(an optimum when `optimal`).
+*/
+struct Result
+{
+  std::vector<std::size_t> cover;     ///< indices into the family
+  bool optimal = false;               ///< `cover` is proven minimum
+  bool timed_out = false;             ///< the branch and bound hit the time limit
+  std::size_t lower_bound = 0;        ///< proven lower bound on the minimum cover size
+  std::size_t greedy_size = 0;        ///< size of the greedy cover
+  std::size_t greedy_over_H = 0;      ///< ceil(greedy_size / H(d)), d = largest set size (Chvatal)
+  std::size_t lp_bound = 0;           ///< ceil(sum of y): certified by `dual` (0 when no LP was solved)
+  bool has_lp = false;                ///< an LP was solved and certified
+  std::vector<CGAL::Exact_rational> dual; ///< exact y >= 0 with sum over every set <= 1 (when has_lp)
+  std::size_t nodes = 0;              ///< branch-and-bound nodes
+  std::string solver;                 ///< what produced the cover and the proof
+};
+
+/// ceil(x) for a nonnegative exact rational.
+inline std::size_t ceil_of(const CGAL::Exact_rational& x)
+{
+  typedef CGAL::Fraction_traits<CGAL::Exact_rational> FT;
+  typename FT::Numerator_type num;
+  typename FT::Denominator_type den;
+  typename FT::Decompose()(x, num, den);
+  if(den < 0) { num = -num; den = -den; }
+  if(!(num > 0)) return 0;
+  typename FT::Numerator_type c = (num + den - 1) / den;
+  return static_cast<std::size_t>(CGAL::to_double(c) + 0.5);
+}
+
+/// H(d) = 1 + 1/2 + ... + 1/d, exactly.
+inline CGAL::Exact_rational harmonic(std::size_t d)
+{
+  CGAL::Exact_rational h(0);
+  for(std::size_t k = 1; k <= d; ++k) h += CGAL::Exact_rational(1) / CGAL::Exact_rational(static_cast<int>(k));
+  return h;
+}
+
+/// True iff the sets with indices `chosen` cover {0, ..., n-1}.
+inline bool is_cover(std::size_t n, const std::vector<Bitset>& sets, const std::vector<std::size_t>& chosen)
+{
+  Bitset u(n);
+  for(std::size_t i : chosen) {
+    if(i >= sets.size()) return false;
+    u |= sets[i];
+  }
+  return u.count() == n;
+}
+
+/// True iff y >= 0 and the sum of y over every set is at most 1 (exactly): then every cover has
+/// at least sum(y) sets (LP duality), so ceil(sum(y)) is a lower bound.
+inline bool is_dual_feasible(const std::vector<Bitset>& sets, const std::vector<CGAL::Exact_rational>& y)
+{
+  for(const auto& v : y)
+    if(v < 0) return false;
+  for(const Bitset& s : sets) {
+    CGAL::Exact_rational t(0);
+    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) {
+      if(i >= y.size()) return false;
+      t += y[i];
+    }
+    if(t > 1) return false;
+  }
+  return true;
+}
+
+/// Greedy cover (Chvatal): repeatedly the set covering most uncovered elements.
+inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bitset>& sets)
+{
+  std::vector<std::size_t> chosen;
+  Bitset uncovered(n);
+  uncovered.set();
+  while(uncovered.any()) {
+    std::size_t best = sets.size(), best_gain = 0;
+    for(std::size_t i = 0; i < sets.size(); ++i) {
+      const std::size_t g = (sets[i] & uncovered).count();
+      if(g > best_gain) { best_gain = g; best = i; }
+    }
+    if(best == sets.size()) return {}; // not coverable
+    chosen.push_back(best);
+    uncovered -= sets[best];
+  }
+  return chosen;
+}
+
+namespace internal {
+
+#ifdef CGAL_USE_GLPK
+// Solves the fractional packing LP max sum y, sum_{i in S} y_i <= 1, y >= 0 (the dual of the
+// cover LP) in floating point with GLPK, then makes it exactly feasible by scaling.
+inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, std::vector<CGAL::Exact_rational>& y)
+{
+  typedef CGAL::GLPK_mixed_integer_program_traits<double> LP;
+  LP lp;
+  std::vector<typename LP::Variable*> vars;
+  for(std::size_t i = 0; i < n; ++i) vars.push_back(lp.create_variable(LP::Variable::CONTINUOUS, 0, 1));
+  for(const Bitset& s : sets) {
+    typename LP::Linear_constraint* c = lp.create_constraint(-LP::Variable::infinity(), 1);
+    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) c->add_coefficient(vars[i], 1.0);
+  }
+  typename LP::Linear_objective* obj = lp.create_objective(LP::Linear_objective::MAXIMIZE);
+  for(std::size_t i = 0; i < n; ++i) obj->add_coefficient(vars[i], 1.0);
+  if(!lp.solve()) return false;
+  y.assign(n, CGAL::Exact_rational(0));
+  for(std::size_t i = 0; i < n; ++i) {
+    const double v = vars[i]->solution_value();
+    if(v > 0) {
+      // round down to a multiple of 2^-40: short exact rationals, scaled below anyway
+      const double scaled = std::floor(std::ldexp(v, 40));
+      y[i] = CGAL::Exact_rational(scaled) / CGAL::Exact_rational(std::ldexp(1.0, 40));
+    }
+  }
+  CGAL::Exact_rational worst(0);
+  for(const Bitset& s : sets) {
+    CGAL::Exact_rational t(0);
+    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) t += y[i];
+    if(t > worst) worst = t;
+  }
+  if(worst > 1)
+    for(auto& v : y) v /= worst;
+  return true;
+}
+#endif
+
+// Branch and bound for minimum set cover.
+class Branch_and_bound
+{
+public:
+  Branch_and_bound(std::size_t n, const std::vector<Bitset>& sets, std::vector<std::size_t> incumbent,
+                   std::size_t root_lower_bound, double seconds)
+    : m_n(n), m_sets(sets), m_best(std::move(incumbent)), m_root_lb(root_lower_bound),
+      m_deadline(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                   std::chrono::duration<double>(seconds)))
+  {
+    m_containing.resize(n);
+    for(std::size_t s = 0; s < sets.size(); ++s)
+      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i)) m_containing[i].push_back(s);
+    m_cocoverable.assign(n, Bitset(n));
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t s : m_containing[i]) m_cocoverable[i] |= sets[s];
+  }
+
+  // Returns true if the search finished (the incumbent is optimal).
+  bool run()
+  {
+    if(m_best.size() <= m_root_lb) return true;
+    Bitset uncovered(m_n);
+    uncovered.set();
+    std::vector<std::size_t> chosen;
+    search(uncovered, chosen);
+    return !m_timed_out;
+  }
+
+  const std::vector<std::size_t>& best() const { return m_best; }
+  std::size_t nodes() const { return m_nodes; }
+  bool timed_out() const { return m_timed_out; }
+
+private:
+  // A lower bound on the sets needed to cover `u`: elements no two of which share a set.
+  std::size_t bound(const Bitset& u) const
+  {
+    Bitset blocked(m_n);
+    std::size_t count = 0;
+    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) {
+      if(blocked[i]) continue;
+      ++count;
+      blocked |= m_cocoverable[i];
+    }
+    std::size_t largest = 0, left = u.count();
+    for(const Bitset& s : m_sets) largest = (std::max)(largest, (s & u).count());
+    if(largest > 0) count = (std::max)(count, (left + largest - 1) / largest);
+    return count;
+  }
+
+  void search(const Bitset& uncovered, std::vector<std::size_t>& chosen)
+  {
+    if(m_timed_out) return;
+    if((++m_nodes & 255) == 0 && std::chrono::steady_clock::now() > m_deadline) { m_timed_out = true; return; }
+    if(uncovered.none()) {
+      if(chosen.size() < m_best.size()) m_best = chosen;
+      return;
+    }
+    if(chosen.size() + bound(uncovered) >= m_best.size()) return;
+    // branch on the uncovered element with the fewest sets containing it
+    std::size_t pick = m_n, fewest = std::numeric_limits<std::size_t>::max();
+    for(std::size_t i = uncovered.find_first(); i != Bitset::npos; i = uncovered.find_next(i))
+      if(m_containing[i].size() < fewest) { fewest = m_containing[i].size(); pick = i; }
+    // candidate sets, largest new coverage first, dropping those dominated on `uncovered`
+    std::vector<std::pair<std::size_t, Bitset>> cands;
+    for(std::size_t s : m_containing[pick]) cands.push_back({s, m_sets[s] & uncovered});
+    std::sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.second.count() > b.second.count(); });
+    std::vector<std::pair<std::size_t, Bitset>> kept;
+    for(auto& c : cands) {
+      bool dominated = false;
+      if(cands.size() <= 400)
+        for(const auto& k : kept)
+          if(c.second.is_subset_of(k.second)) { dominated = true; break; }
+      if(!dominated) kept.push_back(std::move(c));
+    }
+    for(const auto& k : kept) {
+      chosen.push_back(k.first);
+      search(uncovered - k.second, chosen);
+      chosen.pop_back();
+      if(m_timed_out || m_best.size() <= m_root_lb) return;
+    }
+  }
+
+  std::size_t m_n;
+  const std::vector<Bitset>& m_sets;
+  std::vector<std::vector<std::size_t>> m_containing;
+  std::vector<Bitset> m_cocoverable;
+  std::vector<std::size_t> m_best;
+  std::size_t m_root_lb;
+  std::chrono::steady_clock::time_point m_deadline;
+  std::size_t m_nodes = 0;
+  bool m_timed_out = false;
+};
+
+} // namespace internal
+
+/// Whether the certified LP bound is available (GLPK found at build time: `CGAL_USE_GLPK`).
+inline bool has_lp_solver()
+{
+#ifdef CGAL_USE_GLPK
+  return true;
+#else
+  return false;
+#endif
+}
+
+/*!
+Solves minimum set cover over `sets` on the universe {0, ..., n-1}.
+\pre every element is in some set.
+*/
+inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Options& options = Options())
+{
+  Result r;
+  r.cover = greedy_cover(n, sets);
+  CGAL_precondition(n == 0 || !r.cover.empty());
+  r.greedy_size = r.cover.size();
+  std::size_t d = 0;
+  for(const Bitset& s : sets) d = (std::max)(d, s.count());
+  r.greedy_over_H = d == 0 ? 0 : ceil_of(CGAL::Exact_rational(static_cast<int>(r.greedy_size)) / harmonic(d));
+  r.lower_bound = r.greedy_over_H;
+  r.solver = "greedy";
+#ifdef CGAL_USE_GLPK
+  if(options.solver != Solver::greedy && n > 0) {
+    if(internal::certified_lp_dual(n, sets, r.dual)) {
+      r.has_lp = true;
+      CGAL::Exact_rational total(0);
+      for(const auto& v : r.dual) total += v;
+      r.lp_bound = ceil_of(total);
+      r.lower_bound = (std::max)(r.lower_bound, r.lp_bound);
+      r.solver = "greedy+lp";
+    }
+  }
+#endif
+  if(r.lower_bound >= r.cover.size()) { // the bounds already prove the greedy cover optimal
+    r.lower_bound = r.cover.size();
+    r.optimal = true;
+    return r;
+  }
+  if(options.solver == Solver::exact) {
+    internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, options.time_limit_seconds);
+    const bool finished = bnb.run();
+    r.cover = bnb.best();
+    r.nodes = bnb.nodes();
+    r.timed_out = bnb.timed_out();
+    r.solver = r.has_lp ? "branch-and-bound+lp" : "branch-and-bound";
+    if(finished) {
+      r.optimal = true;
+      r.lower_bound = r.cover.size();
+    }
+  }
+  return r;
+}
+
+} // namespace Set_cover
+} // namespace Separation_lower_bound_2
+} // namespace CGAL
+
+#endif // CGAL_SEPARATION_LOWER_BOUND_2_SET_COVER_H

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_SEPARATION_LOWER_BOUND_2_LOWER_BOUND_2_H
+#define CGAL_SEPARATION_LOWER_BOUND_2_LOWER_BOUND_2_H
+
+#include <CGAL/Separation_lower_bound_2/Contact_points_2.h>
+#include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
+#include <CGAL/Separation_lower_bound_2/Motion_2.h>
+#include <CGAL/Separation_lower_bound_2/Normal_line_arrangement_2.h>
+#include <CGAL/Separation_lower_bound_2/Set_cover.h>
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Separation_lower_bound_2 {
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+Settings of `compute_lower_bound_2()`.
+*/
+struct Lower_bound_options
+{
+  Vertex_model vertex_model = Vertex_model::strong; ///< how convex vertices are modelled
+  std::size_t points_per_edge = 3;                   ///< K points per contact segment (K >= 2)
+  Set_cover::Options cover;                          ///< solver and time limit
+};
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+A lower bound on the number of pieces B must be cut into, with its certificate:
+the contact points, the maximal feasible sets with one motion each, and the
+cover (chosen sets with their motions). `check_lower_bound_2()` re-validates it.
+
+The bound is the minimum number of maximal feasible sets covering all contact
+points (`cover.optimal`), or a proven lower bound on that minimum: the certified
+LP bound (`cover.dual`) or ceil(greedy / H(d)).
+*/
+template <class K>
+struct Lower_bound_2
+{
+  std::string method = "graphical";
+  Vertex_model vertex_model = Vertex_model::strong;
+  std::size_t points_per_edge = 3;
+  std::vector<Contact_point_2<K>> contacts;
+  std::size_t lines = 0;                 ///< distinct normal lines
+  std::size_t arrangement_vertices = 0;  ///< finite vertices of their arrangement
+  std::size_t candidate_motions = 0;
+  std::size_t distinct_sets = 0;
+  std::vector<Motion_2<K>> maximal_motions;
+  std::vector<Bitset> maximal_sets;
+  Set_cover::Result cover;               ///< indices into the maximal sets
+  std::size_t lower_bound = 0;
+  double seconds_contacts = 0, seconds_arrangement = 0, seconds_candidates = 0, seconds_cover = 0, seconds_total = 0;
+
+  /// The contact ids of maximal set `i`.
+  std::vector<std::size_t> ids(std::size_t i) const
+  {
+    std::vector<std::size_t> r;
+    for(std::size_t j = maximal_sets[i].find_first(); j != Bitset::npos; j = maximal_sets[i].find_next(j)) r.push_back(j);
+    return r;
+  }
+};
+
+namespace internal {
+inline double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+} // namespace internal
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+Finishes a lower bound from a maximal family (shared by the graphical and the
+linear-algebraic method): solves the set cover and fills `r`.
+*/
+template <class K>
+void solve_cover(Lower_bound_2<K>& r, Maximal_family_2<K>&& family, const Lower_bound_options& options)
+{
+  const auto t = std::chrono::steady_clock::now();
+  r.candidate_motions = family.candidates;
+  r.distinct_sets = family.distinct;
+  r.maximal_motions = std::move(family.motions);
+  r.maximal_sets = std::move(family.sets);
+  r.cover = Set_cover::solve(r.contacts.size(), r.maximal_sets, options.cover);
+  r.lower_bound = r.cover.lower_bound;
+  r.seconds_cover = internal::seconds_since(t);
+}
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+The graphical method (paper Section II-A, Algorithm 1), exactly: contact points
+sampled with `options.points_per_edge` per contact segment, the arrangement of
+their normal lines, the feasible sets of every candidate motion (exact
+predicates, maintained incrementally along the lines), reduced to the maximal
+sets, then minimum set cover.
+
+\throws Invalid_input if `options.points_per_edge < 2`.
+*/
+template <class K>
+Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const Lower_bound_options& options = Lower_bound_options())
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  Lower_bound_2<K> r;
+  r.vertex_model = options.vertex_model;
+  r.points_per_edge = options.points_per_edge;
+  r.contacts = sample_contact_points(pair, options.points_per_edge, options.vertex_model);
+  r.seconds_contacts = internal::seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  Normal_line_arrangement_2<K> arr(r.contacts);
+  r.lines = arr.number_of_lines();
+  r.arrangement_vertices = arr.number_of_vertices();
+  r.seconds_arrangement = internal::seconds_since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  Maximal_family_2<K> family =
+    maximal_family<K>(r.contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
+  r.seconds_candidates = internal::seconds_since(t2);
+  solve_cover(r, std::move(family), options);
+  r.seconds_total = internal::seconds_since(t0);
+  return r;
+}
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+Re-checks a lower bound exactly, independently of how it was computed, and
+returns an empty string when it is valid, otherwise the first problem found:
+- every maximal set is exactly the set of contacts feasible for its motion
+  (`is_feasible()`, the reference predicate);
+- the cover's sets are maximal sets and cover every contact;
+- `lower_bound` is at most the cover size and is justified: by optimality, by an
+  exactly feasible LP dual (y >= 0, sum over every maximal set <= 1, ceil(sum y)
+  >= the claimed LP bound), or by ceil(greedy / H(d)) recomputed.
+*/
+template <class K>
+std::string check_lower_bound_2(const Lower_bound_2<K>& r)
+{
+  const std::size_t n = r.contacts.size();
+  if(r.maximal_sets.size() != r.maximal_motions.size()) return "maximal sets and motions differ in number";
+  for(std::size_t i = 0; i < r.maximal_sets.size(); ++i) {
+    if(r.maximal_sets[i].size() != n) return "maximal set " + std::to_string(i) + " has the wrong universe";
+    for(std::size_t c = 0; c < n; ++c)
+      if(r.maximal_sets[i][c] != is_feasible(r.contacts[c], r.maximal_motions[i]))
+        return "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
+               (r.maximal_sets[i][c] ? " is listed but cannot move" : " can move but is not listed");
+  }
+  if(!Set_cover::is_cover(n, r.maximal_sets, r.cover.cover)) return "the cover does not cover every contact";
+  if(r.lower_bound > r.cover.cover.size()) return "the lower bound exceeds the size of a cover";
+  if(r.cover.optimal) {
+    if(r.lower_bound != r.cover.cover.size()) return "an optimal cover must give the bound";
+    return "";
+  }
+  std::size_t justified = 0;
+  std::size_t d = 0;
+  for(const Bitset& s : r.maximal_sets) d = (std::max)(d, s.count());
+  if(d > 0) { // recomputed: Chvatal's bound holds for the greedy cover itself
+    const std::size_t greedy = Set_cover::greedy_cover(n, r.maximal_sets).size();
+    justified = Set_cover::ceil_of(CGAL::Exact_rational(static_cast<int>(greedy)) / Set_cover::harmonic(d));
+  }
+  if(r.cover.has_lp) {
+    if(r.cover.dual.size() != n || !Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual))
+      return "the LP dual certificate is not feasible";
+    CGAL::Exact_rational total(0);
+    for(const auto& v : r.cover.dual) total += v;
+    justified = (std::max)(justified, Set_cover::ceil_of(total));
+  }
+  if(r.lower_bound > justified) return "the lower bound is not justified by the LP dual or by greedy / H(d)";
+  return "";
+}
+
+} // namespace Separation_lower_bound_2
+} // namespace CGAL
+
+#endif // CGAL_SEPARATION_LOWER_BOUND_2_LOWER_BOUND_2_H
