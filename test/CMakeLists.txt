@@ -16,11 +16,15 @@ function(divsep_add_test name source)
 endfunction()
 
 divsep_add_test(test_input_model Separation_lower_bound_2/test_input_model.cpp)
+divsep_add_test(test_lower_bound Separation_lower_bound_2/test_lower_bound.cpp)
 
 # --- example programs ---
 add_test(NAME example_contacts_2 COMMAND contacts_2)
 set_tests_properties(example_contacts_2 PROPERTIES
   PASS_REGULAR_EXPRESSION "A has 64 vertices, 64 contact segments, [0-9]+ contact points")
+
+add_test(NAME example_lower_bound_2 COMMAND lower_bound_2)
+set_tests_properties(example_lower_bound_2 PROPERTIES PASS_REGULAR_EXPRESSION "needs at least [0-9]+ pieces .*certificate valid")
 
 # --- the command line: exit codes and messages ---
 set(DIVSEP $<TARGET_FILE:divsep_cli>)
@@ -72,6 +76,19 @@ divsep_cli_test(generate_too_wide 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=opening 
 # the generated file is a valid instance with 7 concave notch tips
 divsep_cli_test(info_generated 0 "-DSTDOUT_MATCH=\\+ 7 concave" -- info ${OUT}/leaves7.wkt)
 set_tests_properties(cli_info_generated PROPERTIES DEPENDS cli_generate_leaves_file)
+
+divsep_cli_test(lower_bound_help 0 -DSTDOUT_MATCH=cover -- lower-bound --help)
+divsep_cli_test(lower_bound_no_input 2 -DONE_LINE_STDERR=ON -- lower-bound)
+divsep_cli_test(lower_bound_bad_cover 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --cover best)
+divsep_cli_test(lower_bound_bad_method 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --method magic)
+divsep_cli_test(lower_bound_bad_time 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit -1)
+divsep_cli_test(lower_bound_bad_input 1 -DSTDERR_MATCH=overlap -- lower-bound ${DIVSEP_TEST_DATA}/bad/overlap.wkt)
+# Fig. 6(a): four notches need at least four pieces (Theorem 3)
+divsep_cli_test(lower_bound_four_notch 0 "-DSTDOUT_MATCH=lower bound: [4-9]" -- lower-bound ${DIVSEP_DATA_DIR}/four_notch.wkt)
+divsep_cli_test(lower_bound_greedy 0 "-DSTDOUT_MATCH=certificate: checked exactly" -- lower-bound ${DIVSEP_DATA_DIR}/spiral.wkt --cover greedy)
+divsep_cli_test(lower_bound_files 0
+  "-DEXPECT_FILES=${OUT}/lb.json@@${OUT}/lb.svg@@${OUT}/arr.svg"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --json ${OUT}/lb.json --all-sets --svg ${OUT}/lb.svg --arrangement-svg ${OUT}/arr.svg)
 
 # every bad input: exit code 1 and a one-line message naming the problem
 foreach(bad touching_self:not.simple bowtie:not.simple two_vertices:fewer.than.3 zero_area:zero.area

@@ -241,7 +241,7 @@ private:
   void search(const Bitset& uncovered, std::vector<std::size_t>& chosen)
   {
     if(m_timed_out) return;
-    if((++m_nodes & 255) == 0 && std::chrono::steady_clock::now() > m_deadline) { m_timed_out = true; return; }
+    if((++m_nodes & 15) == 0 && std::chrono::steady_clock::now() > m_deadline) { m_timed_out = true; return; }
     if(uncovered.none()) {
       if(chosen.size() < m_best.size()) m_best = chosen;
       return;

@@ -1,0 +1,352 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of the graphical lower bound: the arrangement walk against the paper's pairwise
+// enumeration, the set-cover engine against exhaustive search, certificates, and the values
+// that theory fixes (Theorem 3, convex polygons, a single contact edge).
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Separation_lower_bound_2.h>
+#include <CGAL/Separation_lower_bound_2/IO/lower_bound_io.h>
+#include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+typedef K::FT FT;
+typedef K::Point_2 Point;
+namespace SLB = CGAL::Separation_lower_bound_2;
+namespace SC = SLB::Set_cover;
+typedef SLB::Interlocked_pair_2<K> Pair;
+
+namespace {
+
+std::set<std::vector<std::size_t>> as_id_sets(const std::vector<SLB::Bitset>& sets)
+{
+  std::set<std::vector<std::size_t>> out;
+  for(const auto& s : sets) {
+    std::vector<std::size_t> ids;
+    for(std::size_t i = s.find_first(); i != SLB::Bitset::npos; i = s.find_next(i)) ids.push_back(i);
+    out.insert(ids);
+  }
+  return out;
+}
+
+// The maximal family by the arrangement walk and by the pairwise enumeration must agree.
+void check_walk_against_pairwise(const Pair& pair, SLB::Vertex_model model, std::size_t k)
+{
+  const auto contacts = SLB::sample_contact_points(pair, k, model);
+  SLB::Normal_line_arrangement_2<K> arr(contacts);
+  const auto walk = SLB::maximal_family<K>(contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
+  const auto pairwise = SLB::maximal_family<K>(contacts.size(), [&](auto f) { SLB::for_each_pairwise_candidate(contacts, f); });
+  CHECK(as_id_sets(walk.sets) == as_id_sets(pairwise.sets));
+  // every set is exactly the feasible set of its motion
+  for(std::size_t i = 0; i < walk.sets.size(); ++i)
+    for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(walk.sets[i][c] == SLB::is_feasible(contacts[c], walk.motions[i]));
+}
+
+SLB::Lower_bound_2<K> lower_bound(const Pair& p, SLB::Vertex_model model = SLB::Vertex_model::strong, std::size_t k = 3)
+{
+  SLB::Lower_bound_options o;
+  o.vertex_model = model;
+  o.points_per_edge = k;
+  SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(p, o);
+  INFO("certificate: " << SLB::check_lower_bound_2(r));
+  CHECK(SLB::check_lower_bound_2(r).empty());
+  return r;
+}
+
+std::string polygon_wkt(const std::vector<std::pair<long, long>>& pts)
+{
+  std::ostringstream os;
+  os << "POLYGON((";
+  for(std::size_t i = 0; i <= pts.size(); ++i)
+    os << (i ? ", " : "") << pts[i % pts.size()].first << " " << pts[i % pts.size()].second;
+  os << "))";
+  return os.str();
+}
+
+// A random star-shaped polygon with integer vertices (distinct angles around the origin).
+std::string random_star(std::mt19937& rng, int n)
+{
+  std::uniform_real_distribution<double> angle(0, 2 * 3.14159265358979);
+  std::uniform_int_distribution<int> radius(3, 20);
+  std::vector<double> a;
+  for(int i = 0; i < n; ++i) a.push_back(angle(rng));
+  std::sort(a.begin(), a.end());
+  std::vector<std::pair<long, long>> pts;
+  for(double t : a) {
+    const int r = radius(rng);
+    std::pair<long, long> p{std::lround(r * std::cos(t)), std::lround(r * std::sin(t))};
+    if(pts.empty() || pts.back() != p) pts.push_back(p);
+  }
+  return polygon_wkt(pts);
+}
+
+// A random rectilinear "histogram" polygon: columns of random heights on a base.
+std::string random_histogram(std::mt19937& rng, int columns)
+{
+  std::uniform_int_distribution<int> height(1, 4);
+  std::vector<std::pair<long, long>> pts{{0, 0}, {columns, 0}};
+  for(int i = columns - 1; i >= 0; --i) {
+    const int h = height(rng);
+    pts.push_back({i + 1, h});
+    pts.push_back({i, h});
+  }
+  return polygon_wkt(pts);
+}
+
+// Minimum cover by exhaustive search over subsets (small families only).
+std::size_t exhaustive_minimum(std::size_t n, const std::vector<SLB::Bitset>& sets)
+{
+  std::size_t best = sets.size() + 1;
+  for(std::size_t mask = 1; mask < (std::size_t(1) << sets.size()); ++mask) {
+    SLB::Bitset u(n);
+    std::size_t count = 0;
+    for(std::size_t i = 0; i < sets.size(); ++i)
+      if(mask >> i & 1) { u |= sets[i]; ++count; }
+    if(u.count() == n) best = (std::min)(best, count);
+  }
+  return best;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+TEST_CASE("arrangement walk = pairwise enumeration on the bundled shapes", "[lower-bound][cross-check]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
+    INFO(name);
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    for(auto model : {SLB::Vertex_model::strong, SLB::Vertex_model::paper}) check_walk_against_pairwise(p, model, 3);
+  }
+  const Pair cavity = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/cavity.wkt");
+  check_walk_against_pairwise(cavity, SLB::Vertex_model::strong, 5);
+}
+
+TEST_CASE("arrangement walk = pairwise enumeration on 150 seeded random polygons", "[lower-bound][cross-check]")
+{
+  std::mt19937 rng(20261214);
+  int tested = 0;
+  for(int i = 0; i < 150; ++i) {
+    const std::string wkt = (i % 3 == 2) ? random_histogram(rng, 2 + i % 4) : random_star(rng, 4 + i % 6);
+    INFO(wkt);
+    std::optional<Pair> p;
+    try {
+      p.emplace(SLB::read_interlocked_pair_wkt<K>(wkt));
+    } catch(const SLB::Invalid_input&) {
+      continue; // rounding made the star polygon degenerate: skip it
+    }
+    check_walk_against_pairwise(*p, i % 2 ? SLB::Vertex_model::paper : SLB::Vertex_model::strong, 3);
+    ++tested;
+  }
+  CHECK(tested >= 120);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST_CASE("Theorem 3: leaves with N notches need at least N pieces; the four-notch shape 4", "[lower-bound][theory]")
+{
+  for(int n = 3; n <= 8; ++n) {
+    INFO("leaves " << n);
+    const Pair p(SLB::generate_leaves_2<K>(n));
+    const auto r = lower_bound(p);
+    CHECK(r.lower_bound >= static_cast<std::size_t>(n));
+    CHECK(r.cover.optimal);
+  }
+  const Pair four = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/four_notch.wkt");
+  CHECK(lower_bound(four).lower_bound >= 4);
+  CHECK(lower_bound(four, SLB::Vertex_model::paper).lower_bound >= 4);
+}
+
+TEST_CASE("convex atomic parts in ice: 2 pieces with the strong model, 1 with the paper model", "[lower-bound][theory]")
+{
+  // Strong model: no single motion frees every sample. The split vertex points carry both edge
+  // normals, and the normals of a closed convex polygon positively span the plane (no
+  // translation); about any centre c, the two points of a vertex v need cross(v - c, n1) and
+  // cross(v - c, n2) of one sign, which fails at some vertex. Two opposite translations free
+  // every point (n.d >= 0 or n.(-d) >= 0), so the minimum cover is 2.
+  // Paper model, K = 3: all three polygons are cyclic, so the normals through the edge midpoints
+  // are the perpendicular bisectors and meet at the circumcentre c; a rotation about c keeps the
+  // midpoints on their lines and moves each vertex perpendicularly to v - c, which one of its two
+  // edges allows (the "or" of a convex vertex): one piece suffices for that relaxation.
+  const std::vector<std::string> convex = {
+    "POLYGON((0 0, 4 0, 1 3))",
+    "POLYGON((0 0, 1 0, 1 1, 0 1))",
+    // a 12-gon with rational vertices on the unit circle: (+-1,0), (0,+-1), (+-3/5,+-4/5), (+-4/5,+-3/5)
+    "POLYGON((1 0, 0.8 0.6, 0.6 0.8, 0 1, -0.6 0.8, -0.8 0.6, -1 0, -0.8 -0.6, -0.6 -0.8, 0 -1, 0.6 -0.8, 0.8 -0.6))"};
+  for(const std::string& wkt : convex) {
+    INFO(wkt);
+    const Pair p = SLB::read_interlocked_pair_wkt<K>(wkt);
+    const auto strong = lower_bound(p, SLB::Vertex_model::strong);
+    CHECK(strong.lower_bound == 2);
+    CHECK(strong.cover.optimal);
+    const auto paper = lower_bound(p, SLB::Vertex_model::paper);
+    CHECK(paper.lower_bound == 1);
+    REQUIRE(paper.cover.cover.size() == 1);
+    CHECK(paper.maximal_motions[paper.cover.cover[0]].is_rotation());
+  }
+}
+
+TEST_CASE("degenerate: all normals parallel (B along one edge only) gives 1", "[lower-bound][degenerate]")
+{
+  // B is a slab under A touching only A's bottom edge: every normal line is vertical, the
+  // arrangement has no vertex, and translating down frees everything.
+  const Pair p = SLB::read_interlocked_pair_wkt<K>("MULTIPOLYGON(((0 0,4 0,4 2,0 2,0 0)),((-1 -3,5 -3,5 0,-1 0,-1 -3)))");
+  const auto contacts = SLB::sample_contact_points(p, 3, SLB::Vertex_model::strong);
+  SLB::Normal_line_arrangement_2<K> arr(contacts);
+  CHECK(arr.number_of_vertices() == 0);
+  CHECK(arr.number_of_lines() == 3);
+  const auto r = lower_bound(p);
+  CHECK(r.lower_bound == 1);
+  check_walk_against_pairwise(p, SLB::Vertex_model::strong, 5);
+}
+
+TEST_CASE("degenerate: rectilinear shapes, collinear vertices, concurrent lines", "[lower-bound][degenerate]")
+{
+  // a comb: many concurrent and parallel normals, collinear vertices along the base
+  const Pair comb = SLB::read_interlocked_pair_wkt<K>(
+    "POLYGON((0 0, 2 0, 4 0, 7 0, 7 3, 6 3, 6 1, 5 1, 5 3, 4 3, 4 1, 3 1, 3 3, 2 3, 2 1, 1 1, 1 3, 0 3))");
+  for(auto model : {SLB::Vertex_model::strong, SLB::Vertex_model::paper}) check_walk_against_pairwise(comb, model, 3);
+  CHECK(lower_bound(comb).lower_bound >= 2);
+  // the same shape with every coordinate scaled by 1e12, by 1e-12 and translated by 1e9: same bound, same family size
+  const auto base = lower_bound(comb);
+  for(const char* scale : {"1e12", "1e-12"}) {
+    std::ostringstream wkt;
+    const FT s = SLB::parse_exact_number<FT>(scale);
+    CGAL::Polygon_2<K> scaled;
+    for(const Point& v : comb.atomic().vertices())
+      scaled.push_back(Point(v.x() * s + SLB::parse_exact_number<FT>("1e9"), v.y() * s - SLB::parse_exact_number<FT>("1e9")));
+    const auto r = lower_bound(Pair(scaled));
+    CHECK(r.lower_bound == base.lower_bound);
+    CHECK(r.maximal_sets.size() == base.maximal_sets.size());
+    CHECK(r.arrangement_vertices == base.arrangement_vertices);
+  }
+}
+
+TEST_CASE("the paper model never gives more than the strong model", "[lower-bound]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
+    INFO(name);
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    CHECK(lower_bound(p, SLB::Vertex_model::paper).lower_bound <= lower_bound(p).lower_bound);
+    // more sample points can only add constraints
+    CHECK(lower_bound(p, SLB::Vertex_model::strong, 5).lower_bound >= lower_bound(p).lower_bound);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST_CASE("set cover: the exact solver matches exhaustive search; bounds are valid", "[set-cover]")
+{
+  std::mt19937 rng(7);
+  for(int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 3 + trial % 10, m = 3 + trial % 11;
+    std::bernoulli_distribution in(0.15 + 0.05 * (trial % 5));
+    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+    for(auto& s : sets)
+      for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
+    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+    const std::size_t opt = exhaustive_minimum(n, sets);
+    INFO("trial " << trial);
+    for(auto solver : {SC::Solver::exact, SC::Solver::lp, SC::Solver::greedy}) {
+      SC::Options o;
+      o.solver = solver;
+      const SC::Result r = SC::solve(n, sets, o);
+      CHECK(SC::is_cover(n, sets, r.cover));
+      CHECK(r.lower_bound <= opt);
+      CHECK(r.cover.size() >= opt);
+      CHECK(r.greedy_over_H <= opt);
+      if(solver == SC::Solver::exact) {
+        CHECK(r.optimal);
+        CHECK(r.cover.size() == opt);
+      }
+      if(r.has_lp) {
+        CHECK(SC::is_dual_feasible(sets, r.dual));
+        CHECK(r.lp_bound <= opt);
+      }
+    }
+  }
+}
+
+TEST_CASE("set cover: the time limit returns a proven bound", "[set-cover]")
+{
+  // a random instance whose LP bound is below the optimum, so that the search needs many nodes
+  std::mt19937 rng(11);
+  const std::size_t n = 36, m = 60;
+  std::uniform_int_distribution<std::size_t> element(0, n - 1);
+  std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+  for(std::size_t i = 0; i < m; ++i)
+    for(int j = 0; j < 5; ++j) sets[i][element(rng)] = true;
+  for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true;
+  SC::Options o;
+  o.time_limit_seconds = 60;
+  const SC::Result full = SC::solve(n, sets, o);
+  REQUIRE(full.optimal);
+  o.time_limit_seconds = 0;
+  const SC::Result r = SC::solve(n, sets, o);
+  CHECK(r.timed_out);
+  CHECK_FALSE(r.optimal);
+  CHECK(SC::is_cover(n, sets, r.cover));
+  CHECK(r.lower_bound <= full.cover.size());
+  CHECK(r.lower_bound == (std::max)(r.lp_bound, r.greedy_over_H));
+  if(r.has_lp) CHECK(SC::is_dual_feasible(sets, r.dual));
+}
+
+TEST_CASE("certificates: the checker accepts real results and rejects tampered ones", "[lower-bound][certificate]")
+{
+  const Pair p = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/cavity.wkt");
+  const auto r = lower_bound(p);
+  REQUIRE(SLB::check_lower_bound_2(r).empty());
+  {
+    auto bad = r; // a contact listed that cannot move
+    const std::size_t s = bad.cover.cover[0];
+    std::size_t c = 0;
+    while(bad.maximal_sets[s][c]) ++c;
+    bad.maximal_sets[s][c] = true;
+    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("cannot move"));
+  }
+  {
+    auto bad = r; // a cover that misses contacts
+    bad.cover.cover.pop_back();
+    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("does not cover"));
+  }
+  {
+    auto bad = r; // an unproven bound
+    bad.cover.optimal = false;
+    bad.cover.has_lp = false;
+    bad.lower_bound = r.cover.cover.size();
+    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not justified"));
+  }
+  {
+    auto bad = r; // an infeasible dual
+    bad.cover.optimal = false;
+    if(bad.cover.has_lp) {
+      for(auto& y : bad.cover.dual) y = 1;
+      CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not feasible"));
+    }
+  }
+  {
+    auto bad = r; // a motion that does not match its set
+    bad.maximal_motions[bad.cover.cover[0]] = SLB::Motion_2<K>::translation(K::Vector_2(0, -1));
+    CHECK_FALSE(SLB::check_lower_bound_2(bad).empty());
+  }
+}
+
+TEST_CASE("lower-bound JSON carries the certificate", "[lower-bound][json]")
+{
+  const Pair p = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/dumbbell.wkt");
+  const auto r = lower_bound(p);
+  std::ostringstream os;
+  SLB::write_lower_bound_json(os, r);
+  const std::string j = os.str();
+  CHECK_THAT(j, Catch::Contains("\"format\": \"divsep-lower-bound-1\""));
+  CHECK_THAT(j, Catch::Contains("\"lower_bound\": " + std::to_string(r.lower_bound)));
+  CHECK_THAT(j, Catch::Contains("\"type\":\"rotation\"") || Catch::Contains("\"type\":\"translation\""));
+  CHECK(std::count(j.begin(), j.end(), '{') == std::count(j.begin(), j.end(), '}'));
+}
