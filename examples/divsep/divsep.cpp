@@ -215,6 +215,7 @@ int command_lower_bound(const std::vector<std::string>& args)
     ("points-per-edge,k", po::value<int>()->default_value(3), "points sampled per contact segment (K >= 2)")
     ("cover", po::value<std::string>()->default_value("exact"), "exact | lp | greedy")
     ("time-limit", po::value<double>()->default_value(600), "seconds for the exact search; then the best proven bound")
+    ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
     ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10")
     ("json", po::value<std::string>(), "write the result (format divsep-lower-bound-1)")
     ("all-sets", "with --json: also list every maximal set with its motion")
@@ -241,6 +242,7 @@ int command_lower_bound(const std::vector<std::string>& args)
   else if(cover == "greedy") o.cover.solver = SLB::Set_cover::Solver::greedy;
   else throw Usage_error("--cover must be exact, lp or greedy, not '" + cover + "'");
   o.cover.time_limit_seconds = vm["time-limit"].as<double>();
+  o.cover.always_lp = vm.count("with-lp") > 0;
   if(!(o.cover.time_limit_seconds >= 0)) throw Usage_error("--time-limit must be >= 0");
   const std::string input = vm["input"].as<std::string>();
 

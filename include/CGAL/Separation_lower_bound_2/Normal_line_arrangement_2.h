@@ -250,19 +250,25 @@ private:
       while(first < vs.size() && emitted[vs[first]]) ++first;
       if(first == vs.size()) continue;
       while(emitted[vs[last - 1]]) --last;
-      for(std::size_t k = 0; k < nc; ++k) sign[k] = orientation_at(k, m_points[vs[first]]);
+      // the lines through the start vertex are known to give 0 (no exact evaluation needed)
+      for(std::size_t k : m_through[vs[first]]) dirty[k] = 1;
+      for(std::size_t k = 0; k < nc; ++k) sign[k] = dirty[k] ? 0 : orientation_at(k, m_points[vs[first]]);
+      for(std::size_t k : m_through[vs[first]]) dirty[k] = 0;
       for(std::size_t i = 0; i < m_contacts.size(); ++i) state.update(i, sign);
       emit(vs[first]);
       for(std::size_t j = first + 1; j < last; ++j) {
         const std::size_t u = vs[j - 1], v = vs[j];
         changed.clear();
-        for(std::size_t k : m_through[u]) {
-          sign[k] = orientation_at(k, m_points[v]);
-          if(!dirty[k]) { dirty[k] = 1; changed.push_back(k); }
-        }
         for(std::size_t k : m_through[v]) {
           sign[k] = 0;
-          if(!dirty[k]) { dirty[k] = 1; changed.push_back(k); }
+          dirty[k] = 1;
+          changed.push_back(k);
+        }
+        for(std::size_t k : m_through[u]) {
+          if(dirty[k]) continue; // also through v
+          sign[k] = orientation_at(k, m_points[v]);
+          dirty[k] = 1;
+          changed.push_back(k);
         }
         for(std::size_t k : changed) {
           dirty[k] = 0;

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -48,7 +49,7 @@ namespace Set_cover {
 
 /// Which answer is wanted.
 enum class Solver {
-  exact,  ///< branch and bound to a proven optimum (within the time limit), plus the bounds below
+  exact,  ///< branch and bound to a proven optimum within the time limit, else the best proven bound
   lp,     ///< greedy cover, certified LP bound and greedy / H(d); no search
   greedy  ///< greedy cover and greedy / H(d) only
 };
@@ -58,7 +59,10 @@ inline const char* to_string(Solver s) { return s == Solver::exact ? "exact" : (
 struct Options
 {
   Solver solver = Solver::exact;
-  double time_limit_seconds = 60; ///< for the branch and bound; the bounds are computed first
+  double time_limit_seconds = 60; ///< for the branch and bound
+  /// With `Solver::exact`, also solve the LP when the search alone proves the optimum (by default
+  /// the LP is solved only when the search is cut short by the time limit, or for `Solver::lp`).
+  bool always_lp = false;
 };
 
 /*!
@@ -167,23 +171,28 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, st
   typename LP::Linear_objective* obj = lp.create_objective(LP::Linear_objective::MAXIMIZE);
   for(std::size_t i = 0; i < n; ++i) obj->add_coefficient(vars[i], 1.0);
   if(!lp.solve()) return false;
-  y.assign(n, CGAL::Exact_rational(0));
+  // y_i = floor(v_i * 2^40) / D in exact integers: the sum over a set fits in 64 bits for up to
+  // 2^23 elements; D = max(2^40, largest sum over a set) makes y exactly feasible.
+  const std::int64_t unit = std::int64_t(1) << 40;
+  std::vector<std::int64_t> num(n, 0);
   for(std::size_t i = 0; i < n; ++i) {
     const double v = vars[i]->solution_value();
-    if(v > 0) {
-      // round down to a multiple of 2^-40: short exact rationals, scaled below anyway
-      const double scaled = std::floor(std::ldexp(v, 40));
-      y[i] = CGAL::Exact_rational(scaled) / CGAL::Exact_rational(std::ldexp(1.0, 40));
-    }
+    if(v > 0) num[i] = static_cast<std::int64_t>(std::floor(std::ldexp((std::min)(v, 1.0), 40)));
   }
-  CGAL::Exact_rational worst(0);
+  std::int64_t worst = unit;
   for(const Bitset& s : sets) {
-    CGAL::Exact_rational t(0);
-    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) t += y[i];
-    if(t > worst) worst = t;
+    std::int64_t t = 0;
+    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) t += num[i];
+    worst = (std::max)(worst, t);
   }
-  if(worst > 1)
-    for(auto& v : y) v /= worst;
+  auto exact = [](std::int64_t x) -> CGAL::Exact_rational { // exact for any int64 >= 0: two parts below 2^53
+    return CGAL::Exact_rational(static_cast<double>(x >> 26)) * CGAL::Exact_rational(static_cast<double>(1 << 26)) +
+           CGAL::Exact_rational(static_cast<double>(x & ((std::int64_t(1) << 26) - 1)));
+  };
+  const CGAL::Exact_rational den = exact(worst);
+  y.assign(n, CGAL::Exact_rational(0));
+  for(std::size_t i = 0; i < n; ++i)
+    if(num[i] > 0) y[i] = exact(num[i]) / den;
   return true;
 }
 #endif
@@ -204,6 +213,10 @@ public:
     m_cocoverable.assign(n, Bitset(n));
     for(std::size_t i = 0; i < n; ++i)
       for(std::size_t s : m_containing[i]) m_cocoverable[i] |= sets[s];
+    m_rarest_first.resize(n);
+    std::iota(m_rarest_first.begin(), m_rarest_first.end(), std::size_t(0));
+    std::stable_sort(m_rarest_first.begin(), m_rarest_first.end(),
+                     [&](std::size_t a, std::size_t b) { return m_containing[a].size() < m_containing[b].size(); });
   }
 
   // Returns true if the search finished (the incumbent is optimal).
@@ -222,19 +235,17 @@ public:
   bool timed_out() const { return m_timed_out; }
 
 private:
-  // A lower bound on the sets needed to cover `u`: elements no two of which share a set.
+  // A lower bound on the sets needed to cover `u`: elements no two of which share a set
+  // (tried rarest first, where independent elements are likeliest).
   std::size_t bound(const Bitset& u) const
   {
     Bitset blocked(m_n);
     std::size_t count = 0;
-    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) {
-      if(blocked[i]) continue;
+    for(std::size_t i : m_rarest_first) {
+      if(!u[i] || blocked[i]) continue;
       ++count;
       blocked |= m_cocoverable[i];
     }
-    std::size_t largest = 0, left = u.count();
-    for(const Bitset& s : m_sets) largest = (std::max)(largest, (s & u).count());
-    if(largest > 0) count = (std::max)(count, (left + largest - 1) / largest);
     return count;
   }
 
@@ -246,21 +257,37 @@ private:
       if(chosen.size() < m_best.size()) m_best = chosen;
       return;
     }
-    if(chosen.size() + bound(uncovered) >= m_best.size()) return;
+    // sets that may still be added for a better cover than the incumbent
+    if(m_best.size() <= chosen.size() + 1) return;
+    const std::size_t budget = m_best.size() - 1 - chosen.size();
     // branch on the uncovered element with the fewest sets containing it
-    std::size_t pick = m_n, fewest = std::numeric_limits<std::size_t>::max();
-    for(std::size_t i = uncovered.find_first(); i != Bitset::npos; i = uncovered.find_next(i))
-      if(m_containing[i].size() < fewest) { fewest = m_containing[i].size(); pick = i; }
-    // candidate sets, largest new coverage first, dropping those dominated on `uncovered`
+    std::size_t pick = m_n;
+    for(std::size_t i : m_rarest_first)
+      if(uncovered[i]) { pick = i; break; }
+    if(budget == 1) { // one set must cover everything left, and it contains `pick`
+      for(std::size_t s : m_containing[pick])
+        if(uncovered.is_subset_of(m_sets[s])) {
+          chosen.push_back(s);
+          m_best = chosen;
+          chosen.pop_back();
+          return;
+        }
+      return;
+    }
+    if(bound(uncovered) > budget) return;
+    // candidate sets, largest new coverage first, without duplicates on `uncovered` and, among
+    // the first ones, without sets dominated there
     std::vector<std::pair<std::size_t, Bitset>> cands;
     for(std::size_t s : m_containing[pick]) cands.push_back({s, m_sets[s] & uncovered});
-    std::sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.second.count() > b.second.count(); });
+    std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.second.count() > b.second.count(); });
     std::vector<std::pair<std::size_t, Bitset>> kept;
     for(auto& c : cands) {
       bool dominated = false;
-      if(cands.size() <= 400)
-        for(const auto& k : kept)
-          if(c.second.is_subset_of(k.second)) { dominated = true; break; }
+      for(std::size_t k = 0; k < kept.size() && k < 64; ++k)
+        if(c.second.is_subset_of(kept[k].second)) { dominated = true; break; }
+      if(!dominated && kept.size() >= 64)
+        for(std::size_t k = 64; k < kept.size(); ++k)
+          if(c.second == kept[k].second) { dominated = true; break; }
       if(!dominated) kept.push_back(std::move(c));
     }
     for(const auto& k : kept) {
@@ -268,6 +295,7 @@ private:
       search(uncovered - k.second, chosen);
       chosen.pop_back();
       if(m_timed_out || m_best.size() <= m_root_lb) return;
+      if(m_best.size() <= chosen.size() + 1) return; // the incumbent improved to the point of pruning here
     }
   }
 
@@ -275,6 +303,7 @@ private:
   const std::vector<Bitset>& m_sets;
   std::vector<std::vector<std::size_t>> m_containing;
   std::vector<Bitset> m_cocoverable;
+  std::vector<std::size_t> m_rarest_first;
   std::vector<std::size_t> m_best;
   std::size_t m_root_lb;
   std::chrono::steady_clock::time_point m_deadline;
@@ -309,18 +338,19 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.greedy_over_H = d == 0 ? 0 : ceil_of(CGAL::Exact_rational(static_cast<int>(r.greedy_size)) / harmonic(d));
   r.lower_bound = r.greedy_over_H;
   r.solver = "greedy";
+  auto run_lp = [&] {
 #ifdef CGAL_USE_GLPK
-  if(options.solver != Solver::greedy && n > 0) {
-    if(internal::certified_lp_dual(n, sets, r.dual)) {
+    if(n > 0 && internal::certified_lp_dual(n, sets, r.dual)) {
       r.has_lp = true;
       CGAL::Exact_rational total(0);
       for(const auto& v : r.dual) total += v;
       r.lp_bound = ceil_of(total);
       r.lower_bound = (std::max)(r.lower_bound, r.lp_bound);
-      r.solver = "greedy+lp";
     }
-  }
 #endif
+  };
+  if(options.solver == Solver::lp || (options.solver == Solver::exact && options.always_lp)) run_lp();
+  if(r.has_lp) r.solver = "greedy+lp";
   if(r.lower_bound >= r.cover.size()) { // the bounds already prove the greedy cover optimal
     r.lower_bound = r.cover.size();
     r.optimal = true;
@@ -332,11 +362,14 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     r.cover = bnb.best();
     r.nodes = bnb.nodes();
     r.timed_out = bnb.timed_out();
-    r.solver = r.has_lp ? "branch-and-bound+lp" : "branch-and-bound";
+    r.solver = "branch-and-bound";
     if(finished) {
       r.optimal = true;
       r.lower_bound = r.cover.size();
+    } else if(!r.has_lp) {
+      run_lp(); // the best proven bound once the search is cut short
     }
+    if(r.has_lp) r.solver += "+lp";
   }
   return r;
 }
