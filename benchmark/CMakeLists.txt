@@ -1,2 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Benchmarks arrive with the lower-bound and upper-bound packages.
+# Benchmarks are programs, not tests: run them with benchmark/run_lower_bound.sh.
+add_executable(lower_bound_benchmark lower_bound_benchmark.cpp)
+set_target_properties(lower_bound_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(lower_bound_benchmark PRIVATE divsep::divsep divsep_warnings)

@@ -264,7 +264,8 @@ int command_lower_bound(const std::vector<std::string>& args)
             << ", solver " << r.cover.solver << (r.cover.timed_out ? ", time limit reached" : "") << ")\n"
             << "bounds: exact " << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "-")
             << ", lp_dual " << (r.cover.has_lp ? std::to_string(r.cover.lp_bound) : "-")
-            << ", greedy_over_H " << r.cover.greedy_over_H << " (greedy cover " << r.cover.greedy_size << ")\n";
+            << ", independent contacts " << r.cover.independent.size() << ", greedy_over_H " << r.cover.greedy_over_H
+            << " (greedy cover " << r.cover.greedy_size << ")\n";
   for(std::size_t i = 0; i < r.cover.cover.size(); ++i) {
     const auto& m = r.maximal_motions[r.cover.cover[i]];
     std::cout << "  set " << i + 1 << ": " << r.maximal_sets[r.cover.cover[i]].count() << " contacts, ";

@@ -262,6 +262,8 @@ TEST_CASE("set cover: the exact solver matches exhaustive search; bounds are val
       CHECK(r.lower_bound <= opt);
       CHECK(r.cover.size() >= opt);
       CHECK(r.greedy_over_H <= opt);
+      CHECK(r.independent.size() <= opt);
+      CHECK(SC::are_independent(sets, r.independent));
       if(solver == SC::Solver::exact) {
         CHECK(r.optimal);
         CHECK(r.cover.size() == opt);
@@ -294,7 +296,8 @@ TEST_CASE("set cover: the time limit returns a proven bound", "[set-cover]")
   CHECK_FALSE(r.optimal);
   CHECK(SC::is_cover(n, sets, r.cover));
   CHECK(r.lower_bound <= full.cover.size());
-  CHECK(r.lower_bound == (std::max)(r.lp_bound, r.greedy_over_H));
+  CHECK(r.lower_bound == (std::max)({r.lp_bound, r.greedy_over_H, r.independent.size()}));
+  CHECK(SC::are_independent(sets, r.independent));
   if(r.has_lp) CHECK(SC::is_dual_feasible(sets, r.dual));
 }
 
@@ -320,6 +323,7 @@ TEST_CASE("certificates: the checker accepts real results and rejects tampered o
     auto bad = r; // an unproven bound
     bad.cover.optimal = false;
     bad.cover.has_lp = false;
+    bad.cover.independent.clear();
     bad.lower_bound = r.cover.cover.size();
     CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not justified"));
   }
@@ -330,6 +334,13 @@ TEST_CASE("certificates: the checker accepts real results and rejects tampered o
       for(auto& y : bad.cover.dual) y = 1;
       CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not feasible"));
     }
+  }
+  {
+    auto bad = r; // "independent" contacts that share a set
+    bad.cover.optimal = false;
+    const auto ids = bad.ids(bad.cover.cover[0]);
+    bad.cover.independent = {ids[0], ids[1]};
+    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("share a maximal set"));
   }
   {
     auto bad = r; // a motion that does not match its set

@@ -63,6 +63,9 @@ struct Options
   /// With `Solver::exact`, also solve the LP when the search alone proves the optimum (by default
   /// the LP is solved only when the search is cut short by the time limit, or for `Solver::lp`).
   bool always_lp = false;
+  /// The LP is not attempted on families larger than this (GLPK's time grows quickly with it);
+  /// the independent-elements bound and greedy / H(d) remain.
+  std::size_t lp_max_sets = 50000;
 };
 
 /*!
@@ -79,6 +82,7 @@ struct Result
   std::size_t greedy_size = 0;        ///< size of the greedy cover
   std::size_t greedy_over_H = 0;      ///< ceil(greedy_size / H(d)), d = largest set size (Chvatal)
   std::size_t lp_bound = 0;           ///< ceil(sum of y): certified by `dual` (0 when no LP was solved)
+  std::vector<std::size_t> independent; ///< elements no two of which share a set: a cover needs one set each
   bool has_lp = false;                ///< an LP was solved and certified
   std::vector<CGAL::Exact_rational> dual; ///< exact y >= 0 with sum over every set <= 1 (when has_lp)
   std::size_t nodes = 0;              ///< branch-and-bound nodes
@@ -130,6 +134,39 @@ inline bool is_dual_feasible(const std::vector<Bitset>& sets, const std::vector<
       t += y[i];
     }
     if(t > 1) return false;
+  }
+  return true;
+}
+
+/// Elements no two of which lie in a common set, chosen greedily (elements in fewest sets first).
+/// Every cover needs a distinct set for each: y = 1 on them is an integral LP dual.
+inline std::vector<std::size_t> independent_elements(std::size_t n, const std::vector<Bitset>& sets)
+{
+  std::vector<std::size_t> in_sets(n, 0);
+  for(const Bitset& s : sets)
+    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) ++in_sets[i];
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return in_sets[a] < in_sets[b]; });
+  std::vector<std::size_t> chosen;
+  Bitset blocked(n);
+  for(std::size_t i : order) {
+    if(blocked[i] || in_sets[i] == 0) continue;
+    chosen.push_back(i);
+    for(const Bitset& s : sets)
+      if(s[i]) blocked |= s;
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+/// True iff no set contains two of `elements`.
+inline bool are_independent(const std::vector<Bitset>& sets, const std::vector<std::size_t>& elements)
+{
+  for(const Bitset& s : sets) {
+    int count = 0;
+    for(std::size_t i : elements)
+      if(i < s.size() && s[i] && ++count > 1) return false;
   }
   return true;
 }
@@ -338,9 +375,11 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.greedy_over_H = d == 0 ? 0 : ceil_of(CGAL::Exact_rational(static_cast<int>(r.greedy_size)) / harmonic(d));
   r.lower_bound = r.greedy_over_H;
   r.solver = "greedy";
+  r.independent = independent_elements(n, sets);
+  r.lower_bound = (std::max)(r.lower_bound, r.independent.size());
   auto run_lp = [&] {
 #ifdef CGAL_USE_GLPK
-    if(n > 0 && internal::certified_lp_dual(n, sets, r.dual)) {
+    if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, r.dual)) {
       r.has_lp = true;
       CGAL::Exact_rational total(0);
       for(const auto& v : r.dual) total += v;

@@ -135,7 +135,8 @@ returns an empty string when it is valid, otherwise the first problem found:
 - the cover's sets are maximal sets and cover every contact;
 - `lower_bound` is at most the cover size and is justified: by optimality, by an
   exactly feasible LP dual (y >= 0, sum over every maximal set <= 1, ceil(sum y)
-  >= the claimed LP bound), or by ceil(greedy / H(d)) recomputed.
+  >= the claimed LP bound), by contacts no two of which share a maximal set, or by
+  ceil(greedy / H(d)) recomputed.
 */
 template <class K>
 std::string check_lower_bound_2(const Lower_bound_2<K>& r)
@@ -162,6 +163,13 @@ std::string check_lower_bound_2(const Lower_bound_2<K>& r)
     const std::size_t greedy = Set_cover::greedy_cover(n, r.maximal_sets).size();
     justified = Set_cover::ceil_of(CGAL::Exact_rational(static_cast<int>(greedy)) / Set_cover::harmonic(d));
   }
+  if(!r.cover.independent.empty()) {
+    for(std::size_t i : r.cover.independent)
+      if(i >= n) return "an independent contact id is out of range";
+    if(!Set_cover::are_independent(r.maximal_sets, r.cover.independent))
+      return "two 'independent' contacts share a maximal set";
+    justified = (std::max)(justified, r.cover.independent.size());
+  }
   if(r.cover.has_lp) {
     if(r.cover.dual.size() != n || !Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual))
       return "the LP dual certificate is not feasible";
@@ -169,7 +177,7 @@ std::string check_lower_bound_2(const Lower_bound_2<K>& r)
     for(const auto& v : r.cover.dual) total += v;
     justified = (std::max)(justified, Set_cover::ceil_of(total));
   }
-  if(r.lower_bound > justified) return "the lower bound is not justified by the LP dual or by greedy / H(d)";
+  if(r.lower_bound > justified) return "the lower bound is not justified by the LP dual, independent contacts or greedy / H(d)";
   return "";
 }
 

@@ -61,7 +61,10 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
   os << "\n    ]\n  },\n  \"lower_bound\": " << r.lower_bound << ",\n  \"bounds\": {\"exact\": "
      << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "null") << ", \"lp_dual\": "
      << (r.cover.has_lp ? std::to_string(r.cover.lp_bound) : "null") << ", \"greedy_over_H\": " << r.cover.greedy_over_H
-     << ", \"greedy_cover\": " << r.cover.greedy_size << "}";
+     << ", \"independent_contacts\": " << r.cover.independent.size() << ", \"greedy_cover\": " << r.cover.greedy_size << "}";
+  os << ",\n  \"independent_contacts\": [";
+  for(std::size_t i = 0; i < r.cover.independent.size(); ++i) os << (i ? "," : "") << r.cover.independent[i];
+  os << "]";
   if(r.cover.has_lp) {
     os << ",\n  \"lp_dual_certificate\": [";
     for(std::size_t i = 0; i < r.cover.dual.size(); ++i) os << (i ? "," : "") << quote(to_exact_string(r.cover.dual[i]));

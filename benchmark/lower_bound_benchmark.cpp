@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Benchmark of the exact graphical lower bound (package 1).
+//
+//   lower_bound_benchmark table DATA_DIR     the bundled shapes (both vertex models, K = 3 and 5)
+//                                            next to the paper's Table I, then the real outlines
+//   lower_bound_benchmark scaling N [SEED]   one random star-shaped polygon with N edges frozen in
+//                                            ice: seconds per stage and the peak memory of the process
+//   lower_bound_benchmark cover-compare F... the minimum cover by our branch and bound and by
+//                                            GLPK's MIP solver (CGAL::GLPK_mixed_integer_program_traits)
+//
+// Every result's certificate is re-checked (check_lower_bound_2) before it is printed.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Separation_lower_bound_2.h>
+#include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
+
+#ifdef CGAL_USE_GLPK
+#include <CGAL/GLPK_mixed_integer_program_traits.h>
+#endif
+
+#include <chrono>
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+namespace SLB = CGAL::Separation_lower_bound_2;
+
+namespace {
+
+double peak_mib()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
+}
+
+SLB::Lower_bound_2<K> run(const SLB::Interlocked_pair_2<K>& pair, SLB::Vertex_model model, std::size_t k, double limit)
+{
+  SLB::Lower_bound_options o;
+  o.vertex_model = model;
+  o.points_per_edge = k;
+  o.cover.time_limit_seconds = limit;
+  SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(pair, o);
+  const std::string problem = SLB::check_lower_bound_2(r);
+  if(!problem.empty()) {
+    std::cerr << "certificate check failed: " << problem << "\n";
+    std::exit(3);
+  }
+  return r;
+}
+
+std::string row(const std::string& name, std::size_t edges, const SLB::Lower_bound_2<K>& r)
+{
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "| %s | %zu | %s | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %.3f |", name.c_str(),
+                edges, SLB::to_string(r.vertex_model), r.points_per_edge, r.contacts.size(), r.lines,
+                r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
+                r.cover.optimal ? "yes" : "no", r.seconds_total);
+  return buf;
+}
+
+const char* header =
+  "| shape | edges of A | vertex model | K | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | exact | seconds |\n"
+  "|---|---|---|---|---|---|---|---|---|---|---|---|";
+
+int table(const std::string& dir)
+{
+  const std::map<std::string, std::pair<int, double>> paper = {
+    {"cavity", {2, 0.2018}}, {"spiral", {3, 1.8764}}, {"dumbbell", {4, 7.2543}}, {"mammoth", {3, 540.327}}};
+  std::cout << "## Bundled shapes (our reconstructions) next to the paper's Table I\n\n"
+            << "Paper, Table I (2016 MacBook Pro, set cover size and time): cavity 2 (0.20 s), spiral 3 (1.88 s), "
+               "dumbbell 4 (7.25 s), mammoth 3 (540 s).\n\n"
+            << header << "\n";
+  for(const std::string name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(dir + "/" + name + ".wkt");
+    for(auto model : {SLB::Vertex_model::strong, SLB::Vertex_model::paper})
+      for(std::size_t k : {3, 5}) std::cout << row(name, pair.atomic().size(), run(pair, model, k, 600)) << std::endl;
+  }
+  std::cout << "\n## Real outlines (examples/data/real), strong model, K = 3\n\n" << header << "\n";
+  std::vector<std::string> files;
+  for(const auto& e : std::filesystem::directory_iterator(dir + "/real"))
+    if(e.path().extension() == ".wkt") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  for(const std::string& f : files) {
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(f);
+    std::cout << row(std::filesystem::path(f).stem().string(), pair.atomic().size(),
+                     run(pair, SLB::Vertex_model::strong, 3, 600)) << std::endl;
+  }
+  return 0;
+}
+
+// A random star-shaped polygon with n vertices: sorted random angles, radii in [50, 100],
+// coordinates with 2 decimals (exact decimals).
+CGAL::Polygon_2<K> random_star(int n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> angle(0, 2 * 3.14159265358979323846), radius(50, 100);
+  std::vector<double> a(static_cast<std::size_t>(n));
+  for(double& t : a) t = angle(rng);
+  std::sort(a.begin(), a.end());
+  CGAL::Polygon_2<K> p;
+  for(double t : a) {
+    const double r = radius(rng);
+    char x[32], y[32];
+    std::snprintf(x, sizeof x, "%.2f", r * std::cos(t));
+    std::snprintf(y, sizeof y, "%.2f", r * std::sin(t));
+    p.push_back(K::Point_2(SLB::parse_exact_number<K::FT>(x), SLB::parse_exact_number<K::FT>(y)));
+  }
+  return p;
+}
+
+int scaling(int n, unsigned seed, double limit)
+{
+  const SLB::Interlocked_pair_2<K> pair(random_star(n, seed));
+  const auto r = run(pair, SLB::Vertex_model::strong, 3, limit);
+  std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n", n,
+              r.contacts.size(), r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
+              r.cover.optimal ? "exact" : (r.cover.has_lp ? "lp" : "greedy/H"), r.cover.timed_out ? "yes" : "no",
+              r.seconds_arrangement, r.seconds_candidates, r.seconds_cover, r.seconds_total, r.seconds_contacts,
+              peak_mib());
+  return 0;
+}
+
+// The same minimum set cover solved by our branch and bound and by GLPK's MIP solver through
+// CGAL::GLPK_mixed_integer_program_traits (binary variables, no time limit).
+int cover_compare(const std::vector<std::string>& files)
+{
+  std::cout << "| instance | contacts | maximal sets | minimum (ours) | ours s | minimum (GLPK MIP) | GLPK MIP s |\n"
+            << "|---|---|---|---|---|---|---|\n";
+  for(const std::string& f : files) {
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(f);
+    const auto r = run(pair, SLB::Vertex_model::strong, 3, 600);
+    std::string mip = "-", mip_s = "-";
+#ifdef CGAL_USE_GLPK
+    typedef CGAL::GLPK_mixed_integer_program_traits<double> MIP;
+    MIP solver;
+    std::vector<MIP::Variable*> x;
+    for(std::size_t s = 0; s < r.maximal_sets.size(); ++s) x.push_back(solver.create_variable(MIP::Variable::BINARY, 0, 1));
+    for(std::size_t c = 0; c < r.contacts.size(); ++c) {
+      MIP::Linear_constraint* row = solver.create_constraint(1, MIP::Variable::infinity());
+      for(std::size_t s = 0; s < r.maximal_sets.size(); ++s)
+        if(r.maximal_sets[s][c]) row->add_coefficient(x[s], 1.0);
+    }
+    MIP::Linear_objective* obj = solver.create_objective(MIP::Linear_objective::MINIMIZE);
+    for(auto* v : x) obj->add_coefficient(v, 1.0);
+    const auto t = std::chrono::steady_clock::now();
+    const bool ok = solver.solve();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    if(ok) {
+      double total = 0;
+      for(auto* v : x) total += v->solution_value(true);
+      mip = std::to_string(static_cast<long>(std::lround(total)));
+    }
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", secs);
+    mip_s = buf;
+#endif
+    std::printf("| %s | %zu | %zu | %zu%s | %.3f | %s | %s |\n", std::filesystem::path(f).stem().string().c_str(),
+                r.contacts.size(), r.maximal_sets.size(), r.lower_bound, r.cover.optimal ? "" : " (bound)", r.seconds_cover,
+                mip.c_str(), mip_s.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string mode = argc > 1 ? argv[1] : "";
+  try {
+    if(mode == "table" && argc > 2) return table(argv[2]);
+    if(mode == "cover-compare" && argc > 2) return cover_compare(std::vector<std::string>(argv + 2, argv + argc));
+    if(mode == "scaling" && argc > 2)
+      return scaling(std::stoi(argv[2]), argc > 3 ? static_cast<unsigned>(std::stoul(argv[3])) : 1u,
+                     argc > 4 ? std::stod(argv[4]) : 60.0);
+  } catch(const SLB::Invalid_input& e) {
+    std::cerr << "invalid input: " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "usage: lower_bound_benchmark table DATA_DIR | scaling N [SEED] [COVER_SECONDS] | cover-compare FILE...\n";
+  return 2;
+}

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Builds and runs the lower-bound benchmark; writes benchmark/RESULTS-lower-bound.md.
+#   bash benchmark/run_lower_bound.sh [MAX_EDGES]      (default 1024)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+max=${1:-1024}
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build build --target lower_bound_benchmark > /dev/null
+out=benchmark/RESULTS-lower-bound.md
+{
+  echo "# Lower bound benchmark (graphical method, exact)"
+  echo
+  echo "Produced by \`bash benchmark/run_lower_bound.sh $max\` on $(nproc) cores, $(date -u +%Y-%m-%d)."
+  echo "CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."
+  echo
+  build/bin/lower_bound_benchmark table examples/data
+  echo
+  echo "## Set cover: our branch and bound against GLPK's MIP solver (CGAL::GLPK_mixed_integer_program_traits)"
+  echo
+  build/bin/lower_bound_benchmark cover-compare examples/data/mammoth.wkt examples/data/four_notch.wkt \
+    examples/data/real/mammoth.wkt examples/data/real/canada_mainland.wkt examples/data/real/scorpion.wkt examples/data/real/italy.wkt
+  echo
+  echo "## Scaling: random star-shaped polygons in ice (seed 1), strong model, K = 3, cover time limit 60 s"
+  echo
+  echo "Each size runs in its own process, so the peak memory is that of one instance."
+  echo
+  echo "| edges | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | bound kind | cover timed out | arrangement s | candidates s | cover s | total s | contacts s | peak MiB |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  n=16
+  while [ "$n" -le "$max" ]; do
+    /usr/bin/time -f "%e" -o /tmp/divsep_bench_time build/bin/lower_bound_benchmark scaling "$n" 1 60
+    n=$((n * 2))
+  done
+} | tee "$out"
