@@ -216,6 +216,7 @@ int command_lower_bound(const std::vector<std::string>& args)
     ("cover", po::value<std::string>()->default_value("exact"), "exact | lp | greedy")
     ("time-limit", po::value<double>()->default_value(600), "seconds for the exact search; then the best proven bound")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
+    ("engine", po::value<std::string>()->default_value("lines"), "vertex enumeration: lines (line by line) | arrangement (CGAL Arrangement_2)")
     ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10")
     ("json", po::value<std::string>(), "write the result (format divsep-lower-bound-1)")
     ("all-sets", "with --json: also list every maximal set with its motion")
@@ -243,6 +244,10 @@ int command_lower_bound(const std::vector<std::string>& args)
   else throw Usage_error("--cover must be exact, lp or greedy, not '" + cover + "'");
   o.cover.time_limit_seconds = vm["time-limit"].as<double>();
   o.cover.always_lp = vm.count("with-lp") > 0;
+  const std::string engine = vm["engine"].as<std::string>();
+  if(engine == "lines") o.engine = SLB::Candidate_engine::line_walk;
+  else if(engine == "arrangement") o.engine = SLB::Candidate_engine::arrangement;
+  else throw Usage_error("--engine must be lines or arrangement, not '" + engine + "'");
   if(!(o.cover.time_limit_seconds >= 0)) throw Usage_error("--time-limit must be >= 0");
   const std::string input = vm["input"].as<std::string>();
 

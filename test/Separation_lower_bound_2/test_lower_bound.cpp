@@ -39,7 +39,8 @@ std::set<std::vector<std::size_t>> as_id_sets(const std::vector<SLB::Bitset>& se
   return out;
 }
 
-// The maximal family by the arrangement walk and by the pairwise enumeration must agree.
+// The maximal families by the arrangement walk, the line-by-line walk and the pairwise
+// enumeration must agree.
 void check_walk_against_pairwise(const Pair& pair, SLB::Vertex_model model, std::size_t k)
 {
   const auto contacts = SLB::sample_contact_points(pair, k, model);
@@ -47,6 +48,15 @@ void check_walk_against_pairwise(const Pair& pair, SLB::Vertex_model model, std:
   const auto walk = SLB::maximal_family<K>(contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
   const auto pairwise = SLB::maximal_family<K>(contacts.size(), [&](auto f) { SLB::for_each_pairwise_candidate(contacts, f); });
   CHECK(as_id_sets(walk.sets) == as_id_sets(pairwise.sets));
+  SLB::Normal_line_walk_2<K> lines(contacts);
+  const auto by_lines = SLB::maximal_family<K>(contacts.size(), [&](auto f) { lines.for_each_candidate(f); });
+  CHECK(as_id_sets(by_lines.sets) == as_id_sets(walk.sets));
+  CHECK(lines.number_of_vertices() == arr.number_of_vertices());
+  CHECK(lines.number_of_lines() == arr.number_of_lines());
+  CHECK(by_lines.candidates == walk.candidates);
+  for(std::size_t i = 0; i < by_lines.sets.size(); ++i)
+    for(std::size_t c = 0; c < contacts.size(); ++c)
+      REQUIRE(by_lines.sets[i][c] == SLB::is_feasible(contacts[c], by_lines.motions[i]));
   // every set is exactly the feasible set of its motion
   for(std::size_t i = 0; i < walk.sets.size(); ++i)
     for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(walk.sets[i][c] == SLB::is_feasible(contacts[c], walk.motions[i]));

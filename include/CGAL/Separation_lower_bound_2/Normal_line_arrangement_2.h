@@ -13,6 +13,7 @@
 #include <CGAL/Arrangement_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <map>
 #include <unordered_map>
@@ -109,9 +110,20 @@ void for_each_translation_candidate(const std::vector<Contact_point_2<K>>& conta
       dirs.emplace(typename K::Direction_2(t), t);
       dirs.emplace(typename K::Direction_2(-t), -t);
     }
+  const std::vector<std::size_t> first = first_constraints(contacts);
+  std::vector<signed char> sign;
+  for(const auto& c : contacts)
+    for(std::size_t j = 0; j < c.normals.size(); ++j) sign.push_back(0);
+  Feasibility_state<K> state(contacts, first);
   for(const auto& d : dirs) {
-    const Motion_2<K> m = Motion_2<K>::translation(d.second);
-    f(m, feasible_set(contacts, m));
+    std::size_t k = 0;
+    for(const auto& c : contacts)
+      for(const auto& n : c.normals) { // sign of n . d, a filtered predicate
+        const CGAL::Angle a = CGAL::angle(n, d.second);
+        sign[k++] = a == CGAL::ACUTE ? 1 : (a == CGAL::RIGHT ? 0 : -1);
+      }
+    for(std::size_t i = 0; i < contacts.size(); ++i) state.update(i, sign);
+    f(Motion_2<K>::translation(d.second), state.ccw());
   }
 }
 
@@ -286,6 +298,141 @@ private:
   std::vector<typename K::Point_2> m_points;
   std::vector<std::vector<std::size_t>> m_through;
   std::vector<std::size_t> m_line_rep;
+};
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+The vertices of the normal-line arrangement enumerated line by line, without
+building the arrangement: for each distinct normal line, the parameters of its
+crossings with every other line are sorted exactly and grouped (concurrent
+lines give one vertex); a vertex is reported by the first of its lines only.
+Along a line, the sign of every other constraint follows from the sorted order
+alone (it changes exactly at its crossing), so after the sort no geometric
+predicate is evaluated. Memory is O(lines + contacts) besides what `f` keeps.
+
+Same candidates and feasible sets as `Normal_line_arrangement_2` (a tested
+identity), several times faster, and usable where the full arrangement would not
+fit in memory.
+*/
+template <class K>
+class Normal_line_walk_2
+{
+public:
+  explicit Normal_line_walk_2(const std::vector<Contact_point_2<K>>& contacts)
+    : m_contacts(contacts), m_constraints(normal_constraints(contacts)), m_first(internal::first_constraints(contacts))
+  {
+    // distinct lines: normalised exact coefficients (a, b, c) of a x + b y + c = 0
+    typedef typename K::FT FT;
+    std::map<std::array<FT, 3>, std::size_t> lines;
+    m_rep.resize(m_constraints.size());
+    for(std::size_t k = 0; k < m_constraints.size(); ++k) {
+      const auto& x = m_constraints[k];
+      FT a = -x.normal.y(), b = x.normal.x(), c = x.normal.y() * x.point.x() - x.normal.x() * x.point.y();
+      const FT lead = (a != 0) ? a : b;
+      std::array<FT, 3> key{a / lead, b / lead, c / lead};
+      for(FT& v : key) CGAL::exact(v);
+      m_rep[k] = lines.emplace(key, k).first->second;
+    }
+    m_lines = lines.size();
+  }
+
+  std::size_t number_of_lines() const { return m_lines; }
+  /// Vertices reported by the last `for_each_candidate()`.
+  std::size_t number_of_vertices() const { return m_vertices; }
+
+  template <class F>
+  void for_each_candidate(F f)
+  {
+    // the crossings are computed and sorted in the exact number type itself (for Epeck, the
+    // rationals behind the lazy numbers): ties between concurrent lines are the rule here, and
+    // lazy numbers would fall back to exact evaluation for each of them anyway
+    typedef typename K::FT FT;
+    typedef internal::Exact_value_t<FT> ET;
+    const std::size_t nc = m_constraints.size();
+    m_vertices = 0;
+    std::vector<std::array<ET, 4>> e(nc); // exact p.x, p.y, n.x, n.y
+    for(std::size_t k = 0; k < nc; ++k) {
+      const auto& x = m_constraints[k];
+      e[k] = {internal::exact_value(x.point.x()), internal::exact_value(x.point.y()),
+              internal::exact_value(x.normal.x()), internal::exact_value(x.normal.y())};
+    }
+    std::vector<signed char> sign(nc, 0), side(nc, 0);
+    std::vector<std::size_t> group(nc, 0);
+    std::vector<ET> t(nc);
+    ET den;
+    std::vector<std::size_t> crossing, starts;
+    internal::Feasibility_state<K> state(m_contacts, m_first);
+    bool any_vertex = false;
+    for(std::size_t k = 0; k < nc; ++k) {
+      if(m_rep[k] != k) continue; // walk every geometric line once
+      const auto& base = m_constraints[k];
+      const ET &bx = e[k][0], &by = e[k][1], &dx = e[k][2], &dy = e[k][3];
+      crossing.clear();
+      for(std::size_t j = 0; j < nc; ++j) {
+        if(m_rep[j] == k) { sign[j] = 0; side[j] = 0; continue; } // the line itself
+        const ET &px = e[j][0], &py = e[j][1], &nx = e[j][2], &ny = e[j][3];
+        den = dx * ny - dy * nx; // cross(d, n_j)
+        const CGAL::Sign ds = CGAL::sign(den);
+        if(ds == CGAL::ZERO) { // parallel: a constant sign along the line
+          const auto& x = m_constraints[j];
+          sign[j] = static_cast<signed char>(CGAL::orientation(x.point, x.point + x.normal, base.point));
+          side[j] = 0;
+          continue;
+        }
+        // the line of j crosses at base.point + t d; the orientation of base.point + s d with
+        // respect to line j is sign(cross(n_j, base.point - p_j) + s cross(n_j, d)): it is 0 at
+        // s = t, and has the sign of cross(n_j, d) = -den beyond it
+        t[j] = ((px - bx) * ny - (py - by) * nx) / den;
+        side[j] = static_cast<signed char>(-static_cast<int>(ds));
+        crossing.push_back(j);
+      }
+      if(crossing.empty()) continue;
+      any_vertex = true;
+      std::sort(crossing.begin(), crossing.end(), [&](std::size_t a, std::size_t b) { return t[a] < t[b]; });
+      // groups of equal parameters are the vertices along the line
+      starts.assign(1, 0);
+      for(std::size_t i = 1; i < crossing.size(); ++i)
+        if(t[crossing[i - 1]] < t[crossing[i]]) starts.push_back(i);
+      starts.push_back(crossing.size());
+      for(std::size_t g = 0; g + 1 < starts.size(); ++g)
+        for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) group[crossing[i]] = g;
+      // signs at the first vertex: before their crossing, constraints have the opposite sign
+      for(std::size_t j : crossing) sign[j] = group[j] == 0 ? 0 : static_cast<signed char>(-side[j]);
+      for(std::size_t i = 0; i < m_contacts.size(); ++i) state.update(i, sign);
+      for(std::size_t g = 0; g + 1 < starts.size(); ++g) {
+        if(g > 0) {
+          for(std::size_t i = starts[g - 1]; i < starts[g]; ++i) sign[crossing[i]] = side[crossing[i]];
+          for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) sign[crossing[i]] = 0;
+          for(std::size_t i = starts[g - 1]; i < starts[g + 1]; ++i) state.update(m_constraints[crossing[i]].contact, sign);
+        }
+        // report the vertex from the first of its lines only
+        bool first_line = true;
+        for(std::size_t i = starts[g]; i < starts[g + 1] && first_line; ++i) first_line = m_rep[crossing[i]] > k;
+        if(!first_line) continue;
+        ++m_vertices;
+        const ET& s = t[crossing[starts[g]]];
+        const typename K::Point_2 c{FT(bx + s * dx), FT(by + s * dy)};
+        f(Motion_2<K>::rotation(c, 1), state.ccw());
+        f(Motion_2<K>::rotation(c, -1), state.cw());
+      }
+    }
+    if(!any_vertex) // no two lines cross: a point of every line, both senses
+      for(std::size_t k = 0; k < nc; ++k)
+        if(m_rep[k] == k)
+          for(int s : {1, -1}) {
+            const Motion_2<K> m = Motion_2<K>::rotation(m_constraints[k].point, s);
+            f(m, internal::feasible_set(m_contacts, m));
+          }
+    internal::for_each_translation_candidate(m_contacts, f);
+  }
+
+private:
+  const std::vector<Contact_point_2<K>>& m_contacts;
+  std::vector<Normal_constraint_2<K>> m_constraints;
+  std::vector<std::size_t> m_first;
+  std::vector<std::size_t> m_rep;
+  std::size_t m_lines = 0, m_vertices = 0;
 };
 
 /*!

@@ -22,8 +22,19 @@ namespace Separation_lower_bound_2 {
 \ingroup PkgSeparationLowerBound2Ref
 Settings of `compute_lower_bound_2()`.
 */
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+How the vertices of the normal-line arrangement are enumerated; both give the same
+candidates (tested).
+*/
+enum class Candidate_engine {
+  line_walk,  ///< `Normal_line_walk_2`: line by line, no global arrangement (default, faster, less memory)
+  arrangement ///< `Normal_line_arrangement_2`: the CGAL arrangement and a walk along its lines
+};
+
 struct Lower_bound_options
 {
+  Candidate_engine engine = Candidate_engine::line_walk; ///< vertex enumeration
   Vertex_model vertex_model = Vertex_model::strong; ///< how convex vertices are modelled
   std::size_t points_per_edge = 3;                   ///< K points per contact segment (K >= 2)
   Set_cover::Options cover;                          ///< solver and time limit
@@ -95,10 +106,10 @@ void solve_cover(Lower_bound_2<K>& r, Maximal_family_2<K>&& family, const Lower_
 \ingroup PkgSeparationLowerBound2Ref
 
 The graphical method (paper Section II-A, Algorithm 1), exactly: contact points
-sampled with `options.points_per_edge` per contact segment, the arrangement of
-their normal lines, the feasible sets of every candidate motion (exact
-predicates, maintained incrementally along the lines), reduced to the maximal
-sets, then minimum set cover.
+sampled with `options.points_per_edge` per contact segment, the vertices of the
+arrangement of their normal lines (`options.engine`), the feasible sets of every
+candidate motion (exact, maintained incrementally along the lines), reduced to
+the maximal sets, then minimum set cover.
 
 \throws Invalid_input if `options.points_per_edge < 2`.
 */
@@ -112,14 +123,22 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   r.contacts = sample_contact_points(pair, options.points_per_edge, options.vertex_model);
   r.seconds_contacts = internal::seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  Normal_line_arrangement_2<K> arr(r.contacts);
-  r.lines = arr.number_of_lines();
-  r.arrangement_vertices = arr.number_of_vertices();
-  r.seconds_arrangement = internal::seconds_since(t1);
-  const auto t2 = std::chrono::steady_clock::now();
-  Maximal_family_2<K> family =
-    maximal_family<K>(r.contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
-  r.seconds_candidates = internal::seconds_since(t2);
+  Maximal_family_2<K> family;
+  if(options.engine == Candidate_engine::arrangement) {
+    Normal_line_arrangement_2<K> arr(r.contacts);
+    r.lines = arr.number_of_lines();
+    r.arrangement_vertices = arr.number_of_vertices();
+    r.seconds_arrangement = internal::seconds_since(t1);
+    const auto t2 = std::chrono::steady_clock::now();
+    family = maximal_family<K>(r.contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
+    r.seconds_candidates = internal::seconds_since(t2);
+  } else {
+    Normal_line_walk_2<K> walk(r.contacts);
+    r.lines = walk.number_of_lines();
+    family = maximal_family<K>(r.contacts.size(), [&](auto f) { walk.for_each_candidate(f); });
+    r.arrangement_vertices = walk.number_of_vertices();
+    r.seconds_candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
+  }
   solve_cover(r, std::move(family), options);
   r.seconds_total = internal::seconds_since(t0);
   return r;
