@@ -5,6 +5,7 @@
 //                                            next to the paper's Table I, then the real outlines
 //   lower_bound_benchmark scaling N [SEED]   one random star-shaped polygon with N edges frozen in
 //                                            ice: seconds per stage and the peak memory of the process
+//   lower_bound_benchmark star N [SEED]      the WKT of that polygon (to run divsep on it)
 //   lower_bound_benchmark cover-compare F... the minimum cover by our branch and bound and by
 //                                            GLPK's MIP solver (CGAL::GLPK_mixed_integer_program_traits)
 //
@@ -179,6 +180,11 @@ int main(int argc, char** argv)
   const std::string mode = argc > 1 ? argv[1] : "";
   try {
     if(mode == "table" && argc > 2) return table(argv[2]);
+    if(mode == "star" && argc > 2) { // the WKT of the scaling instance, for divsep
+      SLB::write_polygon_wkt(std::cout, random_star(std::stoi(argv[2]), argc > 3 ? static_cast<unsigned>(std::stoul(argv[3])) : 1u));
+      std::cout << "\n";
+      return 0;
+    }
     if(mode == "cover-compare" && argc > 2) return cover_compare(std::vector<std::string>(argv + 2, argv + argc));
     if(mode == "scaling" && argc > 2)
       return scaling(std::stoi(argv[2]), argc > 3 ? static_cast<unsigned>(std::stoul(argv[3])) : 1u,
@@ -187,6 +193,6 @@ int main(int argc, char** argv)
     std::cerr << "invalid input: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "usage: lower_bound_benchmark table DATA_DIR | scaling N [SEED] [COVER_SECONDS] | cover-compare FILE...\n";
+  std::cerr << "usage: lower_bound_benchmark table DATA_DIR | scaling N [SEED] [COVER_SECONDS] | star N [SEED] | cover-compare FILE...\n";
   return 2;
 }

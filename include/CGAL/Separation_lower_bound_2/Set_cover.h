@@ -63,6 +63,9 @@ struct Options
   /// With `Solver::exact`, also solve the LP when the search alone proves the optimum (by default
   /// the LP is solved only when the search is cut short by the time limit, or for `Solver::lp`).
   bool always_lp = false;
+  /// With `Solver::exact`: seconds of search before the LP bound is brought in (then the search
+  /// resumes with it for the rest of the time limit).
+  double quick_search_seconds = 1.0;
   /// The LP is not attempted on families larger than this (GLPK's time grows quickly with it);
   /// the independent-elements bound and greedy / H(d) remain.
   std::size_t lp_max_sets = 50000;
@@ -396,17 +399,33 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     return r;
   }
   if(options.solver == Solver::exact) {
-    internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, options.time_limit_seconds);
-    const bool finished = bnb.run();
+    // a short search first: most geometric covers are settled by it, without an LP
+    const auto start = std::chrono::steady_clock::now();
+    const double quick = r.has_lp ? options.time_limit_seconds : (std::min)(options.quick_search_seconds, options.time_limit_seconds);
+    internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick);
+    bool finished = bnb.run();
     r.cover = bnb.best();
     r.nodes = bnb.nodes();
-    r.timed_out = bnb.timed_out();
     r.solver = "branch-and-bound";
+    if(!finished && !r.has_lp) {
+      // then the LP bound, and the search again with it at the root for the time left
+      run_lp();
+      if(r.lower_bound >= r.cover.size()) {
+        finished = true;
+      } else {
+        const double left = options.time_limit_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if(left > 0) {
+          internal::Branch_and_bound again(n, sets, r.cover, r.lower_bound, left);
+          finished = again.run();
+          r.cover = again.best();
+          r.nodes += again.nodes();
+        }
+      }
+    }
+    r.timed_out = !finished;
     if(finished) {
       r.optimal = true;
       r.lower_bound = r.cover.size();
-    } else if(!r.has_lp) {
-      run_lp(); // the best proven bound once the search is cut short
     }
     if(r.has_lp) r.solver += "+lp";
   }
