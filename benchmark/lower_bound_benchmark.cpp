@@ -100,7 +100,7 @@ int table(const std::string& dir)
 }
 
 // A random star-shaped polygon with n vertices: sorted random angles, radii in [50, 100],
-// coordinates with 2 decimals (exact decimals).
+// coordinates with 4 decimals (exact decimals).
 CGAL::Polygon_2<K> random_star(int n, unsigned seed)
 {
   std::mt19937 rng(seed);
@@ -112,8 +112,8 @@ CGAL::Polygon_2<K> random_star(int n, unsigned seed)
   for(double t : a) {
     const double r = radius(rng);
     char x[32], y[32];
-    std::snprintf(x, sizeof x, "%.2f", r * std::cos(t));
-    std::snprintf(y, sizeof y, "%.2f", r * std::sin(t));
+    std::snprintf(x, sizeof x, "%.4f", r * std::cos(t));
+    std::snprintf(y, sizeof y, "%.4f", r * std::sin(t));
     p.push_back(K::Point_2(SLB::parse_exact_number<K::FT>(x), SLB::parse_exact_number<K::FT>(y)));
   }
   return p;
@@ -123,11 +123,13 @@ int scaling(int n, unsigned seed, double limit)
 {
   const SLB::Interlocked_pair_2<K> pair(random_star(n, seed));
   const auto r = run(pair, SLB::Vertex_model::strong, 3, limit);
-  std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n", n,
-              r.contacts.size(), r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
-              r.cover.optimal ? "exact" : (r.cover.has_lp ? "lp" : "greedy/H"), r.cover.timed_out ? "yes" : "no",
-              r.seconds_arrangement, r.seconds_candidates, r.seconds_cover, r.seconds_total, r.seconds_contacts,
-              peak_mib());
+  const char* kind = r.cover.optimal ? "exact"
+                     : (r.cover.has_lp && r.lower_bound == r.cover.lp_bound) ? "LP dual"
+                     : (r.lower_bound == r.cover.independent.size()) ? "independent contacts" : "greedy/H(d)";
+  std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %.3f | %.3f | %.3f | %.0f |\n", n, r.contacts.size(),
+              r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound, kind,
+              r.cover.timed_out ? "yes" : "no", r.seconds_arrangement + r.seconds_candidates, r.seconds_cover,
+              r.seconds_total, peak_mib());
   return 0;
 }
 

@@ -24,11 +24,11 @@ out=benchmark/RESULTS-lower-bound.md
   echo
   echo "Each size runs in its own process, so the peak memory is that of one instance."
   echo
-  echo "| edges | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | bound kind | cover timed out | arrangement s | candidates s | cover s | total s | contacts s | peak MiB |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| edges | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | proven by | cover timed out | candidates s | cover s | total s | peak MiB |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   n=16
   while [ "$n" -le "$max" ]; do
-    /usr/bin/time -f "%e" -o /tmp/divsep_bench_time build/bin/lower_bound_benchmark scaling "$n" 1 60
+    build/bin/lower_bound_benchmark scaling "$n" 1 60
     n=$((n * 2))
   done
 } | tee "$out"

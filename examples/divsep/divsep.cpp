@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -100,6 +101,36 @@ FT margin_of(const po::variables_map& vm)
   return m;
 }
 
+// The options every command reading an instance shares.
+void add_instance_options(po::options_description& opts)
+{
+  opts.add_options()
+    ("points-per-edge,k", po::value<int>()->default_value(3), "points sampled per contact segment (K >= 2)")
+    ("vertex-model", po::value<std::string>()->default_value("strong"), "convex vertices: strong | paper")
+    ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10");
+}
+
+std::size_t points_per_edge_of(const po::variables_map& vm)
+{
+  const int k = vm["points-per-edge"].as<int>();
+  if(k < 2) throw Usage_error("--points-per-edge must be at least 2");
+  return static_cast<std::size_t>(k);
+}
+
+// Parses a command taking one input file; empty when --help was asked (and printed).
+std::optional<po::variables_map> parse_with_input(const std::vector<std::string>& args, const po::options_description& opts,
+                                                  const std::string& command)
+{
+  po::options_description hidden;
+  hidden.add_options()("input", po::value<std::string>(), "input file");
+  po::positional_options_description pos;
+  pos.add("input", 1);
+  po::variables_map vm = parse(args, opts, hidden, pos);
+  if(vm.count("help")) { std::cout << opts << "\n"; return std::nullopt; }
+  if(!vm.count("input")) throw Usage_error(command + " needs an input file (divsep " + command + " --help)");
+  return vm;
+}
+
 std::string point_text(const K::Point_2& p)
 {
   return "(" + SLB::to_exact_string(p.x()) + ", " + SLB::to_exact_string(p.y()) + ")";
@@ -115,24 +146,17 @@ int command_info(const std::vector<std::string>& args)
     ("help,h", "this help")
     ("svg", po::value<std::string>(), "write an SVG figure of the instance to this file")
     ("json", po::value<std::string>(), "write the instance and its contacts as JSON (format divsep-info-1)")
-    ("list", "also print every contact segment and contact point")
-    ("points-per-edge,k", po::value<int>()->default_value(3), "points sampled per contact segment (K >= 2)")
-    ("vertex-model", po::value<std::string>()->default_value("strong"), "convex vertices: strong | paper")
-    ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10");
-  po::options_description hidden;
-  hidden.add_options()("input", po::value<std::string>(), "input file");
-  po::positional_options_description pos;
-  pos.add("input", 1);
-  const po::variables_map vm = parse(args, opts, hidden, pos);
-  if(vm.count("help")) { std::cout << opts << "\n"; return 0; }
-  if(!vm.count("input")) throw Usage_error("info needs an input file (divsep info --help)");
-  const int k = vm["points-per-edge"].as<int>();
-  if(k < 2) throw Usage_error("--points-per-edge must be at least 2");
+    ("list", "also print every contact segment and contact point");
+  add_instance_options(opts);
+  const std::optional<po::variables_map> parsed = parse_with_input(args, opts, "info");
+  if(!parsed) return 0;
+  const po::variables_map& vm = *parsed;
+  const std::size_t k = points_per_edge_of(vm);
   const SLB::Vertex_model model = vertex_model_of(vm["vertex-model"].as<std::string>());
   const std::string input = vm["input"].as<std::string>();
 
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
-  const auto points = SLB::sample_contact_points(pair, static_cast<std::size_t>(k), model);
+  const auto points = SLB::sample_contact_points(pair, k, model);
   std::size_t by_kind[3] = {0, 0, 0};
   for(const auto& c : points) ++by_kind[static_cast<int>(c.kind)];
 
@@ -211,32 +235,24 @@ int command_lower_bound(const std::vector<std::string>& args)
   opts.add_options()
     ("help,h", "this help")
     ("method", po::value<std::string>()->default_value("graphical"), "graphical (the normal-line arrangement)")
-    ("vertex-model", po::value<std::string>()->default_value("strong"), "convex vertices: strong | paper")
-    ("points-per-edge,k", po::value<int>()->default_value(3), "points sampled per contact segment (K >= 2)")
     ("cover", po::value<std::string>()->default_value("exact"), "exact | lp | greedy")
     ("time-limit", po::value<double>()->default_value(600), "seconds for the exact search; then the best proven bound")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
     ("engine", po::value<std::string>()->default_value("lines"), "vertex enumeration: lines (line by line) | arrangement (CGAL Arrangement_2)")
-    ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10")
     ("json", po::value<std::string>(), "write the result (format divsep-lower-bound-1)")
     ("all-sets", "with --json: also list every maximal set with its motion")
     ("svg", po::value<std::string>(), "write a figure of the cover (sets, centres, directions)")
     ("arrangement-svg", po::value<std::string>(), "write a figure of the normal-line arrangement");
-  po::options_description hidden;
-  hidden.add_options()("input", po::value<std::string>(), "input file");
-  po::positional_options_description pos;
-  pos.add("input", 1);
-  const po::variables_map vm = parse(args, opts, hidden, pos);
-  if(vm.count("help")) { std::cout << opts << "\n"; return 0; }
-  if(!vm.count("input")) throw Usage_error("lower-bound needs an input file (divsep lower-bound --help)");
+  add_instance_options(opts);
+  const std::optional<po::variables_map> parsed = parse_with_input(args, opts, "lower-bound");
+  if(!parsed) return 0;
+  const po::variables_map& vm = *parsed;
   const std::string method = vm["method"].as<std::string>();
   if(method == "algebraic") throw Usage_error("--method algebraic is not implemented yet; use graphical");
   if(method != "graphical") throw Usage_error("--method must be 'graphical', not '" + method + "'");
   SLB::Lower_bound_options o;
   o.vertex_model = vertex_model_of(vm["vertex-model"].as<std::string>());
-  const int k = vm["points-per-edge"].as<int>();
-  if(k < 2) throw Usage_error("--points-per-edge must be at least 2");
-  o.points_per_edge = static_cast<std::size_t>(k);
+  o.points_per_edge = points_per_edge_of(vm);
   const std::string cover = vm["cover"].as<std::string>();
   if(cover == "exact") o.cover.solver = SLB::Set_cover::Solver::exact;
   else if(cover == "lp") o.cover.solver = SLB::Set_cover::Solver::lp;

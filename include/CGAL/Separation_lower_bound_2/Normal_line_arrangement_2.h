@@ -492,9 +492,13 @@ Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enu
   std::unordered_map<Bitset, std::size_t, Bitset_hash> index;
   std::vector<Motion_2<K>> motions;
   std::vector<Bitset> sets;
+  Bitset last[3]; // the previous set of each kind of motion: neighbours along a line often agree
   enumerate([&](const Motion_2<K>& m, const Bitset& b) {
     ++out.candidates;
     if(b.none()) return;
+    Bitset& prev = last[m.is_rotation() ? (m.sign > 0 ? 0 : 1) : 2];
+    if(prev == b) return; // already in the index
+    prev = b;
     if(index.emplace(b, sets.size()).second) { sets.push_back(b); motions.push_back(m); }
   });
   out.distinct = sets.size();
