@@ -85,6 +85,8 @@ divsep_cli_test(lower_bound_bad_time 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIV
 divsep_cli_test(lower_bound_bad_input 1 -DSTDERR_MATCH=overlap -- lower-bound ${DIVSEP_TEST_DATA}/bad/overlap.wkt)
 # Fig. 6(a): four notches need at least four pieces (Theorem 3)
 divsep_cli_test(lower_bound_four_notch 0 "-DSTDOUT_MATCH=lower bound: [4-9]" -- lower-bound ${DIVSEP_DATA_DIR}/four_notch.wkt)
+divsep_cli_test(lower_bound_engine_arrangement 0 "-DSTDOUT_MATCH=lower bound: [4-9]" -- lower-bound ${DIVSEP_DATA_DIR}/four_notch.wkt --engine arrangement)
+divsep_cli_test(lower_bound_bad_engine 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --engine magic)
 divsep_cli_test(lower_bound_greedy 0 "-DSTDOUT_MATCH=certificate: checked exactly" -- lower-bound ${DIVSEP_DATA_DIR}/spiral.wkt --cover greedy)
 divsep_cli_test(lower_bound_files 0
   "-DEXPECT_FILES=${OUT}/lb.json@@${OUT}/lb.svg@@${OUT}/arr.svg"
