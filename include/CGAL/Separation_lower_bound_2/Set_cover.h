@@ -394,6 +394,9 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   if(options.solver == Solver::lp || (options.solver == Solver::exact && options.always_lp)) run_lp();
   if(r.has_lp) r.solver = "greedy+lp";
   if(r.lower_bound >= r.cover.size()) { // the bounds already prove the greedy cover optimal
+    r.solver += r.has_lp && r.lp_bound >= r.cover.size() ? " (optimal by the LP dual)"
+              : r.independent.size() >= r.cover.size()    ? " (optimal by independent contacts)"
+                                                          : " (optimal by greedy / H(d))";
     r.lower_bound = r.cover.size();
     r.optimal = true;
     return r;
