@@ -337,13 +337,16 @@ TEST_CASE("certificates: the checker accepts real results and rejects tampered o
     bad.lower_bound = r.cover.cover.size();
     CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not justified"));
   }
-  {
-    auto bad = r; // an infeasible dual
+  if(SC::has_lp_solver()) {
+    SLB::Lower_bound_options o;
+    o.cover.always_lp = true;
+    const auto with_lp = SLB::compute_lower_bound_2(p, o);
+    REQUIRE(with_lp.cover.has_lp);
+    CHECK(SLB::check_lower_bound_2(with_lp).empty());
+    auto bad = with_lp; // an infeasible dual
     bad.cover.optimal = false;
-    if(bad.cover.has_lp) {
-      for(auto& y : bad.cover.dual) y = 1;
-      CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not feasible"));
-    }
+    for(auto& y : bad.cover.dual) y = 1;
+    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not feasible"));
   }
   {
     auto bad = r; // "independent" contacts that share a set
