@@ -26,6 +26,11 @@ set_tests_properties(example_contacts_2 PROPERTIES
 add_test(NAME example_lower_bound_2 COMMAND lower_bound_2)
 set_tests_properties(example_lower_bound_2 PROPERTIES PASS_REGULAR_EXPRESSION "needs at least [0-9]+ pieces .*certificate valid")
 
+# --- the package: install, then find_package(divsep) from a project of its own ---
+add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}
+  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
+  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
 # --- the command line: exit codes and messages ---
 set(DIVSEP $<TARGET_FILE:divsep_cli>)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
