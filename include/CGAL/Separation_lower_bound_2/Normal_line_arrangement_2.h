@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -489,9 +490,12 @@ template <class K, class Enumerate>
 Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enumerate)
 {
   Maximal_family_2<K> out;
-  std::unordered_map<Bitset, std::size_t, Bitset_hash> index;
   std::vector<Motion_2<K>> motions;
   std::vector<Bitset> sets;
+  // the distinct sets are stored once, in `sets`; the index holds their positions
+  auto hash = [&](std::size_t i) { return Bitset_hash()(sets[i]); };
+  auto equal = [&](std::size_t i, std::size_t j) { return sets[i] == sets[j]; };
+  std::unordered_set<std::size_t, decltype(hash), decltype(equal)> index(1024, hash, equal);
   Bitset last[3]; // the previous set of each kind of motion: neighbours along a line often agree
   enumerate([&](const Motion_2<K>& m, const Bitset& b) {
     ++out.candidates;
@@ -499,7 +503,9 @@ Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enu
     Bitset& prev = last[m.is_rotation() ? (m.sign > 0 ? 0 : 1) : 2];
     if(prev == b) return; // already in the index
     prev = b;
-    if(index.emplace(b, sets.size()).second) { sets.push_back(b); motions.push_back(m); }
+    sets.push_back(b);
+    if(index.insert(sets.size() - 1).second) motions.push_back(m);
+    else sets.pop_back();
   });
   out.distinct = sets.size();
   std::vector<std::size_t> order(sets.size());
