@@ -28,6 +28,9 @@ endif()
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 # The library: header only.
 add_library(divsep INTERFACE)
 add_library(divsep::divsep ALIAS divsep)
@@ -48,8 +51,6 @@ else()
 endif()
 
 # Install rules and a package config: find_package(divsep) then link divsep::divsep.
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
 install(TARGETS divsep EXPORT divsepTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT divsepTargets NAMESPACE divsep:: DESTINATION ${CMAKE_INSTALL_DATADIR}/divsep/cmake)
