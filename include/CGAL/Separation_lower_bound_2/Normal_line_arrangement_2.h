@@ -100,6 +100,16 @@ Bitset feasible_set(const std::vector<Contact_point_2<K>>& contacts, const Motio
   return b;
 }
 
+// Both senses of rotation about c, each set evaluated from scratch with the reference predicate.
+template <class K, class F>
+void for_each_rotation_about(const std::vector<Contact_point_2<K>>& contacts, const typename K::Point_2& c, F& f)
+{
+  for(int s : {1, -1}) {
+    const Motion_2<K> m = Motion_2<K>::rotation(c, s);
+    f(m, feasible_set(contacts, m));
+  }
+}
+
 // Translations along +-tangent of every distinct normal direction.
 template <class K, class F>
 void for_each_translation_candidate(const std::vector<Contact_point_2<K>>& contacts, F f)
@@ -216,11 +226,7 @@ public:
     const std::size_t nc = m_constraints.size();
     if(m_points.empty()) { // no two lines cross: a point of every line, both senses
       for(std::size_t k = 0; k < nc; ++k)
-        if(m_line_rep[k] == k)
-          for(int s : {1, -1}) {
-            const Motion_2<K> m = Motion_2<K>::rotation(m_constraints[k].point, s);
-            f(m, internal::feasible_set(m_contacts, m));
-          }
+        if(m_line_rep[k] == k) internal::for_each_rotation_about(m_contacts, m_constraints[k].point, f);
     } else {
       walk_vertices(f);
     }
@@ -420,11 +426,7 @@ public:
     }
     if(!any_vertex) // no two lines cross: a point of every line, both senses
       for(std::size_t k = 0; k < nc; ++k)
-        if(m_rep[k] == k)
-          for(int s : {1, -1}) {
-            const Motion_2<K> m = Motion_2<K>::rotation(m_constraints[k].point, s);
-            f(m, internal::feasible_set(m_contacts, m));
-          }
+        if(m_rep[k] == k) internal::for_each_rotation_about(m_contacts, m_constraints[k].point, f);
     internal::for_each_translation_candidate(m_contacts, f);
   }
 
@@ -457,17 +459,10 @@ void for_each_pairwise_candidate(const std::vector<Contact_point_2<K>>& contacts
       auto inter = CGAL::intersection(la, lb);
       const typename K::Point_2* c = boost::get<typename K::Point_2>(&*inter);
       crossing = true;
-      for(int s : {1, -1}) {
-        const Motion_2<K> m = Motion_2<K>::rotation(*c, s);
-        f(m, internal::feasible_set(contacts, m));
-      }
+      internal::for_each_rotation_about(contacts, *c, f);
     }
   if(!crossing)
-    for(const auto& x : cons)
-      for(int s : {1, -1}) {
-        const Motion_2<K> m = Motion_2<K>::rotation(x.point, s);
-        f(m, internal::feasible_set(contacts, m));
-      }
+    for(const auto& x : cons) internal::for_each_rotation_about(contacts, x.point, f);
   internal::for_each_translation_candidate(contacts, f);
 }
 
