@@ -50,8 +50,8 @@ namespace Set_cover {
 /// Which answer is wanted.
 enum class Solver {
   exact,  ///< branch and bound to a proven optimum within the time limit, else the best proven bound
-  lp,     ///< greedy cover, certified LP bound and greedy / H(d); no search
-  greedy  ///< greedy cover and greedy / H(d) only
+  lp,     ///< greedy cover, certified LP bound, independent elements and greedy / H(d); no search
+  greedy  ///< greedy cover, independent elements and greedy / H(d); no LP, no search
 };
 
 inline const char* to_string(Solver s) { return s == Solver::exact ? "exact" : (s == Solver::lp ? "lp" : "greedy"); }
@@ -73,7 +73,7 @@ struct Options
 
 /*!
 The answer. `lower_bound` is always proven: the optimum when `optimal`, else the
-best of the certified LP bound and greedy / H(d). `cover` is the best cover found
+best of the certified LP bound, the independent elements and greedy / H(d). `cover` is the best cover found
 (an optimum when `optimal`).
 */
 struct Result
@@ -111,6 +111,23 @@ inline CGAL::Exact_rational harmonic(std::size_t d)
   CGAL::Exact_rational h(0);
   for(std::size_t k = 1; k <= d; ++k) h += CGAL::Exact_rational(1) / CGAL::Exact_rational(static_cast<int>(k));
   return h;
+}
+
+/// ceil(greedy_size / H(d)), d the largest set size (Chvatal): a lower bound on the minimum cover
+/// when `greedy_size` is the size of the greedy cover of `sets`; 0 for an empty family.
+inline std::size_t greedy_over_H(std::size_t greedy_size, const std::vector<Bitset>& sets)
+{
+  std::size_t d = 0;
+  for(const Bitset& s : sets) d = (std::max)(d, s.count());
+  return d == 0 ? 0 : ceil_of(CGAL::Exact_rational(static_cast<int>(greedy_size)) / harmonic(d));
+}
+
+/// ceil(sum of y): the lower bound a dual-feasible y proves.
+inline std::size_t dual_bound(const std::vector<CGAL::Exact_rational>& y)
+{
+  CGAL::Exact_rational total(0);
+  for(const auto& v : y) total += v;
+  return ceil_of(total);
 }
 
 /// True iff the sets with indices `chosen` cover {0, ..., n-1}.
@@ -373,9 +390,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.cover = greedy_cover(n, sets);
   CGAL_precondition(n == 0 || !r.cover.empty());
   r.greedy_size = r.cover.size();
-  std::size_t d = 0;
-  for(const Bitset& s : sets) d = (std::max)(d, s.count());
-  r.greedy_over_H = d == 0 ? 0 : ceil_of(CGAL::Exact_rational(static_cast<int>(r.greedy_size)) / harmonic(d));
+  r.greedy_over_H = greedy_over_H(r.greedy_size, sets);
   r.lower_bound = r.greedy_over_H;
   r.solver = "greedy";
   r.independent = independent_elements(n, sets);
@@ -384,9 +399,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
 #ifdef CGAL_USE_GLPK
     if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, r.dual)) {
       r.has_lp = true;
-      CGAL::Exact_rational total(0);
-      for(const auto& v : r.dual) total += v;
-      r.lp_bound = ceil_of(total);
+      r.lp_bound = dual_bound(r.dual);
       r.lower_bound = (std::max)(r.lower_bound, r.lp_bound);
     }
 #endif

@@ -175,13 +175,8 @@ std::string check_lower_bound_2(const Lower_bound_2<K>& r)
     if(r.lower_bound != r.cover.cover.size()) return "an optimal cover must give the bound";
     return "";
   }
-  std::size_t justified = 0;
-  std::size_t d = 0;
-  for(const Bitset& s : r.maximal_sets) d = (std::max)(d, s.count());
-  if(d > 0) { // recomputed: Chvatal's bound holds for the greedy cover itself
-    const std::size_t greedy = Set_cover::greedy_cover(n, r.maximal_sets).size();
-    justified = Set_cover::ceil_of(CGAL::Exact_rational(static_cast<int>(greedy)) / Set_cover::harmonic(d));
-  }
+  // recomputed from the greedy cover itself, for which Chvatal's bound holds
+  std::size_t justified = Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets);
   if(!r.cover.independent.empty()) {
     for(std::size_t i : r.cover.independent)
       if(i >= n) return "an independent contact id is out of range";
@@ -192,9 +187,7 @@ std::string check_lower_bound_2(const Lower_bound_2<K>& r)
   if(r.cover.has_lp) {
     if(r.cover.dual.size() != n || !Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual))
       return "the LP dual certificate is not feasible";
-    CGAL::Exact_rational total(0);
-    for(const auto& v : r.cover.dual) total += v;
-    justified = (std::max)(justified, Set_cover::ceil_of(total));
+    justified = (std::max)(justified, Set_cover::dual_bound(r.cover.dual));
   }
   if(r.lower_bound > justified) return "the lower bound is not justified by the LP dual, independent contacts or greedy / H(d)";
   return "";

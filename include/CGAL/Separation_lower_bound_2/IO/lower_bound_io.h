@@ -30,6 +30,21 @@ std::string motion(const Motion_2<K>& m)
   return "{\"type\":\"translation\",\"direction\":" + pair(m.direction) + "}";
 }
 
+/// A list of ids as `[1,2,3]`.
+inline std::string ids(const std::vector<std::size_t>& v)
+{
+  std::string out = "[";
+  for(std::size_t j = 0; j < v.size(); ++j) out += (j ? "," : "") + std::to_string(v[j]);
+  return out + "]";
+}
+
+/// Maximal set `s` of a lower bound as `{"motion": M, "contacts": [ids]}`.
+template <class K>
+std::string motion_set(const Lower_bound_2<K>& r, std::size_t s)
+{
+  return "{\"motion\": " + motion(r.maximal_motions[s]) + ", \"contacts\": " + ids(r.ids(s)) + "}";
+}
+
 } // namespace JSON
 
 /*!
@@ -51,20 +66,13 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
      << ",\n  \"maximal_sets\": " << r.maximal_sets.size() << ",\n  \"cover\": {\n    \"solver\": " << quote(r.cover.solver)
      << ",\n    \"optimal\": " << (r.cover.optimal ? "true" : "false") << ",\n    \"timed_out\": "
      << (r.cover.timed_out ? "true" : "false") << ",\n    \"size\": " << r.cover.cover.size() << ",\n    \"sets\": [";
-  for(std::size_t i = 0; i < r.cover.cover.size(); ++i) {
-    const std::size_t s = r.cover.cover[i];
-    os << (i ? "," : "") << "\n      {\"motion\": " << motion(r.maximal_motions[s]) << ", \"contacts\": [";
-    const auto ids = r.ids(s);
-    for(std::size_t j = 0; j < ids.size(); ++j) os << (j ? "," : "") << ids[j];
-    os << "]}";
-  }
+  for(std::size_t i = 0; i < r.cover.cover.size(); ++i)
+    os << (i ? "," : "") << "\n      " << motion_set(r, r.cover.cover[i]);
   os << "\n    ]\n  },\n  \"lower_bound\": " << r.lower_bound << ",\n  \"bounds\": {\"exact\": "
      << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "null") << ", \"lp_dual\": "
      << (r.cover.has_lp ? std::to_string(r.cover.lp_bound) : "null") << ", \"greedy_over_H\": " << r.cover.greedy_over_H
      << ", \"independent_contacts\": " << r.cover.independent.size() << ", \"greedy_cover\": " << r.cover.greedy_size << "}";
-  os << ",\n  \"independent_contacts\": [";
-  for(std::size_t i = 0; i < r.cover.independent.size(); ++i) os << (i ? "," : "") << r.cover.independent[i];
-  os << "]";
+  os << ",\n  \"independent_contacts\": " << ids(r.cover.independent);
   if(r.cover.has_lp) {
     os << ",\n  \"lp_dual_certificate\": [";
     for(std::size_t i = 0; i < r.cover.dual.size(); ++i) os << (i ? "," : "") << quote(to_exact_string(r.cover.dual[i]));
@@ -72,12 +80,7 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
   }
   if(with_maximal_sets) {
     os << ",\n  \"all_maximal_sets\": [";
-    for(std::size_t s = 0; s < r.maximal_sets.size(); ++s) {
-      os << (s ? "," : "") << "\n    {\"motion\": " << motion(r.maximal_motions[s]) << ", \"contacts\": [";
-      const auto ids = r.ids(s);
-      for(std::size_t j = 0; j < ids.size(); ++j) os << (j ? "," : "") << ids[j];
-      os << "]}";
-    }
+    for(std::size_t s = 0; s < r.maximal_sets.size(); ++s) os << (s ? "," : "") << "\n    " << motion_set(r, s);
     os << "\n  ]";
   }
   os << ",\n  \"timing_s\": {\"contacts\": " << r.seconds_contacts << ", \"arrangement\": " << r.seconds_arrangement
