@@ -17,6 +17,7 @@ endfunction()
 
 divsep_add_test(test_input_model Separation_lower_bound_2/test_input_model.cpp)
 divsep_add_test(test_lower_bound Separation_lower_bound_2/test_lower_bound.cpp)
+divsep_add_test(test_algebraic Separation_lower_bound_2/test_algebraic.cpp)
 
 # --- example programs ---
 add_test(NAME example_contacts_2 COMMAND contacts_2)
@@ -92,6 +93,17 @@ divsep_cli_test(lower_bound_bad_input 1 -DSTDERR_MATCH=overlap -- lower-bound ${
 divsep_cli_test(lower_bound_four_notch 0 "-DSTDOUT_MATCH=lower bound: [4-9]" -- lower-bound ${DIVSEP_DATA_DIR}/four_notch.wkt)
 divsep_cli_test(lower_bound_engine_arrangement 0 "-DSTDOUT_MATCH=lower bound: [4-9]" -- lower-bound ${DIVSEP_DATA_DIR}/four_notch.wkt --engine arrangement)
 divsep_cli_test(lower_bound_bad_engine 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --engine magic)
+divsep_cli_test(lower_bound_algebraic 0 "-DSTDOUT_MATCH=method: algebraic \\(engine cones\\).*lower bound: [4-9]"
+  -- lower-bound ${DIVSEP_DATA_DIR}/four_notch.wkt --method algebraic)
+divsep_cli_test(lower_bound_algebraic_pairs 0 "-DSTDOUT_MATCH=engine pairs.*lower bound: [4-9]"
+  -- lower-bound ${DIVSEP_DATA_DIR}/four_notch.wkt --method algebraic --engine pairs)
+divsep_cli_test(lower_bound_split 0 "-DSTDOUT_MATCH=vertex model split" -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --vertex-model split)
+divsep_cli_test(lower_bound_engine_of_other_method 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=belongs.to.the.graphical
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --method algebraic --engine lines)
+divsep_cli_test(lower_bound_engine_of_other_method2 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=belongs.to.the.algebraic
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --engine cones)
+divsep_cli_test(lower_bound_algebraic_files 0 "-DEXPECT_FILES=${OUT}/alg.json@@${OUT}/sphere.svg"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --method algebraic --json ${OUT}/alg.json --sphere-svg ${OUT}/sphere.svg)
 divsep_cli_test(lower_bound_greedy 0 "-DSTDOUT_MATCH=certificate: checked exactly" -- lower-bound ${DIVSEP_DATA_DIR}/spiral.wkt --cover greedy)
 divsep_cli_test(lower_bound_files 0
   "-DEXPECT_FILES=${OUT}/lb.json@@${OUT}/lb.svg@@${OUT}/arr.svg"

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // divsep: the command line of the divsep CGAL add-on.
 //
-//   divsep info IN.wkt [--svg F] [--json F] [--list] [--points-per-edge K] [--vertex-model strong|paper] [--margin M]
-//   divsep lower-bound IN.wkt [--method graphical] [--vertex-model strong|paper] [--points-per-edge K]
+//   divsep info IN.wkt [--svg F] [--json F] [--list] [--points-per-edge K] [--vertex-model strong|paper|split] [--margin M]
+//   divsep lower-bound IN.wkt [--method graphical|algebraic] [--engine lines|arrangement|cones|pairs]
+//                     [--vertex-model strong|paper|split] [--points-per-edge K]
 //                     [--cover exact|lp|greedy] [--time-limit S] [--json F] [--svg F] [--arrangement-svg F]
+//                     [--sphere-svg F]
 //   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
 //
 // Exit codes: 0 success, 1 invalid input (the message names the problem), 2 usage error.
@@ -85,7 +87,8 @@ SLB::Vertex_model vertex_model_of(const std::string& s)
 {
   if(s == "strong") return SLB::Vertex_model::strong;
   if(s == "paper") return SLB::Vertex_model::paper;
-  throw Usage_error("--vertex-model must be 'strong' or 'paper', not '" + s + "'");
+  if(s == "split") return SLB::Vertex_model::split;
+  throw Usage_error("--vertex-model must be 'strong', 'paper' or 'split', not '" + s + "'");
 }
 
 FT margin_of(const po::variables_map& vm)
@@ -106,7 +109,7 @@ void add_instance_options(po::options_description& opts)
 {
   opts.add_options()
     ("points-per-edge,k", po::value<int>()->default_value(3), "points sampled per contact segment (K >= 2)")
-    ("vertex-model", po::value<std::string>()->default_value("strong"), "convex vertices: strong | paper")
+    ("vertex-model", po::value<std::string>()->default_value("strong"), "vertex points: strong | paper | split (see the README)")
     ("margin", po::value<std::string>(), "relative margin of the default box (POLYGON input), exact; default 1/10");
 }
 
@@ -228,28 +231,31 @@ int command_info(const std::vector<std::string>& args)
 int command_lower_bound(const std::vector<std::string>& args)
 {
   po::options_description opts("divsep lower-bound IN.wkt [options]\n\n"
-    "A lower bound on the number of pieces B must be cut into (paper Section II-A, exactly):\n"
-    "contact points, the arrangement of their normal lines, the feasible set of every candidate\n"
-    "motion, the maximal sets, then minimum set cover. The certificate (each cover set with its\n"
-    "motion) is re-checked exactly before anything is printed.\n\nOptions");
+    "A lower bound on the number of pieces B must be cut into (paper Section II, exactly):\n"
+    "contact points, the candidate motions (graphical: vertices of the arrangement of the normal\n"
+    "lines; algebraic: vertices of the arrangement of great circles m.u = 0 on the sphere of\n"
+    "twists), the feasible set of each, the maximal sets, then minimum set cover. Both methods\n"
+    "give the same maximal sets. The certificate (each cover set with its motion) is re-checked\n"
+    "exactly before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
-    ("method", po::value<std::string>()->default_value("graphical"), "graphical (the normal-line arrangement)")
+    ("method", po::value<std::string>()->default_value("graphical"), "graphical (normal lines) | algebraic (cones of twists)")
     ("cover", po::value<std::string>()->default_value("exact"), "exact | lp | greedy")
     ("time-limit", po::value<double>()->default_value(600), "seconds for the exact search; then the best proven bound")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
-    ("engine", po::value<std::string>()->default_value("lines"), "vertex enumeration: lines (line by line) | arrangement (CGAL Arrangement_2)")
+    ("engine", po::value<std::string>(), "candidates; graphical: lines (default, line by line) | arrangement (CGAL Arrangement_2); "
+                                         "algebraic: cones (default, CGAL arrangement on the sphere) | pairs (the paper's null spaces of row pairs, slow)")
     ("json", po::value<std::string>(), "write the result (format divsep-lower-bound-1)")
     ("all-sets", "with --json: also list every maximal set with its motion")
     ("svg", po::value<std::string>(), "write a figure of the cover (sets, centres, directions)")
-    ("arrangement-svg", po::value<std::string>(), "write a figure of the normal-line arrangement");
+    ("arrangement-svg", po::value<std::string>(), "write a figure of the normal-line arrangement")
+    ("sphere-svg", po::value<std::string>(), "write a figure of the cone arrangement on the sphere of twists");
   add_instance_options(opts);
   const std::optional<po::variables_map> parsed = parse_with_input(args, opts, "lower-bound");
   if(!parsed) return 0;
   const po::variables_map& vm = *parsed;
   const std::string method = vm["method"].as<std::string>();
-  if(method == "algebraic") throw Usage_error("--method algebraic is not implemented yet; use graphical");
-  if(method != "graphical") throw Usage_error("--method must be 'graphical', not '" + method + "'");
+  if(method != "graphical" && method != "algebraic") throw Usage_error("--method must be 'graphical' or 'algebraic', not '" + method + "'");
   SLB::Lower_bound_options o;
   o.vertex_model = vertex_model_of(vm["vertex-model"].as<std::string>());
   o.points_per_edge = points_per_edge_of(vm);
@@ -260,10 +266,14 @@ int command_lower_bound(const std::vector<std::string>& args)
   else throw Usage_error("--cover must be exact, lp or greedy, not '" + cover + "'");
   o.cover.time_limit_seconds = vm["time-limit"].as<double>();
   o.cover.always_lp = vm.count("with-lp") > 0;
-  const std::string engine = vm["engine"].as<std::string>();
+  const std::string engine = vm.count("engine") ? vm["engine"].as<std::string>() : (method == "graphical" ? "lines" : "cones");
   if(engine == "lines") o.engine = SLB::Candidate_engine::line_walk;
   else if(engine == "arrangement") o.engine = SLB::Candidate_engine::arrangement;
-  else throw Usage_error("--engine must be lines or arrangement, not '" + engine + "'");
+  else if(engine == "cones") o.engine = SLB::Candidate_engine::cone_arrangement;
+  else if(engine == "pairs") o.engine = SLB::Candidate_engine::null_space;
+  else throw Usage_error("--engine must be lines, arrangement, cones or pairs, not '" + engine + "'");
+  if(method != SLB::method_of(o.engine))
+    throw Usage_error("--engine " + engine + " belongs to the " + SLB::method_of(o.engine) + " method, not to --method " + method);
   if(!(o.cover.time_limit_seconds >= 0)) throw Usage_error("--time-limit must be >= 0");
   const std::string input = vm["input"].as<std::string>();
 
@@ -276,7 +286,7 @@ int command_lower_bound(const std::vector<std::string>& args)
     return 3;
   }
   std::cout << "instance: " << input << "\n"
-            << "method: " << r.method << ", vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
+            << "method: " << r.method << " (engine " << SLB::to_string(r.engine) << "), vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
             << "contact points: " << r.contacts.size() << ", normal lines: " << r.lines
             << ", arrangement vertices: " << r.arrangement_vertices << "\n"
             << "candidate motions: " << r.candidate_motions << ", distinct sets: " << r.distinct_sets
@@ -312,6 +322,11 @@ int command_lower_bound(const std::vector<std::string>& args)
     std::ofstream out = open_output(vm["arrangement-svg"].as<std::string>());
     SLB::write_arrangement_svg(out, pair, arr, r.contacts, name);
     std::cout << "figure: " << vm["arrangement-svg"].as<std::string>() << "\n";
+  }
+  if(vm.count("sphere-svg")) {
+    std::ofstream out = open_output(vm["sphere-svg"].as<std::string>());
+    SLB::write_sphere_svg(out, pair, r, name + ": the sphere of twists");
+    std::cout << "figure: " << vm["sphere-svg"].as<std::string>() << "\n";
   }
   return 0;
 }

@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_shapes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -28,16 +30,7 @@ typedef SLB::Interlocked_pair_2<K> Pair;
 
 namespace {
 
-std::set<std::vector<std::size_t>> as_id_sets(const std::vector<SLB::Bitset>& sets)
-{
-  std::set<std::vector<std::size_t>> out;
-  for(const auto& s : sets) {
-    std::vector<std::size_t> ids;
-    for(std::size_t i = s.find_first(); i != SLB::Bitset::npos; i = s.find_next(i)) ids.push_back(i);
-    out.insert(ids);
-  }
-  return out;
-}
+using namespace divsep_test;
 
 // The maximal families by the arrangement walk, the line-by-line walk and the pairwise
 // enumeration must agree.
@@ -71,46 +64,6 @@ SLB::Lower_bound_2<K> lower_bound(const Pair& p, SLB::Vertex_model model = SLB::
   INFO("certificate: " << SLB::check_lower_bound_2(r));
   CHECK(SLB::check_lower_bound_2(r).empty());
   return r;
-}
-
-std::string polygon_wkt(const std::vector<std::pair<long, long>>& pts)
-{
-  std::ostringstream os;
-  os << "POLYGON((";
-  for(std::size_t i = 0; i <= pts.size(); ++i)
-    os << (i ? ", " : "") << pts[i % pts.size()].first << " " << pts[i % pts.size()].second;
-  os << "))";
-  return os.str();
-}
-
-// A random star-shaped polygon with integer vertices (distinct angles around the origin).
-std::string random_star(std::mt19937& rng, int n)
-{
-  std::uniform_real_distribution<double> angle(0, 2 * 3.14159265358979);
-  std::uniform_int_distribution<int> radius(3, 20);
-  std::vector<double> a;
-  for(int i = 0; i < n; ++i) a.push_back(angle(rng));
-  std::sort(a.begin(), a.end());
-  std::vector<std::pair<long, long>> pts;
-  for(double t : a) {
-    const int r = radius(rng);
-    std::pair<long, long> p{std::lround(r * std::cos(t)), std::lround(r * std::sin(t))};
-    if(pts.empty() || pts.back() != p) pts.push_back(p);
-  }
-  return polygon_wkt(pts);
-}
-
-// A random rectilinear "histogram" polygon: columns of random heights on a base.
-std::string random_histogram(std::mt19937& rng, int columns)
-{
-  std::uniform_int_distribution<int> height(1, 4);
-  std::vector<std::pair<long, long>> pts{{0, 0}, {columns, 0}};
-  for(int i = columns - 1; i >= 0; --i) {
-    const int h = height(rng);
-    pts.push_back({i + 1, h});
-    pts.push_back({i, h});
-  }
-  return polygon_wkt(pts);
 }
 
 // Minimum cover by exhaustive search over subsets (small families only).

@@ -33,10 +33,15 @@ How a convex vertex of A at which B lies along both edges is modelled.
   feasibility regions are closed.
 - `paper`: one convex point with the *or* constraint of both normals (the paper's model;
   weaker, so its bounds are never larger).
+- `split`: the paper's Algorithm 2, line 2: every convex and concave vertex point becomes
+  two edge points at the vertex, one per incident edge. For convex vertices this is `strong`;
+  a concave point's *and* becomes two points that may be freed by different pieces (weaker,
+  so its bounds are never larger than `strong`'s).
 
-Convex vertices touched by B at an isolated point keep the *or* constraint in both models.
+Convex vertices touched by B at an isolated point keep the *or* constraint in every model
+(splitting them would demand both normals and could overstate the bound).
 */
-enum class Vertex_model { strong, paper };
+enum class Vertex_model { strong, paper, split };
 
 /// `"edge"`, `"convex"` or `"concave"`.
 inline const char* to_string(Contact_kind k)
@@ -48,8 +53,15 @@ inline const char* to_string(Contact_kind k)
   }
 }
 
-/// `"strong"` or `"paper"`.
-inline const char* to_string(Vertex_model m) { return m == Vertex_model::strong ? "strong" : "paper"; }
+/// `"strong"`, `"paper"` or `"split"`.
+inline const char* to_string(Vertex_model m)
+{
+  switch(m) {
+    case Vertex_model::strong: return "strong";
+    case Vertex_model::paper: return "paper";
+    default: return "split";
+  }
+}
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
@@ -116,18 +128,19 @@ sample_contact_points(const Interlocked_pair_2<K>& pair, std::size_t points_per_
   auto add_vertex = [&](std::size_t v, bool both_sides) {
     const std::size_t prev = (v + n - 1) % n;
     const Vector_2 np = outward_normal(a, prev), nv = outward_normal(a, v);
+    auto add_split = [&]() {
+      add(a.vertex(static_cast<int>(v)), Contact_kind::edge, {np}, prev, v);
+      add(a.vertex(static_cast<int>(v)), Contact_kind::edge, {nv}, v, v);
+    };
     switch(CGAL::orientation(a.vertex(static_cast<int>(prev)), a.vertex(static_cast<int>(v)),
                              a.vertex(static_cast<int>((v + 1) % n)))) {
       case CGAL::LEFT_TURN:
-        if(both_sides && model == Vertex_model::strong) {
-          add(a.vertex(static_cast<int>(v)), Contact_kind::edge, {np}, prev, v);
-          add(a.vertex(static_cast<int>(v)), Contact_kind::edge, {nv}, v, v);
-        } else {
-          add(a.vertex(static_cast<int>(v)), Contact_kind::convex, {np, nv}, v, v);
-        }
+        if(both_sides && model != Vertex_model::paper) add_split();
+        else add(a.vertex(static_cast<int>(v)), Contact_kind::convex, {np, nv}, v, v);
         break;
       case CGAL::RIGHT_TURN:
-        add(a.vertex(static_cast<int>(v)), Contact_kind::concave, {np, nv}, v, v);
+        if(model == Vertex_model::split) add_split();
+        else add(a.vertex(static_cast<int>(v)), Contact_kind::concave, {np, nv}, v, v);
         break;
       default:
         add(a.vertex(static_cast<int>(v)), Contact_kind::edge, {nv}, v, v);

@@ -9,6 +9,7 @@
 #include <CGAL/Separation_lower_bound_2/Motion_2.h>
 #include <CGAL/Separation_lower_bound_2/Normal_line_arrangement_2.h>
 #include <CGAL/Separation_lower_bound_2/Set_cover.h>
+#include <CGAL/Separation_lower_bound_2/Twist_cone_arrangement_2.h>
 
 #include <chrono>
 #include <cstddef>
@@ -20,21 +21,43 @@ namespace Separation_lower_bound_2 {
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
-Settings of `compute_lower_bound_2()`.
-*/
-/*!
-\ingroup PkgSeparationLowerBound2Ref
-How the vertices of the normal-line arrangement are enumerated; both give the same
-candidates (tested).
+How the candidate motions are enumerated. The first two are the graphical method
+(paper Section II-A: rotation centres at the vertices of the normal-line
+arrangement), the last two the linear-algebraic method (Section II-B: twists at the
+vertices of the cone arrangement on the sphere). All four give the same maximal
+feasible sets for the same contact points (tested).
 */
 enum class Candidate_engine {
-  line_walk,  ///< `Normal_line_walk_2`: line by line, no global arrangement (default, faster, less memory)
-  arrangement ///< `Normal_line_arrangement_2`: the CGAL arrangement and a walk along its lines
+  line_walk,        ///< graphical: `Normal_line_walk_2`, line by line, no global arrangement (default, fastest)
+  arrangement,      ///< graphical: `Normal_line_arrangement_2`, the CGAL `Arrangement_2` and a walk along its lines
+  cone_arrangement, ///< algebraic: `Twist_cone_arrangement_2`, great circles in a CGAL arrangement on the sphere
+  null_space        ///< algebraic: the paper's Algorithm 2, `for_each_null_space_candidate()` (quadratic, slow)
 };
 
+/// `"graphical"` or `"algebraic"`: the method an engine belongs to.
+inline const char* method_of(Candidate_engine e)
+{
+  return (e == Candidate_engine::line_walk || e == Candidate_engine::arrangement) ? "graphical" : "algebraic";
+}
+
+/// `"lines"`, `"arrangement"`, `"cones"` or `"pairs"` (the names of `divsep lower-bound --engine`).
+inline const char* to_string(Candidate_engine e)
+{
+  switch(e) {
+    case Candidate_engine::line_walk: return "lines";
+    case Candidate_engine::arrangement: return "arrangement";
+    case Candidate_engine::cone_arrangement: return "cones";
+    default: return "pairs";
+  }
+}
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+Settings of `compute_lower_bound_2()`.
+*/
 struct Lower_bound_options
 {
-  Candidate_engine engine = Candidate_engine::line_walk; ///< vertex enumeration
+  Candidate_engine engine = Candidate_engine::line_walk; ///< method and candidate enumeration
   Vertex_model vertex_model = Vertex_model::strong; ///< how convex vertices are modelled
   std::size_t points_per_edge = 3;                   ///< K points per contact segment (K >= 2)
   Set_cover::Options cover;                          ///< solver and time limit
@@ -54,12 +77,13 @@ LP bound (`cover.dual`) or ceil(greedy / H(d)).
 template <class K>
 struct Lower_bound_2
 {
-  std::string method = "graphical";
+  std::string method = "graphical";     ///< `method_of(engine)`
+  Candidate_engine engine = Candidate_engine::line_walk;
   Vertex_model vertex_model = Vertex_model::strong;
   std::size_t points_per_edge = 3;
   std::vector<Contact_point_2<K>> contacts;
-  std::size_t lines = 0;                 ///< distinct normal lines
-  std::size_t arrangement_vertices = 0;  ///< finite vertices of their arrangement
+  std::size_t lines = 0;                 ///< distinct normal lines (= distinct great circles of the cone arrangement)
+  std::size_t arrangement_vertices = 0;  ///< vertices of the engine's arrangement (finite vertices in the plane, or on the sphere)
   std::size_t candidate_motions = 0;
   std::size_t distinct_sets = 0;
   std::vector<Motion_2<K>> maximal_motions;
@@ -105,11 +129,17 @@ void solve_cover(Lower_bound_2<K>& r, Maximal_family_2<K>&& family, const Lower_
 /*!
 \ingroup PkgSeparationLowerBound2Ref
 
-The graphical method (paper Section II-A, Algorithm 1), exactly: contact points
-sampled with `options.points_per_edge` per contact segment, the vertices of the
-arrangement of their normal lines (`options.engine`), the feasible sets of every
-candidate motion (exact, maintained incrementally along the lines), reduced to
-the maximal sets, then minimum set cover.
+The lower bound, exactly: contact points sampled with `options.points_per_edge` per
+contact segment, the candidate motions of `options.engine` with their exact feasible
+sets, reduced to the maximal sets, then minimum set cover.
+- graphical method (paper Section II-A, Algorithm 1): rotations about the vertices
+  of the arrangement of the normal lines, plus translations (`line_walk`, `arrangement`);
+- linear-algebraic method (Section II-B, Algorithm 2): twists at the vertices of the
+  arrangement of great circles m . u = 0 on the sphere (`cone_arrangement`), or at the
+  null spaces of all pairs of rows (`null_space`).
+
+Both methods give the same maximal sets, hence the same bound and the same kind of
+certificate; `check_lower_bound_2()` validates either.
 
 \throws Invalid_input if `options.points_per_edge < 2`.
 */
@@ -118,26 +148,40 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
 {
   const auto t0 = std::chrono::steady_clock::now();
   Lower_bound_2<K> r;
+  r.engine = options.engine;
+  r.method = method_of(options.engine);
   r.vertex_model = options.vertex_model;
   r.points_per_edge = options.points_per_edge;
   r.contacts = sample_contact_points(pair, options.points_per_edge, options.vertex_model);
   r.seconds_contacts = internal::seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   Maximal_family_2<K> family;
-  if(options.engine == Candidate_engine::arrangement) {
-    Normal_line_arrangement_2<K> arr(r.contacts);
+  // engines with an arrangement: its construction is timed apart from the candidates
+  auto from_arrangement = [&](const auto& arr) {
     r.lines = arr.number_of_lines();
     r.arrangement_vertices = arr.number_of_vertices();
     r.seconds_arrangement = internal::seconds_since(t1);
     const auto t2 = std::chrono::steady_clock::now();
     family = maximal_family<K>(r.contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
     r.seconds_candidates = internal::seconds_since(t2);
-  } else {
-    Normal_line_walk_2<K> walk(r.contacts);
-    r.lines = walk.number_of_lines();
-    family = maximal_family<K>(r.contacts.size(), [&](auto f) { walk.for_each_candidate(f); });
-    r.arrangement_vertices = walk.number_of_vertices();
-    r.seconds_candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
+  };
+  switch(options.engine) {
+    case Candidate_engine::arrangement: from_arrangement(Normal_line_arrangement_2<K>(r.contacts)); break;
+    case Candidate_engine::cone_arrangement: from_arrangement(Twist_cone_arrangement_2<K>(r.contacts)); break;
+    case Candidate_engine::null_space: {
+      r.lines = internal::Twist_rows<K>(r.contacts).representative.size();
+      family = maximal_family<K>(r.contacts.size(), [&](auto f) { for_each_null_space_candidate(r.contacts, f); });
+      r.arrangement_vertices = family.candidates; // one candidate per null-space direction
+      r.seconds_candidates = internal::seconds_since(t1);
+      break;
+    }
+    default: {
+      Normal_line_walk_2<K> walk(r.contacts);
+      r.lines = walk.number_of_lines();
+      family = maximal_family<K>(r.contacts.size(), [&](auto f) { walk.for_each_candidate(f); });
+      r.arrangement_vertices = walk.number_of_vertices();
+      r.seconds_candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
+    }
   }
   solve_cover(r, std::move(family), options);
   r.seconds_total = internal::seconds_since(t0);

@@ -70,6 +70,18 @@ public:
            << "\" stroke-linecap=\"round\" " << extra << "/>\n";
   }
 
+  /// An open polyline through `pts`.
+  void polyline(const std::vector<std::pair<double, double>>& pts, const std::string& stroke, double stroke_px,
+                const std::string& extra = "")
+  {
+    if(pts.size() < 2) return;
+    m_body << "<path fill=\"none\" stroke=\"" << stroke << "\" stroke-width=\"" << stroke_px
+           << "\" stroke-linejoin=\"round\" " << extra << " d=\"";
+    for(std::size_t i = 0; i < pts.size(); ++i)
+      m_body << (i == 0 ? "M" : "L") << fmt(px(pts[i].first)) << " " << fmt(py(pts[i].second)) << " ";
+    m_body << "\"/>\n";
+  }
+
   /// An arrow from (x0, y0) of `length_px` pixels in direction (dx, dy).
   void arrow(double x0, double y0, double dx, double dy, double length_px, const std::string& stroke, double stroke_px)
   {

@@ -11,6 +11,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -21,13 +22,15 @@ namespace Separation_lower_bound_2 {
 
 namespace JSON {
 
-/// A motion as in "divsep-lower-bound-1".
+/// A motion as in "divsep-lower-bound-1", with its twist (vx, vy, w) (`twist_of()`) as `"twist"`.
 template <class K>
 std::string motion(const Motion_2<K>& m)
 {
+  const typename K::Vector_3 u = twist_of(m);
+  const std::string twist = ",\"twist\":[" + number(u.x()) + "," + number(u.y()) + "," + number(u.z()) + "]}";
   if(m.is_rotation())
-    return "{\"type\":\"rotation\",\"center\":" + pair(m.center) + ",\"direction\":" + quote(m.sign > 0 ? "ccw" : "cw") + "}";
-  return "{\"type\":\"translation\",\"direction\":" + pair(m.direction) + "}";
+    return "{\"type\":\"rotation\",\"center\":" + pair(m.center) + ",\"direction\":" + quote(m.sign > 0 ? "ccw" : "cw") + twist;
+  return "{\"type\":\"translation\",\"direction\":" + pair(m.direction) + twist;
 }
 
 /// A list of ids as `[1,2,3]`.
@@ -58,6 +61,7 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
 {
   using namespace JSON;
   os << "{\n  \"format\": \"divsep-lower-bound-1\",\n  \"method\": " << quote(r.method)
+     << ",\n  \"engine\": " << quote(to_string(r.engine))
      << ",\n  \"vertex_model\": " << quote(to_string(r.vertex_model)) << ",\n  \"points_per_edge\": " << r.points_per_edge
      << ",\n  \"contacts\": ";
   write_contacts(os, r.contacts);
@@ -226,6 +230,99 @@ void write_arrangement_svg(std::ostream& os, const Interlocked_pair_2<K>& pair, 
   svg.label(16, 24, title + ": " + std::to_string(arr.number_of_lines()) + " normal lines, " +
                       std::to_string(arr.number_of_vertices()) + " vertices (" + std::to_string(shown) + " in view)",
             14, "#111", "bold");
+  svg.write(os);
+}
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+SVG figure of the cone arrangement of the linear-algebraic method: the sphere of
+twist directions as two disks, the hemisphere w > 0 (counter-clockwise rotations)
+and w < 0 (clockwise), both in orthographic projection along the w axis and seen
+from w > 0, so that the rim of each disk is the equator w = 0 of translations, the
+rim point at angle phi being the translation along (cos phi, sin phi). Every
+distinct constraint circle m . u = 0 is drawn, the twist of every maximal set as a
+grey dot and the cover's twists as numbered coloured dots.
+
+For readability the twists are expressed in a frame centred at the centre of A's
+bounding box with unit half its larger side (a rotation about a point of A then
+lies near a pole): u = (vx, vy, w) becomes ((vx - w o.y) / s, (vy + w o.x) / s, w).
+Display only, in `double`; nothing flows back into the exact code.
+*/
+template <class K>
+void write_sphere_svg(std::ostream& os, const Interlocked_pair_2<K>& pair, const Lower_bound_2<K>& r,
+                      const std::string& title, double width_px = 900)
+{
+  const CGAL::Bbox_2 a = pair.atomic().bbox();
+  const double ox = 0.5 * (a.xmin() + a.xmax()), oy = 0.5 * (a.ymin() + a.ymax());
+  const double sc = (std::max)(0.5 * (std::max)(a.xmax() - a.xmin(), a.ymax() - a.ymin()), 1e-300);
+  const double gap = 1.2; // disk centres at -gap and +gap
+  Svg_canvas svg(-gap - 1.05, -1.05, gap + 1.05, 1.05, width_px, 64 + 18 * static_cast<double>((r.cover.cover.size() + 5) / 6));
+  // unit twist in the display frame
+  auto display = [&](double vx, double vy, double w) {
+    std::array<double, 3> u{(vx - w * oy) / sc, (vy + w * ox) / sc, w};
+    const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for(double& x : u) x /= n;
+    return u;
+  };
+  auto centre_of = [&](double w) { return w >= 0 ? -gap : gap; };
+  for(double c : {-gap, gap}) {
+    std::vector<std::pair<double, double>> rim;
+    for(int i = 0; i <= 180; ++i) rim.push_back({c + std::cos(i * CGAL_PI / 90), std::sin(i * CGAL_PI / 90)});
+    svg.rings({rim}, "#fafafa", "#424242", 1.4);
+  }
+  // the distinct constraint circles, each sampled and cut where it crosses the equator
+  const internal::Twist_rows<K> rows(r.contacts);
+  for(std::size_t c = 0; c < rows.representative.size(); ++c) {
+    const auto& m = rows.rows[rows.representative[c]];
+    // the plane's normal in the display frame: m' = (n.x, n.y, (m.z - cross(o, n)) / s)
+    const double nx = CGAL::to_double(m[0]), ny = CGAL::to_double(m[1]);
+    std::array<double, 3> q{nx, ny, (CGAL::to_double(m[2]) - (ox * ny - oy * nx)) / sc};
+    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    for(double& x : q) x /= qn;
+    // an orthonormal basis e1, e2 of the plane (e1 horizontal: q is never along the w axis)
+    const double h = std::hypot(q[0], q[1]);
+    const std::array<double, 3> e1{-q[1] / h, q[0] / h, 0};
+    const std::array<double, 3> e2{q[1] * e1[2] - q[2] * e1[1], q[2] * e1[0] - q[0] * e1[2], q[0] * e1[1] - q[1] * e1[0]};
+    // e1 is on the equator: t in [0, pi] is one hemisphere, [pi, 2 pi] the other
+    for(int half = 0; half < 2; ++half) {
+      std::vector<std::pair<double, double>> arc;
+      double w_mid = 0;
+      for(int i = 0; i <= 90; ++i) {
+        const double t = CGAL_PI * (half + i / 90.0);
+        const double x = std::cos(t) * e1[0] + std::sin(t) * e2[0], y = std::cos(t) * e1[1] + std::sin(t) * e2[1];
+        if(i == 45) w_mid = std::sin(t) * e2[2];
+        arc.push_back({x, y});
+      }
+      const double cx = centre_of(w_mid);
+      for(auto& p : arc) p.first += cx;
+      svg.polyline(arc, "#5c6bc0", 0.5, "opacity=\"0.6\"");
+    }
+  }
+  auto twist_dot = [&](const Motion_2<K>& mo, double radius, const std::string& color, const std::string& tip) {
+    const typename K::Vector_3 t = twist_of(mo);
+    const auto u = display(CGAL::to_double(t.x()), CGAL::to_double(t.y()), CGAL::to_double(t.z()));
+    std::vector<double> centres;
+    if(mo.is_rotation()) centres.push_back(centre_of(u[2]));
+    else centres = {-gap, gap}; // a translation is on both rims
+    for(double c : centres) svg.circle(c + u[0], u[1], radius, color, color == "#9e9e9e" ? "none" : "#111", tip);
+    return std::make_pair(centres.front() + u[0], u[1]);
+  };
+  for(const auto& m : r.maximal_motions) twist_dot(m, 1.4, "#9e9e9e", "");
+  for(std::size_t i = 0; i < r.cover.cover.size(); ++i) {
+    const std::size_t s = r.cover.cover[i];
+    const auto at = twist_dot(r.maximal_motions[s], 5, internal::cover_color(i),
+                              "set " + std::to_string(i + 1) + ": " + std::to_string(r.maximal_sets[s].count()) + " contacts");
+    svg.label(svg.px(at.first) + 6, svg.py(at.second) - 6, std::to_string(i + 1), 12, "#111", "bold");
+  }
+  svg.label(16, 22, title + " (" + std::to_string(rows.representative.size()) + " great circles m.u = 0)", 14, "#111", "bold");
+  svg.label(16, 40, "left: w > 0 (ccw), right: w < 0 (cw), both seen from w > 0; rims: translations; grey: twists of the " +
+                    std::to_string(r.maximal_sets.size()) + " maximal sets", 12);
+  double x = 16;
+  for(std::size_t i = 0; i < r.cover.cover.size(); ++i) {
+    if(i > 0 && i % 6 == 0) x = 16;
+    x = svg.legend_entry(x, 58 + 18 * static_cast<double>(i / 6), internal::cover_color(i),
+                         "set " + std::to_string(i + 1) + " (" + std::to_string(r.maximal_sets[r.cover.cover[i]].count()) + ")", true);
+  }
   svg.write(os);
 }
 

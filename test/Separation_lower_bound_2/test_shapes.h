@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Seeded random polygons and maximal families as sets of contact ids, shared by the
+// lower-bound test programs.
+#ifndef DIVSEP_TEST_SHAPES_H
+#define DIVSEP_TEST_SHAPES_H
+
+#include <CGAL/Separation_lower_bound_2/Set_cover.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace divsep_test {
+
+namespace SLB = CGAL::Separation_lower_bound_2;
+
+inline std::set<std::vector<std::size_t>> as_id_sets(const std::vector<SLB::Bitset>& sets)
+{
+  std::set<std::vector<std::size_t>> out;
+  for(const auto& s : sets) {
+    std::vector<std::size_t> ids;
+    for(std::size_t i = s.find_first(); i != SLB::Bitset::npos; i = s.find_next(i)) ids.push_back(i);
+    out.insert(ids);
+  }
+  return out;
+}
+
+inline std::string polygon_wkt(const std::vector<std::pair<long, long>>& pts)
+{
+  std::ostringstream os;
+  os << "POLYGON((";
+  for(std::size_t i = 0; i <= pts.size(); ++i)
+    os << (i ? ", " : "") << pts[i % pts.size()].first << " " << pts[i % pts.size()].second;
+  os << "))";
+  return os.str();
+}
+
+// A random star-shaped polygon with integer vertices (distinct angles around the origin).
+inline std::string random_star(std::mt19937& rng, int n)
+{
+  std::uniform_real_distribution<double> angle(0, 2 * 3.14159265358979);
+  std::uniform_int_distribution<int> radius(3, 20);
+  std::vector<double> a;
+  for(int i = 0; i < n; ++i) a.push_back(angle(rng));
+  std::sort(a.begin(), a.end());
+  std::vector<std::pair<long, long>> pts;
+  for(double t : a) {
+    const int r = radius(rng);
+    std::pair<long, long> p{std::lround(r * std::cos(t)), std::lround(r * std::sin(t))};
+    if(pts.empty() || pts.back() != p) pts.push_back(p);
+  }
+  return polygon_wkt(pts);
+}
+
+// A random rectilinear "histogram" polygon: columns of random heights on a base.
+inline std::string random_histogram(std::mt19937& rng, int columns)
+{
+  std::uniform_int_distribution<int> height(1, 4);
+  std::vector<std::pair<long, long>> pts{{0, 0}, {columns, 0}};
+  for(int i = columns - 1; i >= 0; --i) {
+    const int h = height(rng);
+    pts.push_back({i + 1, h});
+    pts.push_back({i, h});
+  }
+  return polygon_wkt(pts);
+}
+
+} // namespace divsep_test
+
+#endif // DIVSEP_TEST_SHAPES_H
