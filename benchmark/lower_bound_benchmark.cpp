@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Benchmark of the exact graphical lower bound (package 1).
+// Benchmark of the exact lower bound (package 1), graphical and linear-algebraic methods.
 //
 //   lower_bound_benchmark table DATA_DIR     the bundled shapes (both vertex models, K = 3 and 5)
-//                                            next to the paper's Table I, then the real outlines
+//                                            next to the paper's Table I, then the real outlines;
+//                                            each row by both methods, their maximal sets compared
+//   lower_bound_benchmark methods N [SEED]   one random star with N edges: seconds of the four
+//                                            candidate engines to the maximal sets (pairs only up
+//                                            to 128 edges), then the cover
 //   lower_bound_benchmark scaling N [SEED]   one random star-shaped polygon with N edges frozen in
 //                                            ice: seconds per stage and the peak memory of the process
 //   lower_bound_benchmark star N [SEED]      the WKT of that polygon (to run divsep on it)
@@ -44,9 +48,11 @@ double peak_mib()
   return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
-SLB::Lower_bound_2<K> run(const SLB::Interlocked_pair_2<K>& pair, SLB::Vertex_model model, std::size_t k, double limit)
+SLB::Lower_bound_2<K> run(const SLB::Interlocked_pair_2<K>& pair, SLB::Vertex_model model, std::size_t k, double limit,
+                          SLB::Candidate_engine engine = SLB::Candidate_engine::line_walk)
 {
   SLB::Lower_bound_options o;
+  o.engine = engine;
   o.vertex_model = model;
   o.points_per_edge = k;
   o.cover.time_limit_seconds = limit;
@@ -59,19 +65,31 @@ SLB::Lower_bound_2<K> run(const SLB::Interlocked_pair_2<K>& pair, SLB::Vertex_mo
   return r;
 }
 
-std::string row(const std::string& name, std::size_t edges, const SLB::Lower_bound_2<K>& r)
+std::vector<SLB::Bitset> sorted_sets(std::vector<SLB::Bitset> v)
 {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %zu | %s | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %.3f |", name.c_str(),
-                edges, SLB::to_string(r.vertex_model), r.points_per_edge, r.contacts.size(), r.lines,
-                r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
-                r.cover.optimal ? "yes" : "no", r.seconds_total);
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// One instance by both methods (graphical: line walk; algebraic: cone arrangement).
+std::string row(const std::string& name, const SLB::Interlocked_pair_2<K>& pair, SLB::Vertex_model model, std::size_t k)
+{
+  const auto r = run(pair, model, k, 600);
+  const auto a = run(pair, model, k, 600, SLB::Candidate_engine::cone_arrangement);
+  const bool same = a.lower_bound == r.lower_bound && sorted_sets(a.maximal_sets) == sorted_sets(r.maximal_sets);
+  char buf[640];
+  std::snprintf(buf, sizeof buf, "| %s | %zu | %s | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %.3f | %zu | %zu | %.3f | %s |",
+                name.c_str(), pair.atomic().size(), SLB::to_string(r.vertex_model), r.points_per_edge, r.contacts.size(),
+                r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
+                r.cover.optimal ? "yes" : "no", r.seconds_total, a.arrangement_vertices, a.maximal_sets.size(),
+                a.seconds_total, same ? "yes" : "NO");
   return buf;
 }
 
 const char* header =
-  "| shape | edges of A | vertex model | K | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | exact | seconds |\n"
-  "|---|---|---|---|---|---|---|---|---|---|---|---|";
+  "| shape | edges of A | vertex model | K | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | exact | seconds "
+  "| algebraic: sphere vertices | algebraic: maximal sets | algebraic: seconds | same sets and bound |\n"
+  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|";
 
 int table(const std::string& dir)
 {
@@ -84,7 +102,7 @@ int table(const std::string& dir)
   for(const std::string name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(dir + "/" + name + ".wkt");
     for(auto model : {SLB::Vertex_model::strong, SLB::Vertex_model::paper})
-      for(std::size_t k : {3, 5}) std::cout << row(name, pair.atomic().size(), run(pair, model, k, 600)) << std::endl;
+      for(std::size_t k : {3, 5}) std::cout << row(name, pair, model, k) << std::endl;
   }
   std::cout << "\n## Real outlines (examples/data/real), strong model, K = 3\n\n" << header << "\n";
   std::vector<std::string> files;
@@ -93,8 +111,7 @@ int table(const std::string& dir)
   std::sort(files.begin(), files.end());
   for(const std::string& f : files) {
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(f);
-    std::cout << row(std::filesystem::path(f).stem().string(), pair.atomic().size(),
-                     run(pair, SLB::Vertex_model::strong, 3, 600)) << std::endl;
+    std::cout << row(std::filesystem::path(f).stem().string(), pair, SLB::Vertex_model::strong, 3) << std::endl;
   }
   return 0;
 }
@@ -131,6 +148,54 @@ int scaling(int n, unsigned seed, double limit)
               r.cover.timed_out ? "yes" : "no", r.seconds_arrangement + r.seconds_candidates, r.seconds_cover,
               r.seconds_total, peak_mib());
   return 0;
+}
+
+// One random star by the four candidate engines: seconds to enumerate the candidates and reduce
+// them to the maximal sets (arrangement construction included), whether all engines found the
+// same maximal sets, then the set cover (solved once: it does not depend on the engine) and the
+// total of the default engine.
+int methods(int n, unsigned seed)
+{
+  const SLB::Interlocked_pair_2<K> pair(random_star(n, seed));
+  const auto r = run(pair, SLB::Vertex_model::strong, 3, 60);
+  const auto& contacts = r.contacts;
+  std::vector<double> secs;
+  std::vector<std::size_t> vertices;
+  bool same = true;
+  auto time_family = [&](auto enumerate, std::size_t vertex_count_hint) {
+    const auto t = std::chrono::steady_clock::now();
+    const auto family = enumerate();
+    secs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+    same = same && sorted_sets(family.first.sets) == sorted_sets(r.maximal_sets);
+    vertices.push_back(family.second ? family.second : vertex_count_hint);
+  };
+  time_family([&] {
+    SLB::Normal_line_walk_2<K> w(contacts);
+    auto f = SLB::maximal_family<K>(contacts.size(), [&](auto g) { w.for_each_candidate(g); });
+    return std::make_pair(std::move(f), w.number_of_vertices());
+  }, 0);
+  time_family([&] {
+    SLB::Normal_line_arrangement_2<K> a(contacts);
+    auto f = SLB::maximal_family<K>(contacts.size(), [&](auto g) { a.for_each_candidate(g); });
+    return std::make_pair(std::move(f), a.number_of_vertices());
+  }, 0);
+  time_family([&] {
+    SLB::Twist_cone_arrangement_2<K> c(contacts);
+    auto f = SLB::maximal_family<K>(contacts.size(), [&](auto g) { c.for_each_candidate(g); });
+    return std::make_pair(std::move(f), c.number_of_vertices());
+  }, 0);
+  if(n <= 128)
+    time_family([&] {
+      auto f = SLB::maximal_family<K>(contacts.size(), [&](auto g) { SLB::for_each_null_space_candidate(contacts, g); });
+      return std::make_pair(std::move(f), std::size_t(0));
+    }, 0);
+  std::printf("| %d | %zu | %zu | %zu |", n, contacts.size(), r.maximal_sets.size(), r.lower_bound);
+  for(std::size_t i = 0; i < 4; ++i) {
+    if(i < secs.size()) std::printf(" %.3f |", secs[i]);
+    else std::printf(" - |");
+  }
+  std::printf(" %zu | %zu | %s | %.3f | %.3f |\n", vertices[0], vertices[2], same ? "yes" : "NO", r.seconds_cover, r.seconds_total);
+  return same ? 0 : 3;
 }
 
 // The same minimum set cover solved by our branch and bound and by GLPK's MIP solver through
@@ -187,6 +252,8 @@ int main(int argc, char** argv)
       std::cout << "\n";
       return 0;
     }
+    if(mode == "methods" && argc > 2)
+      return methods(std::stoi(argv[2]), argc > 3 ? static_cast<unsigned>(std::stoul(argv[3])) : 1u);
     if(mode == "cover-compare" && argc > 2) return cover_compare(std::vector<std::string>(argv + 2, argv + argc));
     if(mode == "scaling" && argc > 2)
       return scaling(std::stoi(argv[2]), argc > 3 ? static_cast<unsigned>(std::stoul(argv[3])) : 1u,
@@ -195,6 +262,6 @@ int main(int argc, char** argv)
     std::cerr << "invalid input: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "usage: lower_bound_benchmark table DATA_DIR | scaling N [SEED] [COVER_SECONDS] | star N [SEED] | cover-compare FILE...\n";
+  std::cerr << "usage: lower_bound_benchmark table DATA_DIR | scaling N [SEED] [COVER_SECONDS] | methods N [SEED] | star N [SEED] | cover-compare FILE...\n";
   return 2;
 }

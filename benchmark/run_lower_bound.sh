@@ -8,12 +8,29 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build --target lower_bound_benchmark > /dev/null
 out=benchmark/RESULTS-lower-bound.md
 {
-  echo "# Lower bound benchmark (graphical method, exact)"
+  echo "# Lower bound benchmark (graphical and linear-algebraic methods, exact)"
   echo
   echo "Produced by \`bash benchmark/run_lower_bound.sh $max\` on $(nproc) cores, $(date -u +%Y-%m-%d)."
   echo "CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."
   echo
+  echo "Columns up to 'seconds': the graphical method (Normal_line_walk_2). The 'algebraic' columns: the same"
+  echo "instance by the linear-algebraic method (Twist_cone_arrangement_2, vertices on the sphere), and whether"
+  echo "both found the same maximal sets and the same bound. Seconds: whole computation to the certified bound."
+  echo
   build/bin/lower_bound_benchmark table examples/data
+  echo
+  echo "## Graphical against algebraic by size: random star-shaped polygons in ice (seed 1), strong model, K = 3"
+  echo
+  echo "Seconds of each candidate engine from the contact points to the maximal sets (arrangement construction"
+  echo "included): lines and arrangement are the graphical method, cones and pairs (the paper's Algorithm 2, only up"
+  echo "to 128 edges) the algebraic one. The set cover does not depend on the engine: solved once (cover s, time"
+  echo "limit 60 s), total s is the whole run with the default engine (lines)."
+  echo
+  echo "| edges | contacts | maximal sets | lower bound | lines s | arrangement s | cones s | pairs s | plane vertices | sphere vertices | same sets | cover s | total s |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  for n in 16 32 64 128 256; do
+    build/bin/lower_bound_benchmark methods "$n" 1
+  done
   echo
   echo "## Set cover: our branch and bound against GLPK's MIP solver (CGAL::GLPK_mixed_integer_program_traits)"
   echo

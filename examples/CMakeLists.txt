@@ -7,7 +7,7 @@ target_link_libraries(divsep_cli PRIVATE divsep::divsep Boost::program_options d
 install(TARGETS divsep_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Small CGAL-style example programs, one call each; CTest runs them on the bundled data.
-foreach(example contacts_2 lower_bound_2)
+foreach(example contacts_2 lower_bound_2 algebraic_lower_bound_2)
   add_executable(${example} Separation_lower_bound_2/${example}.cpp)
   set_target_properties(${example} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   target_link_libraries(${example} PRIVATE divsep::divsep divsep_warnings)

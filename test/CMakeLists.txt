@@ -27,6 +27,11 @@ set_tests_properties(example_contacts_2 PROPERTIES
 add_test(NAME example_lower_bound_2 COMMAND lower_bound_2)
 set_tests_properties(example_lower_bound_2 PROPERTIES PASS_REGULAR_EXPRESSION "needs at least [0-9]+ pieces .*certificate valid")
 
+# the four-notch shape of Fig. 6(a): four pieces (Theorem 3), by the algebraic method
+add_test(NAME example_algebraic_lower_bound_2 COMMAND algebraic_lower_bound_2)
+set_tests_properties(example_algebraic_lower_bound_2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "great circles, [0-9]+ vertices on the sphere; B needs at least [4-9] pieces, certificate valid")
+
 # --- the package: install, then find_package(divsep) from a project of its own ---
 add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
