@@ -327,3 +327,98 @@ TEST_CASE("lower-bound JSON carries the certificate", "[lower-bound][json]")
   CHECK_THAT(j, Catch::Contains("\"type\":\"rotation\"") || Catch::Contains("\"type\":\"translation\""));
   CHECK(std::count(j.begin(), j.end(), '{') == std::count(j.begin(), j.end(), '}'));
 }
+
+// ---------------------------------------------------------------------------------------------
+// The floating-point baselines of the exactness benchmark (benchmark/float_baselines.h) and
+// their exact judge.
+
+#include "../../benchmark/float_baselines.h"
+
+namespace {
+
+// A comb with integer vertices: with K = 3 every contact, normal and crossing of normal lines is
+// a multiple of 1/2, so doubles make no error at all. Its exact bound and rounded contacts.
+struct Dyadic_comb
+{
+  typedef divsep_baseline::Double_kernel KD;
+  const Pair comb = SLB::read_interlocked_pair_wkt<K>(
+    "POLYGON((0 0, 2 0, 4 0, 7 0, 7 3, 6 3, 6 1, 5 1, 5 3, 4 3, 4 1, 3 1, 3 3, 2 3, 2 1, 1 1, 1 3, 0 3))");
+  const SLB::Lower_bound_2<K> exact = lower_bound(comb);
+  const std::vector<SLB::Contact_point_2<KD>> cd = divsep_baseline::rounded_contacts<KD>(exact.contacts);
+
+  divsep_baseline::Judgement judge(const SLB::Maximal_family_2<KD>& f) const
+  {
+    return divsep_baseline::judge<K>(exact.contacts, exact.maximal_sets, f, SC::Options(), 0);
+  }
+};
+
+} // namespace
+
+TEST_CASE("float baselines: where doubles are exact, float_pairwise is the exact method", "[baseline]")
+{
+  const Dyadic_comb d;
+  const auto& exact = d.exact;
+  const auto f = divsep_baseline::float_pairwise<Dyadic_comb::KD>(d.cd);
+  CHECK(as_id_sets(f.sets) == as_id_sets(exact.maximal_sets));
+  const auto j = d.judge(f);
+  CHECK(j.status == "ok");
+  CHECK(j.lower_bound == exact.lower_bound);
+  CHECK(j.invalid_cover == 0);
+  CHECK(j.invalid_sets == 0);
+  CHECK(j.unsound_sets == 0);
+  CHECK(j.missed == 0);
+  // the triangulated variant only samples triangle centroids: valid sets, but it misses some
+  const auto t = d.judge(divsep_baseline::float_triangulated<Dyadic_comb::KD>(d.cd));
+  CHECK(t.invalid_sets == 0);
+  CHECK(t.unsound_sets == 0);
+}
+
+TEST_CASE("float baselines: the judge catches invalid, unsound and missing sets", "[baseline]")
+{
+  typedef Dyadic_comb::KD KD;
+  const Dyadic_comb d;
+  const auto& exact = d.exact;
+  const auto& cd = d.cd;
+  const auto clean = divsep_baseline::float_pairwise<KD>(cd);
+  auto judge = [&](const SLB::Maximal_family_2<KD>& f) { return d.judge(f); };
+  {
+    // a set whose motion is replaced by a translation into the normal of one of its edge contacts
+    auto f = clean;
+    std::size_t s = 0, c = SLB::Bitset::npos;
+    for(; s < f.sets.size() && c == SLB::Bitset::npos; ++s)
+      for(std::size_t i = f.sets[s].find_first(); i != SLB::Bitset::npos; i = f.sets[s].find_next(i))
+        if(cd[i].kind == SLB::Contact_kind::edge) { c = i; break; }
+    REQUIRE(c != SLB::Bitset::npos);
+    --s;
+    f.motions[s] = SLB::Motion_2<KD>::translation(-cd[c].normals[0]);
+    const auto j = judge(f);
+    CHECK(j.invalid_sets == 1);
+    CHECK(j.unsound_sets == 0); // the set itself is still a feasible set (of its old motion)
+  }
+  {
+    // a set with every contact: no rigid motion frees it, and the "bound" drops to 1
+    auto f = clean;
+    SLB::Bitset all(exact.contacts.size());
+    all.set();
+    f.sets.push_back(all);
+    f.motions.push_back(SLB::Motion_2<KD>::translation(KD::Vector_2(0, 1)));
+    const auto j = judge(f);
+    CHECK(j.unsound_sets == 1);
+    CHECK(j.invalid_sets >= 1);
+    CHECK(j.lower_bound == 1);
+    CHECK(j.lower_bound < exact.lower_bound);
+  }
+  {
+    // one maximal set dropped: missed
+    auto f = clean;
+    f.sets.pop_back();
+    f.motions.pop_back();
+    CHECK(judge(f).missed == 1);
+  }
+  {
+    // a contact in no set: no cover, no bound
+    auto f = clean;
+    for(auto& s : f.sets) s[0] = false;
+    CHECK(judge(f).status == "a contact in no set");
+  }
+}
