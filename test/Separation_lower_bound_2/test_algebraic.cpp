@@ -11,7 +11,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "test_shapes.h"
+#include "test_support.h"
 
 #include <optional>
 #include <random>
@@ -80,10 +80,7 @@ SLB::Lower_bound_2<K> bound(const Pair& p, SLB::Candidate_engine engine, SLB::Ve
   SLB::Lower_bound_options o;
   o.engine = engine;
   o.vertex_model = model;
-  SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(p, o);
-  INFO("certificate: " << SLB::check_lower_bound_2(r));
-  CHECK(SLB::check_lower_bound_2(r).empty());
-  return r;
+  return checked_lower_bound(p, o);
 }
 
 SLB::Contact_point_2<K> contact(const Point& p, SLB::Contact_kind kind, std::vector<Vector> normals)
@@ -214,12 +211,8 @@ TEST_CASE("graphical = cone arrangement = null spaces on 216 seeded random polyg
     const bool histogram = i % 3 == 2;
     const std::string wkt = histogram ? random_histogram(rng, 2 + i % 5) : random_star(rng, 4 + i % 7);
     INFO(wkt);
-    std::optional<Pair> p;
-    try {
-      p.emplace(SLB::read_interlocked_pair_wkt<K>(wkt));
-    } catch(const SLB::Invalid_input&) {
-      continue; // rounding made the star polygon degenerate: skip it
-    }
+    const std::optional<Pair> p = random_pair<K>(wkt);
+    if(!p) continue; // rounding made the star polygon degenerate: skip it
     const SLB::Vertex_model model = i % 5 == 4 ? SLB::Vertex_model::split : (i % 2 ? SLB::Vertex_model::paper : SLB::Vertex_model::strong);
     check_methods_agree(*p, model, 2 + i % 2);
     ++tested;

@@ -10,7 +10,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "test_shapes.h"
+#include "test_support.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,10 +60,7 @@ SLB::Lower_bound_2<K> lower_bound(const Pair& p, SLB::Vertex_model model = SLB::
   SLB::Lower_bound_options o;
   o.vertex_model = model;
   o.points_per_edge = k;
-  SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(p, o);
-  INFO("certificate: " << SLB::check_lower_bound_2(r));
-  CHECK(SLB::check_lower_bound_2(r).empty());
-  return r;
+  return checked_lower_bound(p, o);
 }
 
 // Minimum cover by exhaustive search over subsets (small families only).
@@ -101,12 +98,8 @@ TEST_CASE("arrangement walk = pairwise enumeration on 150 seeded random polygons
   for(int i = 0; i < 150; ++i) {
     const std::string wkt = (i % 3 == 2) ? random_histogram(rng, 2 + i % 4) : random_star(rng, 4 + i % 6);
     INFO(wkt);
-    std::optional<Pair> p;
-    try {
-      p.emplace(SLB::read_interlocked_pair_wkt<K>(wkt));
-    } catch(const SLB::Invalid_input&) {
-      continue; // rounding made the star polygon degenerate: skip it
-    }
+    const std::optional<Pair> p = random_pair<K>(wkt);
+    if(!p) continue; // rounding made the star polygon degenerate: skip it
     check_walk_against_pairwise(*p, i % 2 ? SLB::Vertex_model::paper : SLB::Vertex_model::strong, 3);
     ++tested;
   }

@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Seeded random polygons and maximal families as sets of contact ids, shared by the
-// lower-bound test programs.
-#ifndef DIVSEP_TEST_SHAPES_H
-#define DIVSEP_TEST_SHAPES_H
+// Helpers shared by the lower-bound test programs: seeded random polygons, maximal families as
+// sets of contact ids, a lower bound whose certificate is checked on the way.
+#ifndef DIVSEP_TEST_SUPPORT_H
+#define DIVSEP_TEST_SUPPORT_H
 
-#include <CGAL/Separation_lower_bound_2/Set_cover.h>
+#include <CGAL/Separation_lower_bound_2/IO/WKT.h>
+#include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
+
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -70,6 +74,27 @@ inline std::string random_histogram(std::mt19937& rng, int columns)
   return polygon_wkt(pts);
 }
 
+// The pair of a random polygon's WKT, or nothing when rounding made the polygon degenerate
+template <class K>
+std::optional<SLB::Interlocked_pair_2<K>> random_pair(const std::string& wkt)
+{
+  try {
+    return SLB::read_interlocked_pair_wkt<K>(wkt);
+  } catch(const SLB::Invalid_input&) {
+    return std::nullopt;
+  }
+}
+
+// compute_lower_bound_2 with its certificate checked (a failed check is a test failure)
+template <class K>
+SLB::Lower_bound_2<K> checked_lower_bound(const SLB::Interlocked_pair_2<K>& p, const SLB::Lower_bound_options& o)
+{
+  SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(p, o);
+  INFO("certificate: " << SLB::check_lower_bound_2(r));
+  CHECK(SLB::check_lower_bound_2(r).empty());
+  return r;
+}
+
 } // namespace divsep_test
 
-#endif // DIVSEP_TEST_SHAPES_H
+#endif // DIVSEP_TEST_SUPPORT_H
