@@ -18,6 +18,7 @@ endfunction()
 divsep_add_test(test_input_model Separation_lower_bound_2/test_input_model.cpp)
 divsep_add_test(test_lower_bound Separation_lower_bound_2/test_lower_bound.cpp)
 divsep_add_test(test_algebraic Separation_lower_bound_2/test_algebraic.cpp)
+divsep_add_test(test_verify Disassembly_planning_2/test_verify.cpp)
 
 # --- example programs ---
 add_test(NAME example_contacts_2 COMMAND contacts_2)
@@ -113,6 +114,16 @@ divsep_cli_test(lower_bound_greedy 0 "-DSTDOUT_MATCH=certificate: checked exactl
 divsep_cli_test(lower_bound_files 0
   "-DEXPECT_FILES=${OUT}/lb.json@@${OUT}/lb.svg@@${OUT}/arr.svg"
   -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --json ${OUT}/lb.json --all-sets --svg ${OUT}/lb.svg --arrangement-svg ${OUT}/arr.svg)
+
+# verify: a valid plan, a plan whose move clips A, a plan for another instance, bad JSON
+set(PLANS ${DIVSEP_TEST_DATA}/plans)
+divsep_cli_test(verify_help 0 -DSTDOUT_MATCH=divsep-plan-1 -- verify --help)
+divsep_cli_test(verify_valid 0 "-DSTDOUT_MATCH=pieces: 2, parts: 2, moves: 3.valid: yes" -- verify ${PLANS}/slab.wkt ${PLANS}/slab_valid.json)
+divsep_cli_test(verify_clips_a 1 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=move 0 .piece 1 by .0, 10..: part 0 sweeps through A"
+  -- verify ${PLANS}/slab.wkt ${PLANS}/slab_clips_a.json)
+divsep_cli_test(verify_other_instance 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=is.not.for -- verify ${DIVSEP_DATA_DIR}/cavity.wkt ${PLANS}/slab_valid.json)
+divsep_cli_test(verify_bad_json 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=not.JSON -- verify ${PLANS}/slab.wkt ${PLANS}/bad.json)
+divsep_cli_test(verify_missing_plan 2 -DONE_LINE_STDERR=ON -- verify ${PLANS}/slab.wkt)
 
 # every bad input: exit code 1 and a one-line message naming the problem
 foreach(bad touching_self:not.simple bowtie:not.simple two_vertices:fewer.than.3 zero_area:zero.area

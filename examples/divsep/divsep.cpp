@@ -7,10 +7,12 @@
 //                     [--cover exact|lp|greedy] [--time-limit S] [--json F] [--svg F] [--arrangement-svg F]
 //                     [--sphere-svg F]
 //   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
+//   divsep verify IN.wkt PLAN.json
 //
 // Exit codes: 0 success, 1 invalid input (the message names the problem), 2 usage error.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Disassembly_planning_2.h>
 #include <CGAL/Separation_lower_bound_2.h>
 #include <CGAL/Separation_lower_bound_2/IO/JSON.h>
 #include <CGAL/Separation_lower_bound_2/IO/lower_bound_io.h>
@@ -28,6 +30,7 @@
 
 namespace po = boost::program_options;
 namespace SLB = CGAL::Separation_lower_bound_2;
+namespace DP = CGAL::Disassembly_planning_2;
 typedef CGAL::Exact_predicates_exact_constructions_kernel K;
 typedef K::FT FT;
 
@@ -52,6 +55,7 @@ const char* const main_help =
   "  lower-bound IN.wkt     a proven lower bound on the number of pieces of B, with its\n"
   "                         certificate (cover sets and their motions), checked exactly\n"
   "  generate leaves N      WKT of the paper's Theorem 3 shape with N notches\n"
+  "  verify IN.wkt PLAN     checks a disassembly plan (divsep-plan-1) exactly: exit 0 iff valid\n"
   "\n"
   "Input: WKT POLYGON (A; B is the square box around A minus A) or MULTIPOLYGON (A, then B with\n"
   "holes). Decimals are read exactly (0.1 is 1/10); n/d rationals are accepted too.\n"
@@ -376,6 +380,35 @@ int command_generate(const std::vector<std::string>& args)
 
 } // namespace
 
+int command_verify(const std::vector<std::string>& args)
+{
+  po::options_description opts("divsep verify IN.wkt PLAN.json\n\n"
+    "Checks a disassembly plan (format divsep-plan-1) exactly, independently of how it was made:\n"
+    "the plan is for the instance IN, its pieces tile B with convex parts, every move sweeps\n"
+    "clear of A and of the pieces still present, and every piece leaves the box. Exit 0 iff the\n"
+    "plan is valid; otherwise exit 1 and the first violation.\n\nOptions");
+  opts.add_options()("help,h", "this help");
+  po::options_description hidden;
+  hidden.add_options()("input", po::value<std::string>(), "instance")("plan", po::value<std::string>(), "plan");
+  po::positional_options_description pos;
+  pos.add("input", 1).add("plan", 1);
+  const po::variables_map vm = parse(args, opts, hidden, pos);
+  if(vm.count("help")) { std::cout << opts << "\n"; return 0; }
+  if(!vm.count("input") || !vm.count("plan")) throw Usage_error("verify needs an instance and a plan (divsep verify --help)");
+  const std::string input = vm["input"].as<std::string>(), plan_file = vm["plan"].as<std::string>();
+  const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input);
+  const DP::Plan_2<K> plan = DP::read_plan_json_file<K>(plan_file);
+  if(!DP::is_plan_for(plan, pair)) throw SLB::Invalid_input("the plan " + plan_file + " is not for " + input + ": its A or B differs");
+  const DP::Plan_verification v = DP::verify_plan_2(plan);
+  std::cout << "instance: " << input << "\nplan: " << plan_file << "\npieces: " << v.pieces << ", parts: " << v.parts
+            << ", moves: " << v.moves << "\nvalid: " << (v.valid ? "yes" : "no") << " (" << v.seconds << " s)\n";
+  if(!v.valid) {
+    std::cerr << "divsep: the plan is not valid: " << v.problem << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 int main(int argc, char** argv)
 {
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -388,6 +421,7 @@ int main(int argc, char** argv)
     if(command == "info") return command_info(args);
     if(command == "lower-bound") return command_lower_bound(args);
     if(command == "generate") return command_generate(args);
+    if(command == "verify") return command_verify(args);
     throw Usage_error("unknown command '" + command + "' (divsep --help lists the commands)");
   } catch(const Usage_error& e) {
     std::cerr << "divsep: usage error: " << e.what() << "\n";

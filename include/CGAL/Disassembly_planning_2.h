@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+//
+// Package 2, Disassembly_planning_2 (namespace CGAL::Disassembly_planning_2): the upper bound.
+// It includes package 1 (Separation_lower_bound_2), never the reverse. So far: the plan
+// (Plan_2.h), its exact verifier (verify_plan_2.h) and the "divsep-plan-1" JSON (IO/plan_io.h).
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_H
+
+#include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Disassembly_planning_2/verify_plan_2.h>
+#include <CGAL/Disassembly_planning_2/IO/plan_io.h>
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_H

@@ -1,0 +1,340 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_VERIFY_PLAN_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_VERIFY_PLAN_2_H
+
+#include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
+#include <CGAL/Separation_lower_bound_2/Invalid_input.h>
+#include <CGAL/Separation_lower_bound_2/exact_number_io.h>
+
+#include <CGAL/Bbox_2.h>
+#include <CGAL/Constrained_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <list>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The verdict of `verify_plan_2()`: `valid`, or the first violation found, in words.
+*/
+struct Plan_verification
+{
+  bool valid = false;
+  std::string problem;     ///< empty iff valid
+  std::size_t pieces = 0, parts = 0, moves = 0;
+  double seconds = 0;
+};
+
+namespace internal {
+
+template <class K>
+using Convex = std::vector<typename K::Point_2>; // counter-clockwise
+
+// Convex polygons with disjoint interiors have a separating line through an edge of one of
+// them: the other lies in the closed outer side of that edge. Exact (orientation only).
+template <class K>
+bool separated_by_an_edge_of(const Convex<K>& p, const Convex<K>& q)
+{
+  for(std::size_t i = 0; i < p.size(); ++i) {
+    const auto& a = p[i];
+    const auto& b = p[(i + 1) % p.size()];
+    bool outside = true;
+    for(const auto& v : q)
+      if(CGAL::orientation(a, b, v) == CGAL::LEFT_TURN) { outside = false; break; }
+    if(outside) return true;
+  }
+  return false;
+}
+
+template <class K>
+bool interiors_disjoint(const Convex<K>& p, const Convex<K>& q)
+{
+  return separated_by_an_edge_of<K>(p, q) || separated_by_an_edge_of<K>(q, p);
+}
+
+template <class K>
+CGAL::Bbox_2 bbox_of(const Convex<K>& p)
+{
+  CGAL::Bbox_2 b = p.front().bbox();
+  for(const auto& v : p) b += v.bbox();
+  return b;
+}
+
+// The triangles of the region at odd nesting depth of a set of disjoint rings: the interior
+// of A for {A}; the complement of B inside the frame for {frame, B's outer ring, B's holes}.
+template <class K>
+std::vector<Convex<K>> odd_depth_triangles(const std::vector<std::vector<typename K::Point_2>>& rings)
+{
+  struct Depth { int level = -1; };
+  typedef CGAL::Triangulation_vertex_base_2<K> Vb;
+  typedef CGAL::Triangulation_face_base_with_info_2<Depth, K> Fbi;
+  typedef CGAL::Constrained_triangulation_face_base_2<K, Fbi> Fb;
+  typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
+  typedef CGAL::Constrained_triangulation_2<K, Tds> CT;
+  CT ct;
+  for(const auto& r : rings)
+    for(std::size_t i = 0; i < r.size(); ++i) ct.insert_constraint(r[i], r[(i + 1) % r.size()]);
+  // flood the faces, the depth growing by one across each constrained edge
+  std::list<typename CT::Edge> border;
+  auto flood = [&](typename CT::Face_handle start, int level) {
+    if(start->info().level != -1) return;
+    std::list<typename CT::Face_handle> queue{start};
+    while(!queue.empty()) {
+      auto f = queue.front();
+      queue.pop_front();
+      if(f->info().level != -1) continue;
+      f->info().level = level;
+      for(int i = 0; i < 3; ++i) {
+        auto n = f->neighbor(i);
+        if(n->info().level != -1) continue;
+        if(ct.is_constrained(typename CT::Edge(f, i))) border.push_back(typename CT::Edge(f, i));
+        else queue.push_back(n);
+      }
+    }
+  };
+  flood(ct.infinite_face(), 0);
+  while(!border.empty()) {
+    const auto e = border.front();
+    border.pop_front();
+    auto n = e.first->neighbor(e.second);
+    if(n->info().level == -1) flood(n, e.first->info().level + 1);
+  }
+  std::vector<Convex<K>> out;
+  for(auto f = ct.finite_faces_begin(); f != ct.finite_faces_end(); ++f)
+    if(f->info().level % 2 == 1) out.push_back({f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()});
+  return out;
+}
+
+// Convex polygons with their boxes, and the indices of those whose box meets a query box.
+template <class K>
+struct Boxed
+{
+  std::vector<Convex<K>> polygons;
+  std::vector<CGAL::Bbox_2> boxes;
+
+  void add(Convex<K> p)
+  {
+    boxes.push_back(bbox_of<K>(p));
+    polygons.push_back(std::move(p));
+  }
+
+  // the first polygon whose interior meets q's, or npos
+  std::size_t first_overlap(const Convex<K>& q) const
+  {
+    const CGAL::Bbox_2 b = bbox_of<K>(q);
+    for(std::size_t i = 0; i < polygons.size(); ++i)
+      if(CGAL::do_overlap(b, boxes[i]) && !interiors_disjoint<K>(polygons[i], q)) return i;
+    return static_cast<std::size_t>(-1);
+  }
+};
+
+template <class K>
+std::string text(const typename K::Vector_2& v)
+{
+  return "(" + Separation_lower_bound_2::to_exact_string(v.x()) + ", " + Separation_lower_bound_2::to_exact_string(v.y()) + ")";
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+
+Verifies a plan exactly, independently of how it was made, and reports the first violation
+(DESIGN §4.8 and §6). It reads only A, B, the box, the pieces and the moves, and checks:
+- A and B form a valid interlocked pair and lie in the box;
+- every part is a simple, convex, counter-clockwise polygon of positive area;
+- the pieces tile B: no two parts overlap (interiors), every part lies in B, and their areas
+  add up to B's (so that no gap is left);
+- every move sweeps each part of the moving piece (the convex hull of the part and its
+  translate) without meeting the interior of A or of any part of a piece still present;
+- every piece is gone in the end: all its parts in one closed half-plane beyond a box side.
+
+Only orientation predicates and exact sums of areas are used; boxes filter the pairs.
+*/
+template <class K>
+Plan_verification verify_plan_2(const Plan_2<K>& plan)
+{
+  typedef typename K::Point_2 Point;
+  typedef internal::Convex<K> Convex;
+  const auto t0 = std::chrono::steady_clock::now();
+  Plan_verification v;
+  v.pieces = plan.pieces.size();
+  v.moves = plan.moves.size();
+  auto fail = [&](std::string why) {
+    v.valid = false;
+    v.problem = std::move(why);
+    v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return v;
+  };
+  // the instance
+  try {
+    Separation_lower_bound_2::Interlocked_pair_2<K> pair(plan.atomic, plan.divisible);
+  } catch(const Separation_lower_bound_2::Invalid_input& e) {
+    return fail(std::string("the plan's A and B are not a valid instance: ") + e.what());
+  }
+  const auto& box = plan.box;
+  if(!(box.xmin() < box.xmax() && box.ymin() < box.ymax())) return fail("the box is empty");
+  auto in_box = [&](const CGAL::Polygon_2<K>& p) {
+    for(const Point& q : p.vertices())
+      if(box.has_on_unbounded_side(q)) return false;
+    return true;
+  };
+  if(!in_box(plan.atomic) || !in_box(plan.divisible.outer_boundary())) return fail("A and B do not lie in the box");
+  // the parts
+  std::map<std::size_t, std::size_t> index; // piece id -> position
+  std::vector<std::vector<Convex>> parts(plan.pieces.size());
+  typename K::FT parts_area = 0;
+  for(std::size_t i = 0; i < plan.pieces.size(); ++i) {
+    const auto& piece = plan.pieces[i];
+    const std::string name = "piece " + std::to_string(piece.id);
+    if(!index.emplace(piece.id, i).second) return fail("two pieces are called " + std::to_string(piece.id));
+    if(piece.parts.empty()) return fail(name + " has no parts");
+    for(std::size_t j = 0; j < piece.parts.size(); ++j) {
+      const CGAL::Polygon_2<K>& p = piece.parts[j];
+      const std::string part = name + ", part " + std::to_string(j);
+      if(p.size() < 3) return fail(part + " has fewer than 3 vertices");
+      if(!p.is_simple()) return fail(part + " is not simple");
+      if(!p.is_convex()) return fail(part + " is not convex");
+      if(p.orientation() != CGAL::COUNTERCLOCKWISE) return fail(part + " is not counter-clockwise (or has no area)");
+      parts_area += p.area();
+      parts[i].push_back(Convex(p.vertices_begin(), p.vertices_end()));
+      ++v.parts;
+    }
+  }
+  // tiling: pairwise interior-disjoint, inside B, and as large as B
+  {
+    internal::Boxed<K> placed;
+    std::vector<std::pair<std::size_t, std::size_t>> owner;
+    for(std::size_t i = 0; i < parts.size(); ++i)
+      for(std::size_t j = 0; j < parts[i].size(); ++j) {
+        const std::size_t hit = placed.first_overlap(parts[i][j]);
+        if(hit != static_cast<std::size_t>(-1))
+          return fail("piece " + std::to_string(plan.pieces[i].id) + ", part " + std::to_string(j) + " overlaps piece " +
+                      std::to_string(plan.pieces[owner[hit].first].id) + ", part " + std::to_string(owner[hit].second));
+        placed.add(parts[i][j]);
+        owner.push_back({i, j});
+      }
+    // the complement of B inside a frame around everything
+    CGAL::Bbox_2 all = plan.divisible.outer_boundary().bbox() + box.bbox();
+    for(const auto& b : placed.boxes) all += b;
+    const typename K::FT x0 = std::floor(all.xmin()) - 1, y0 = std::floor(all.ymin()) - 1, x1 = std::ceil(all.xmax()) + 1,
+                         y1 = std::ceil(all.ymax()) + 1;
+    std::vector<std::vector<Point>> rings{{Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)},
+                                          {plan.divisible.outer_boundary().vertices_begin(), plan.divisible.outer_boundary().vertices_end()}};
+    for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) rings.push_back({h->vertices_begin(), h->vertices_end()});
+    internal::Boxed<K> outside_b;
+    for(auto& t : internal::odd_depth_triangles<K>(rings)) outside_b.add(std::move(t));
+    for(std::size_t k = 0; k < placed.polygons.size(); ++k)
+      if(outside_b.first_overlap(placed.polygons[k]) != static_cast<std::size_t>(-1))
+        return fail("piece " + std::to_string(plan.pieces[owner[k].first].id) + ", part " + std::to_string(owner[k].second) +
+                    " is not inside B");
+    typename K::FT b_area = CGAL::abs(plan.divisible.outer_boundary().area());
+    for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) b_area -= CGAL::abs(h->area());
+    if(parts_area != b_area)
+      return fail("the pieces do not tile B: their area is " + Separation_lower_bound_2::to_exact_string(parts_area) + ", B's is " +
+                  Separation_lower_bound_2::to_exact_string(b_area) + " (a gap)");
+  }
+  // the moves
+  internal::Boxed<K> a_triangles;
+  for(auto& t : internal::odd_depth_triangles<K>({{plan.atomic.vertices_begin(), plan.atomic.vertices_end()}})) a_triangles.add(std::move(t));
+  std::vector<bool> gone(parts.size(), false);
+  auto beyond_a_side = [&](const std::vector<Convex>& ps) {
+    bool left = true, right = true, below = true, above = true;
+    for(const auto& p : ps)
+      for(const Point& q : p) {
+        left = left && q.x() <= box.xmin();
+        right = right && q.x() >= box.xmax();
+        below = below && q.y() <= box.ymin();
+        above = above && q.y() >= box.ymax();
+      }
+    return left || right || below || above;
+  };
+  for(std::size_t m = 0; m < plan.moves.size(); ++m) {
+    const auto& mv = plan.moves[m];
+    const auto it = index.find(mv.piece);
+    const std::string name = "move " + std::to_string(m) + " (piece " + std::to_string(mv.piece) + " by " + internal::text<K>(mv.translation) + ")";
+    if(it == index.end()) return fail(name + ": there is no such piece");
+    const std::size_t i = it->second;
+    if(gone[i]) continue; // out of the box already: nothing left to hit
+    for(std::size_t j = 0; j < parts[i].size(); ++j) {
+      std::vector<Point> both(parts[i][j]);
+      for(const Point& q : parts[i][j]) both.push_back(q + mv.translation);
+      Convex swept;
+      CGAL::convex_hull_2(both.begin(), both.end(), std::back_inserter(swept));
+      if(a_triangles.first_overlap(swept) != static_cast<std::size_t>(-1)) return fail(name + ": part " + std::to_string(j) + " sweeps through A");
+      for(std::size_t o = 0; o < parts.size(); ++o) {
+        if(o == i || gone[o]) continue;
+        for(std::size_t k = 0; k < parts[o].size(); ++k)
+          if(CGAL::do_overlap(internal::bbox_of<K>(swept), internal::bbox_of<K>(parts[o][k])) &&
+             !internal::interiors_disjoint<K>(swept, parts[o][k]))
+            return fail(name + ": part " + std::to_string(j) + " sweeps through piece " + std::to_string(plan.pieces[o].id) +
+                        ", part " + std::to_string(k));
+      }
+    }
+    for(auto& p : parts[i])
+      for(Point& q : p) q = q + mv.translation;
+    gone[i] = beyond_a_side(parts[i]);
+  }
+  for(std::size_t i = 0; i < parts.size(); ++i)
+    if(!gone[i]) return fail("piece " + std::to_string(plan.pieces[i].id) + " never leaves the box");
+  v.valid = true;
+  v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return v;
+}
+
+namespace internal {
+
+// the same cyclic sequence of vertices, in either direction
+template <class K>
+bool same_ring(const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& b)
+{
+  const std::size_t n = a.size();
+  if(b.size() != n) return false;
+  for(std::size_t s = 0; s < n; ++s)
+    for(bool forward : {true, false}) {
+      bool same = true;
+      for(std::size_t i = 0; i < n && same; ++i)
+        same = a.vertex(static_cast<int>(i)) == b.vertex(static_cast<int>(forward ? (s + i) % n : (s + n - i) % n));
+      if(same) return true;
+    }
+  return false;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+True iff the plan's A and B are those of `pair`: the same rings (up to the first vertex and
+the orientation), B's holes in any order.
+*/
+template <class K>
+bool is_plan_for(const Plan_2<K>& plan, const Separation_lower_bound_2::Interlocked_pair_2<K>& pair)
+{
+  if(!internal::same_ring(plan.atomic, pair.atomic())) return false;
+  if(!internal::same_ring(plan.divisible.outer_boundary(), pair.divisible().outer_boundary())) return false;
+  if(plan.divisible.number_of_holes() != pair.divisible().number_of_holes()) return false;
+  for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) {
+    bool found = false;
+    for(auto g = pair.divisible().holes_begin(); g != pair.divisible().holes_end() && !found; ++g) found = internal::same_ring(*h, *g);
+    if(!found) return false;
+  }
+  return true;
+}
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_VERIFY_PLAN_2_H

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of the exact plan verifier (package 2): hand-made plans whose validity is evident
+// from the geometry, each invalid one with the violation the verifier must name.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Disassembly_planning_2.h>
+
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+typedef K::FT FT;
+typedef K::Point_2 Point;
+typedef K::Vector_2 Vector;
+namespace DP = CGAL::Disassembly_planning_2;
+namespace SLB = CGAL::Separation_lower_bound_2;
+typedef DP::Plan_2<K> Plan;
+
+namespace {
+
+CGAL::Polygon_2<K> rect(FT x0, FT y0, FT x1, FT y1)
+{
+  CGAL::Polygon_2<K> p;
+  p.push_back(Point(x0, y0));
+  p.push_back(Point(x1, y0));
+  p.push_back(Point(x1, y1));
+  p.push_back(Point(x0, y1));
+  return p;
+}
+
+// A = [0, 4] x [0, 2] on a slab of ice B = [-1, 5] x [-3, 0]; box [-2, 6] x [-4, 4]
+Plan slab(std::vector<std::vector<CGAL::Polygon_2<K>>> pieces, std::vector<std::pair<std::size_t, Vector>> moves)
+{
+  Plan p;
+  p.atomic = rect(0, 0, 4, 2);
+  p.divisible = CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0));
+  p.box = CGAL::Iso_rectangle_2<K>(Point(-2, -4), Point(6, 4));
+  for(std::size_t i = 0; i < pieces.size(); ++i) p.pieces.push_back({i, pieces[i]});
+  for(const auto& m : moves) p.moves.push_back({m.first, m.second});
+  return p;
+}
+
+std::string problem(const Plan& p)
+{
+  const DP::Plan_verification v = DP::verify_plan_2(p);
+  CHECK(v.valid == v.problem.empty());
+  return v.problem;
+}
+
+} // namespace
+
+TEST_CASE("verifier: valid plans", "[verify]")
+{
+  // one piece, straight down and out
+  CHECK(problem(slab({{rect(-1, -3, 5, 0)}}, {{0, Vector(0, -5)}})) == "");
+  // two pieces, one of them in two parts, leaving by different sides; a move along A's edge
+  // (touching, not entering) is allowed
+  CHECK(problem(slab({{rect(-1, -3, 2, 0)}, {rect(2, -3, 5, -1), rect(2, -1, 5, 0)}},
+                     {{1, Vector(4, 0)}, {0, Vector(0, -2)}, {0, Vector(-4, 0)}})) == "");
+  // the right piece first slides right along A's bottom edge, then goes up beyond the top side
+  CHECK(problem(slab({{rect(-1, -3, 2, 0)}, {rect(2, -3, 5, 0)}}, {{1, Vector(2, 0)}, {1, Vector(0, 10)}, {0, Vector(-10, 0)}})) == "");
+}
+
+TEST_CASE("verifier: each violation named", "[verify]")
+{
+  // a move that clips A
+  CHECK_THAT(problem(slab({{rect(-1, -3, 5, 0)}}, {{0, Vector(0, 1)}})), Catch::Contains("sweeps through A"));
+  // a move through another piece
+  CHECK_THAT(problem(slab({{rect(-1, -3, 2, 0)}, {rect(2, -3, 5, 0)}}, {{1, Vector(-10, 0)}, {0, Vector(0, -5)}})),
+             Catch::Contains("sweeps through piece 0"));
+  // a piece that never leaves
+  CHECK_THAT(problem(slab({{rect(-1, -3, 5, 0)}}, {{0, Vector(0, -1)}})), Catch::Contains("piece 0 never leaves the box"));
+  CHECK_THAT(problem(slab({{rect(-1, -3, 2, 0)}, {rect(2, -3, 5, 0)}}, {{0, Vector(0, -5)}})), Catch::Contains("piece 1 never leaves"));
+  // overlapping pieces
+  CHECK_THAT(problem(slab({{rect(-1, -3, 3, 0)}, {rect(2, -3, 5, 0)}}, {})), Catch::Contains("overlaps piece 0"));
+  // a gap: the pieces do not tile B
+  CHECK_THAT(problem(slab({{rect(-1, -3, 2, 0)}, {rect(FT(5) / 2, -3, 5, 0)}}, {{0, Vector(0, -5)}, {1, Vector(0, -5)}})),
+             Catch::Contains("do not tile B"));
+  // a part outside B (here: into A)
+  CHECK_THAT(problem(slab({{rect(-1, -3, 5, 1)}}, {{0, Vector(0, -9)}})), Catch::Contains("not inside B"));
+  // a non-convex part: an L
+  CGAL::Polygon_2<K> l;
+  for(const Point& q : {Point(-1, -3), Point(5, -3), Point(5, 0), Point(2, 0), Point(2, -1), Point(-1, -1)}) l.push_back(q);
+  CHECK_THAT(problem(slab({{l, rect(-1, -1, 2, 0)}}, {{0, Vector(0, -9)}})), Catch::Contains("is not convex"));
+  // a clockwise part
+  CGAL::Polygon_2<K> cw = rect(-1, -3, 5, 0);
+  cw.reverse_orientation();
+  CHECK_THAT(problem(slab({{cw}}, {{0, Vector(0, -5)}})), Catch::Contains("counter-clockwise"));
+  // a move of a piece that does not exist, two pieces with one name
+  CHECK_THAT(problem(slab({{rect(-1, -3, 5, 0)}}, {{3, Vector(0, -5)}})), Catch::Contains("no such piece"));
+  Plan twins = slab({{rect(-1, -3, 2, 0)}, {rect(2, -3, 5, 0)}}, {});
+  twins.pieces[1].id = 0;
+  CHECK_THAT(problem(twins), Catch::Contains("two pieces are called 0"));
+  // A and B not an instance, a box that does not hold them
+  Plan apart = slab({{rect(-1, -3, 5, 0)}}, {{0, Vector(0, -5)}});
+  apart.atomic = rect(0, 1, 4, 2);
+  CHECK_THAT(problem(apart), Catch::Contains("not a valid instance"));
+  Plan small = slab({{rect(-1, -3, 5, 0)}}, {{0, Vector(0, -5)}});
+  small.box = CGAL::Iso_rectangle_2<K>(Point(-1, -3), Point(4, 2));
+  CHECK_THAT(problem(small), Catch::Contains("do not lie in the box"));
+}
+
+TEST_CASE("verifier: B with a hole around A, pieces leaving through the cleared space", "[verify]")
+{
+  // A = [1, 3]^2 inside the ice block [0, 4]^2: four pieces, the frame cut at A's sides
+  Plan p;
+  p.atomic = rect(1, 1, 3, 3);
+  p.divisible = CGAL::Polygon_with_holes_2<K>(rect(0, 0, 4, 4));
+  CGAL::Polygon_2<K> hole = rect(1, 1, 3, 3);
+  hole.reverse_orientation();
+  p.divisible.add_hole(hole);
+  p.box = CGAL::Iso_rectangle_2<K>(Point(0, 0), Point(4, 4));
+  p.pieces = {{0, {rect(0, 0, 4, 1)}}, {1, {rect(0, 3, 4, 4)}}, {2, {rect(0, 1, 1, 3)}}, {3, {rect(3, 1, 4, 3)}}};
+  p.moves = {{0, Vector(0, -1)}, {1, Vector(0, 1)}, {2, Vector(-1, 0)}, {3, Vector(1, 0)}};
+  CHECK(problem(p) == "");
+  // the left piece cannot go right: A is in the way
+  p.moves[2].translation = Vector(6, 0);
+  CHECK_THAT(problem(p), Catch::Contains("sweeps through A"));
+  // the left piece leaving downwards before the bottom piece has left: blocked by it
+  p.moves = {{2, Vector(0, -5)}};
+  CHECK_THAT(problem(p), Catch::Contains("sweeps through piece 0"));
+  // a part reaching into the hole (that is, into A)
+  p.pieces[0].parts[0] = rect(0, 0, 4, FT(3) / 2);
+  CHECK_THAT(problem(p), Catch::Contains("overlaps"));
+}
+
+TEST_CASE("plan JSON: round trip, exact numbers, bad input", "[verify][json]")
+{
+  const Plan p = slab({{rect(-1, -3, 2, 0)}, {rect(2, -3, FT(5), -1), rect(2, -1, 5, 0)}}, {{1, Vector(4, 0)}, {0, Vector(FT(-1) / 3, -7)}});
+  std::ostringstream os;
+  DP::write_plan_json(os, p);
+  std::istringstream is(os.str());
+  const Plan q = DP::read_plan_json<K>(is);
+  REQUIRE(q.pieces.size() == 2);
+  CHECK(q.pieces[1].parts.size() == 2);
+  CHECK(q.pieces[1].parts[1] == p.pieces[1].parts[1]);
+  CHECK(q.moves[1].translation == Vector(FT(-1) / 3, -7));
+  CHECK(q.atomic == p.atomic);
+  CHECK(q.box == p.box);
+  // decimals are read exactly, numbers may be JSON numbers
+  std::istringstream dec(R"({"format":"divsep-plan-1","atomic":[[0,0],[4,0],[4,2],[0,2]],
+    "divisible":{"outer":[[-1,-3],[5,-3],[5,0],[-1,0]],"holes":[]},"box":[[-2,-4],[6,4]],
+    "pieces":[{"id":7,"parts":[[["-1","-3"],["5","-3"],["5","0"],["-1","0"]]]}],
+    "moves":[{"piece":7,"translation":["0.1","-4.9"]},{"piece":7,"translation":[0,-0.2]}]})");
+  const Plan d = DP::read_plan_json<K>(dec);
+  CHECK(d.moves[0].translation == Vector(FT(1) / 10, FT(-49) / 10));
+  CHECK(DP::verify_plan_2(d).valid); // -3 - 4.9 - 0.2 = -8.1: beyond ymin = -4 exactly
+  auto error_of = [](const std::string& text) {
+    std::istringstream in(text);
+    try {
+      DP::read_plan_json<K>(in);
+    } catch(const SLB::Invalid_input& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of("{not json"), Catch::Contains("not JSON"));
+  CHECK_THAT(error_of(R"({"format":"divsep-plan-2"})"), Catch::Contains("not \"divsep-plan-1\""));
+  CHECK_THAT(error_of(R"({"format":"divsep-plan-1"})"), Catch::Contains("no \"atomic\""));
+  CHECK_THAT(error_of(R"({"format":"divsep-plan-1","atomic":[[0,0],[1],[1,1]]})"), Catch::Contains("not a pair of numbers"));
+  CHECK_THAT(error_of(R"({"format":"divsep-plan-1","atomic":[[0,0],["x",0],[1,1]]})"), Catch::Contains("atomic, point 1"));
+  CHECK_THAT(error_of(R"({"format":"divsep-plan-1","atomic":[[0,0],[1,0],[1,1]],"divisible":{"outer":[[0,0],[1,0],[1,1]]},
+    "box":[[0,0],[1,1]],"pieces":[{"id":-1,"parts":[]}],"moves":[]})"), Catch::Contains("not a non-negative integer"));
+}
