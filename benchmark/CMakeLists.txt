@@ -9,3 +9,8 @@ target_link_libraries(lower_bound_benchmark PRIVATE divsep::divsep divsep_warnin
 add_executable(exactness_benchmark exactness_benchmark.cpp)
 set_target_properties(exactness_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(exactness_benchmark PRIVATE divsep::divsep divsep_warnings)
+
+# the exact plan verifier on large synthetic plans: benchmark/run_verify.sh
+add_executable(verify_benchmark verify_benchmark.cpp)
+set_target_properties(verify_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(verify_benchmark PRIVATE divsep::divsep divsep_warnings)

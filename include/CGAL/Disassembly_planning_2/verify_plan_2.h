@@ -15,7 +15,9 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/convex_hull_2.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <chrono>
 #include <cstddef>
 #include <list>
@@ -141,6 +143,72 @@ struct Boxed
   }
 };
 
+// A uniform grid of cells over a region, each holding the ids of the items whose box meets
+// it (boxes beyond the region are clamped to its border cells): the candidates for a query
+// box, each reported once.
+class Box_grid
+{
+public:
+  Box_grid(const CGAL::Bbox_2& region, std::size_t items)
+    : m_region(region)
+  {
+    const std::size_t side = (std::max)(std::size_t(1), (std::min)(std::size_t(1024), static_cast<std::size_t>(std::sqrt(double(items)))));
+    m_nx = m_ny = side;
+    m_cells.resize(m_nx * m_ny);
+  }
+
+  void insert(std::size_t id, const CGAL::Bbox_2& b)
+  {
+    for_cells(b, [&](std::vector<std::size_t>& cell) { cell.push_back(id); });
+  }
+
+  void erase(std::size_t id, const CGAL::Bbox_2& b)
+  {
+    for_cells(b, [&](std::vector<std::size_t>& cell) {
+      for(std::size_t k = 0; k < cell.size(); ++k)
+        if(cell[k] == id) { cell[k] = cell.back(); cell.pop_back(); break; }
+    });
+  }
+
+  template <class F>
+  void for_each_candidate(const CGAL::Bbox_2& b, F f)
+  {
+    ++m_now;
+    for_cells(b, [&](std::vector<std::size_t>& cell) {
+      for(std::size_t id : cell) {
+        if(id >= m_stamp.size()) m_stamp.resize(id + 1, 0);
+        if(m_stamp[id] == m_now) continue;
+        m_stamp[id] = m_now;
+        f(id);
+      }
+    });
+  }
+
+private:
+  std::size_t cell_of(double v, double lo, double hi, std::size_t n) const
+  {
+    if(!(hi > lo)) return 0;
+    const double t = (v - lo) / (hi - lo) * static_cast<double>(n);
+    if(!(t > 0)) return 0;
+    return (std::min)(n - 1, static_cast<std::size_t>(t));
+  }
+
+  template <class F>
+  void for_cells(const CGAL::Bbox_2& b, F f)
+  {
+    const std::size_t x0 = cell_of(b.xmin(), m_region.xmin(), m_region.xmax(), m_nx), x1 = cell_of(b.xmax(), m_region.xmin(), m_region.xmax(), m_nx);
+    const std::size_t y0 = cell_of(b.ymin(), m_region.ymin(), m_region.ymax(), m_ny), y1 = cell_of(b.ymax(), m_region.ymin(), m_region.ymax(), m_ny);
+    for(std::size_t x = x0; x <= x1; ++x)
+      for(std::size_t y = y0; y <= y1; ++y) f(m_cells[x * m_ny + y]);
+  }
+
+  CGAL::Bbox_2 m_region;
+  std::size_t m_nx = 1, m_ny = 1;
+  std::vector<std::vector<std::size_t>> m_cells;
+  std::vector<unsigned> m_stamp;
+  unsigned m_now = 0;
+};
+
 template <class K>
 std::string text(const typename K::Vector_2& v)
 {
@@ -214,19 +282,37 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
       ++v.parts;
     }
   }
+  // every part, numbered: its piece and index, its current position and box
+  std::vector<std::pair<std::size_t, std::size_t>> owner;
+  std::vector<std::vector<std::size_t>> ids(parts.size());
+  std::vector<CGAL::Bbox_2> boxes;
+  CGAL::Bbox_2 region = box.bbox();
+  for(std::size_t i = 0; i < parts.size(); ++i)
+    for(std::size_t j = 0; j < parts[i].size(); ++j) {
+      ids[i].push_back(owner.size());
+      owner.push_back({i, j});
+      boxes.push_back(internal::bbox_of<K>(parts[i][j]));
+      region += boxes.back();
+    }
+  auto part_name = [&](std::size_t g) {
+    return "piece " + std::to_string(plan.pieces[owner[g].first].id) + ", part " + std::to_string(owner[g].second);
+  };
+  internal::Box_grid grid(region, owner.size());
   // tiling: pairwise interior-disjoint, inside B, and as large as B
   {
     internal::Boxed<K> placed;
-    std::vector<std::pair<std::size_t, std::size_t>> owner;
-    for(std::size_t i = 0; i < parts.size(); ++i)
-      for(std::size_t j = 0; j < parts[i].size(); ++j) {
-        const std::size_t hit = placed.first_overlap(parts[i][j]);
-        if(hit != static_cast<std::size_t>(-1))
-          return fail("piece " + std::to_string(plan.pieces[i].id) + ", part " + std::to_string(j) + " overlaps piece " +
-                      std::to_string(plan.pieces[owner[hit].first].id) + ", part " + std::to_string(owner[hit].second));
-        placed.add(parts[i][j]);
-        owner.push_back({i, j});
-      }
+    for(std::size_t g = 0; g < owner.size(); ++g) {
+      const Convex& p = parts[owner[g].first][owner[g].second];
+      std::size_t hit = static_cast<std::size_t>(-1);
+      grid.for_each_candidate(boxes[g], [&](std::size_t h) {
+        if(hit == static_cast<std::size_t>(-1) && CGAL::do_overlap(boxes[g], boxes[h]) &&
+           !internal::interiors_disjoint<K>(parts[owner[h].first][owner[h].second], p))
+          hit = h;
+      });
+      if(hit != static_cast<std::size_t>(-1)) return fail(part_name(g) + " overlaps " + part_name(hit));
+      grid.insert(g, boxes[g]);
+      placed.add(p);
+    }
     // the complement of B inside a frame around everything
     CGAL::Bbox_2 all = plan.divisible.outer_boundary().bbox() + box.bbox();
     for(const auto& b : placed.boxes) all += b;
@@ -238,9 +324,7 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
     internal::Boxed<K> outside_b;
     for(auto& t : internal::odd_depth_triangles<K>(rings)) outside_b.add(std::move(t));
     for(std::size_t k = 0; k < placed.polygons.size(); ++k)
-      if(outside_b.first_overlap(placed.polygons[k]) != static_cast<std::size_t>(-1))
-        return fail("piece " + std::to_string(plan.pieces[owner[k].first].id) + ", part " + std::to_string(owner[k].second) +
-                    " is not inside B");
+      if(outside_b.first_overlap(placed.polygons[k]) != static_cast<std::size_t>(-1)) return fail(part_name(k) + " is not inside B");
     typename K::FT b_area = CGAL::abs(plan.divisible.outer_boundary().area());
     for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) b_area -= CGAL::abs(h->area());
     if(parts_area != b_area)
@@ -275,18 +359,25 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
       Convex swept;
       CGAL::convex_hull_2(both.begin(), both.end(), std::back_inserter(swept));
       if(a_triangles.first_overlap(swept) != static_cast<std::size_t>(-1)) return fail(name + ": part " + std::to_string(j) + " sweeps through A");
-      for(std::size_t o = 0; o < parts.size(); ++o) {
-        if(o == i || gone[o]) continue;
-        for(std::size_t k = 0; k < parts[o].size(); ++k)
-          if(CGAL::do_overlap(internal::bbox_of<K>(swept), internal::bbox_of<K>(parts[o][k])) &&
-             !internal::interiors_disjoint<K>(swept, parts[o][k]))
-            return fail(name + ": part " + std::to_string(j) + " sweeps through piece " + std::to_string(plan.pieces[o].id) +
-                        ", part " + std::to_string(k));
-      }
+      // the parts still present (gone pieces are no longer in the grid)
+      const CGAL::Bbox_2 sb = internal::bbox_of<K>(swept);
+      std::size_t hit = static_cast<std::size_t>(-1);
+      grid.for_each_candidate(sb, [&](std::size_t h) {
+        if(hit == static_cast<std::size_t>(-1) && owner[h].first != i && CGAL::do_overlap(sb, boxes[h]) &&
+           !internal::interiors_disjoint<K>(swept, parts[owner[h].first][owner[h].second]))
+          hit = h;
+      });
+      if(hit != static_cast<std::size_t>(-1)) return fail(name + ": part " + std::to_string(j) + " sweeps through " + part_name(hit));
     }
-    for(auto& p : parts[i])
-      for(Point& q : p) q = q + mv.translation;
+    for(std::size_t j = 0; j < parts[i].size(); ++j) {
+      const std::size_t g = ids[i][j];
+      grid.erase(g, boxes[g]);
+      for(Point& q : parts[i][j]) q = q + mv.translation;
+      boxes[g] = internal::bbox_of<K>(parts[i][j]);
+    }
     gone[i] = beyond_a_side(parts[i]);
+    if(!gone[i])
+      for(std::size_t g : ids[i]) grid.insert(g, boxes[g]);
   }
   for(std::size_t i = 0; i < parts.size(); ++i)
     if(!gone[i]) return fail("piece " + std::to_string(plan.pieces[i].id) + " never leaves the box");

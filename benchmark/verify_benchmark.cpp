@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Benchmark of the exact plan verifier (package 2) on large synthetic plans.
+//
+//   verify_benchmark W H S [reversed]
+//
+// A = [0, W] x [0, 1] on a slab of ice B = [0, W] x [-H, 0], cut into W * H unit squares;
+// row by row from the bottom, every square leaves downwards in S equal steps (W * H pieces,
+// W * H * S moves; the plan is valid: neighbours only touch). With `reversed` the rows leave
+// from the top, through the squares below them: the verifier must reject the first move.
+// Prints one Markdown row with the verifier's seconds and verdict.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Disassembly_planning_2.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+typedef K::FT FT;
+typedef K::Point_2 Point;
+namespace DP = CGAL::Disassembly_planning_2;
+
+namespace {
+
+CGAL::Polygon_2<K> rect(FT x0, FT y0, FT x1, FT y1)
+{
+  CGAL::Polygon_2<K> p;
+  for(const Point& q : {Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)}) p.push_back(q);
+  return p;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc < 4) {
+    std::fprintf(stderr, "usage: verify_benchmark W H S\n");
+    return 2;
+  }
+  const int w = std::stoi(argv[1]), h = std::stoi(argv[2]), steps = std::stoi(argv[3]);
+  if(w < 1 || h < 1 || steps < 1) return 2;
+  const auto t0 = std::chrono::steady_clock::now();
+  DP::Plan_2<K> plan;
+  plan.atomic = rect(0, 0, w, 1);
+  plan.divisible = CGAL::Polygon_with_holes_2<K>(rect(0, -h, w, 0));
+  plan.box = CGAL::Iso_rectangle_2<K>(Point(-1, -h - 1), Point(w + 1, 2));
+  const bool reversed = argc > 4 && std::string(argv[4]) == "reversed";
+  const K::Vector_2 step(0, FT(-(2 * h + 2)) / FT(steps)); // 2h + 2 in all: below the box from any row
+  for(int r = 0; r < h; ++r)
+    for(int i = 0; i < w; ++i) {
+      const int j = reversed ? -1 - r : -h + r;
+      const std::size_t id = plan.pieces.size();
+      plan.pieces.push_back({id, {rect(i, j, i + 1, j + 1)}});
+      for(int s = 0; s < steps; ++s) plan.moves.push_back({id, step});
+    }
+  const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const DP::Plan_verification v = DP::verify_plan_2(plan);
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  std::printf("| %d x %d, %d steps%s | %zu | %zu | %.3f | %.3f | %s | %.0f |\n", w, h, steps, reversed ? ", reversed" : "", v.pieces, v.moves, build, v.seconds,
+              v.valid ? "yes" : ("NO: " + v.problem).c_str(), static_cast<double>(u.ru_maxrss) / 1024.0);
+  return v.valid != reversed ? 0 : 1; // the expected verdict
+}
