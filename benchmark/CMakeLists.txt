@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmarks are programs, not tests: run them with benchmark/run_lower_bound.sh and
-# benchmark/run_exactness.sh.
+# benchmark/run_exactness.sh and
+# benchmark/run_upper_bound.sh.
 add_executable(lower_bound_benchmark lower_bound_benchmark.cpp)
 set_target_properties(lower_bound_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(lower_bound_benchmark PRIVATE divsep::divsep divsep_warnings)
@@ -10,7 +11,7 @@ add_executable(exactness_benchmark exactness_benchmark.cpp)
 set_target_properties(exactness_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(exactness_benchmark PRIVATE divsep::divsep divsep_warnings)
 
-# the exact plan verifier on large synthetic plans: benchmark/run_verify.sh
-add_executable(verify_benchmark verify_benchmark.cpp)
-set_target_properties(verify_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(verify_benchmark PRIVATE divsep::divsep divsep_warnings)
+# package 2: the convex decomposition and the exact plan verifier: benchmark/run_upper_bound.sh
+add_executable(upper_bound_benchmark upper_bound_benchmark.cpp)
+set_target_properties(upper_bound_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(upper_bound_benchmark PRIVATE divsep::divsep divsep_warnings)

@@ -4,16 +4,12 @@
 #   bash benchmark/run_exactness.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build --target exactness_benchmark > /dev/null
+source benchmark/common.sh
+build_target exactness_benchmark
 out=benchmark/RESULTS-exactness.md
 start=$(date +%s)
 {
-  echo "# Exactness benchmark: the paper's floating-point lower bound against the exact one"
-  echo
-  echo "Produced by \`bash benchmark/run_exactness.sh\` on $(nproc) cores, $(date -u +%Y-%m-%d)."
-  echo "CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."
-  echo
+  results_header "Exactness benchmark: the paper's floating-point lower bound against the exact one" "bash benchmark/run_exactness.sh"
   build/bin/exactness_benchmark examples/data --figure doc/figures/float-failure.svg
 } | tee "$out"
 echo >> "$out"

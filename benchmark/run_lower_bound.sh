@@ -4,15 +4,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 max=${1:-1024}
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build --target lower_bound_benchmark > /dev/null
+source benchmark/common.sh
+build_target lower_bound_benchmark
 out=benchmark/RESULTS-lower-bound.md
 {
-  echo "# Lower bound benchmark (graphical and linear-algebraic methods, exact)"
-  echo
-  echo "Produced by \`bash benchmark/run_lower_bound.sh $max\` on $(nproc) cores, $(date -u +%Y-%m-%d)."
-  echo "CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."
-  echo
+  results_header "Lower bound benchmark (graphical and linear-algebraic methods, exact)" "bash benchmark/run_lower_bound.sh $max"
   echo "Columns up to 'seconds': the graphical method (Normal_line_walk_2). The 'algebraic' columns: the same"
   echo "instance by the linear-algebraic method (Twist_cone_arrangement_2, vertices on the sphere), and whether"
   echo "both found the same maximal sets and the same bound. Seconds: whole computation to the certified bound."

@@ -4,6 +4,9 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
+#include <CGAL/Separation_lower_bound_2.h>
+
+#include <CGAL/bounding_box.h>
 
 #include <catch2/catch.hpp>
 
@@ -164,4 +167,83 @@ TEST_CASE("plan JSON: round trip, exact numbers, bad input", "[verify][json]")
   CHECK_THAT(error_of(R"({"format":"divsep-plan-1","atomic":[[0,0],["x",0],[1,1]]})"), Catch::Contains("atomic, point 1"));
   CHECK_THAT(error_of(R"({"format":"divsep-plan-1","atomic":[[0,0],[1,0],[1,1]],"divisible":{"outer":[[0,0],[1,0],[1,1]]},
     "box":[[0,0],[1,1]],"pieces":[{"id":-1,"parts":[]}],"moves":[]})"), Catch::Contains("not a non-negative integer"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The convex decomposition of box - A, checked by its areas and by the verifier (an
+// independent implementation): its full cells, as pieces, must tile B.
+
+
+namespace {
+
+CGAL::Iso_rectangle_2<K> box_of(const SLB::Interlocked_pair_2<K>& pair)
+{
+  std::vector<Point> pts(pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
+  pts.insert(pts.end(), pair.atomic().vertices_begin(), pair.atomic().vertices_end());
+  const CGAL::Iso_rectangle_2<K> r = CGAL::bounding_box(pts.begin(), pts.end());
+  return CGAL::Iso_rectangle_2<K>(Point(r.xmin() - 1, r.ymin() - 1), Point(r.xmax() + 1, r.ymax() + 1));
+}
+
+void check_decomposition(const SLB::Interlocked_pair_2<K>& pair, bool merge)
+{
+  const auto box = box_of(pair);
+  const auto d = DP::convex_decomposition_2(pair, box, merge);
+  FT full_area = 0, all_area = 0;
+  for(const auto& c : d.cells) {
+    REQUIRE(c.polygon.is_simple());
+    REQUIRE(c.polygon.is_convex());
+    REQUIRE(c.polygon.orientation() == CGAL::COUNTERCLOCKWISE);
+    all_area += c.polygon.area();
+    if(c.full) full_area += c.polygon.area();
+  }
+  FT b_area = CGAL::abs(pair.divisible().outer_boundary().area());
+  for(auto h = pair.divisible().holes_begin(); h != pair.divisible().holes_end(); ++h) b_area -= CGAL::abs(h->area());
+  CHECK(full_area == b_area);
+  CHECK(all_area == box.area() - CGAL::abs(pair.atomic().area()));
+  if(merge) CHECK(d.cells.size() <= d.triangles);
+  else CHECK(d.cells.size() == d.triangles);
+  // the cells have disjoint interiors; the full ones tile B (the verifier's judgement)
+  for(std::size_t i = 0; i < d.cells.size(); ++i)
+    for(std::size_t j = i + 1; j < d.cells.size(); ++j) {
+      const std::vector<Point> p(d.cells[i].polygon.vertices_begin(), d.cells[i].polygon.vertices_end());
+      const std::vector<Point> q(d.cells[j].polygon.vertices_begin(), d.cells[j].polygon.vertices_end());
+      REQUIRE(DP::internal::interiors_disjoint<K>(p, q));
+    }
+  Plan plan;
+  plan.atomic = pair.atomic();
+  plan.divisible = pair.divisible();
+  plan.box = box;
+  for(const auto& c : d.cells)
+    if(c.full) plan.pieces.push_back({plan.pieces.size(), {c.polygon}});
+  // no moves: the only complaint may be that the pieces stay
+  CHECK_THAT(problem(plan), Catch::StartsWith("piece 0 never leaves the box"));
+}
+
+} // namespace
+
+TEST_CASE("convex decomposition: convex cells, full ones tiling B, on every bundled shape", "[decomposition]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
+    INFO(name);
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    check_decomposition(pair, true);
+    check_decomposition(pair, false);
+    // merging helps: fewer cells than triangles
+    const auto box = box_of(pair);
+    CHECK(DP::convex_decomposition_2(pair, box).cells.size() < DP::convex_decomposition_2(pair, box, false).cells.size());
+  }
+  for(int n = 3; n <= 6; ++n) check_decomposition(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n)), true);
+  // B only partially around A, and B with a hole around A
+  check_decomposition(SLB::Interlocked_pair_2<K>(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0))), true);
+  CGAL::Polygon_with_holes_2<K> block(rect(0, 0, 4, 4));
+  CGAL::Polygon_2<K> hole = rect(1, 1, 3, 3);
+  hole.reverse_orientation();
+  block.add_hole(hole);
+  check_decomposition(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), block), true);
+}
+
+TEST_CASE("convex decomposition: a box that does not hold A and B is refused", "[decomposition]")
+{
+  const SLB::Interlocked_pair_2<K> pair(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0)));
+  CHECK_THROWS_AS(DP::convex_decomposition_2(pair, CGAL::Iso_rectangle_2<K>(Point(0, 0), Point(1, 1))), SLB::Invalid_input);
 }

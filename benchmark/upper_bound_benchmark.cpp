@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Benchmark of the exact plan verifier (package 2) on large synthetic plans.
+// Benchmarks of package 2 (the upper bound).
 //
-//   verify_benchmark W H S [reversed]
+//   upper_bound_benchmark decomposition FILE...   the convex decomposition of box - A: triangles,
+//                                                 cells after the Hertel-Mehlhorn merge, seconds
+//   upper_bound_benchmark verify W H S [reversed] the exact plan verifier on a large synthetic plan:
 //
 // A = [0, W] x [0, 1] on a slab of ice B = [0, W] x [-H, 0], cut into W * H unit squares;
 // row by row from the bottom, every square leaves downwards in S equal steps (W * H pieces,
@@ -11,11 +13,14 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
+#include <CGAL/Separation_lower_bound_2.h>
+#include <CGAL/bounding_box.h>
 
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 typedef CGAL::Exact_predicates_exact_constructions_kernel K;
@@ -32,22 +37,36 @@ CGAL::Polygon_2<K> rect(FT x0, FT y0, FT x1, FT y1)
   return p;
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// One row per instance; the box is B's bounding box (the box itself for POLYGON input).
+int decomposition(int argc, char** argv)
 {
-  if(argc < 4) {
-    std::fprintf(stderr, "usage: verify_benchmark W H S\n");
-    return 2;
+  namespace SLB = CGAL::Separation_lower_bound_2;
+  for(int f = 2; f < argc; ++f) {
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(argv[f]);
+    std::vector<Point> pts(pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
+    pts.insert(pts.end(), pair.atomic().vertices_begin(), pair.atomic().vertices_end());
+    const CGAL::Iso_rectangle_2<K> box = CGAL::bounding_box(pts.begin(), pts.end());
+    const auto t = std::chrono::steady_clock::now();
+    const auto d = DP::convex_decomposition_2(pair, box);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    std::size_t full = 0;
+    for(const auto& c : d.cells) full += c.full;
+    std::printf("| %s | %zu | %zu | %zu | %zu | %zu | %.3f |\n", std::filesystem::path(argv[f]).stem().string().c_str(),
+                pair.atomic().size(), d.triangles, d.cells.size(), full, d.cells.size() - full, secs);
   }
-  const int w = std::stoi(argv[1]), h = std::stoi(argv[2]), steps = std::stoi(argv[3]);
+  return 0;
+}
+
+int verify(int argc, char** argv)
+{
+  const int w = std::stoi(argv[2]), h = std::stoi(argv[3]), steps = std::stoi(argv[4]);
   if(w < 1 || h < 1 || steps < 1) return 2;
   const auto t0 = std::chrono::steady_clock::now();
   DP::Plan_2<K> plan;
   plan.atomic = rect(0, 0, w, 1);
   plan.divisible = CGAL::Polygon_with_holes_2<K>(rect(0, -h, w, 0));
   plan.box = CGAL::Iso_rectangle_2<K>(Point(-1, -h - 1), Point(w + 1, 2));
-  const bool reversed = argc > 4 && std::string(argv[4]) == "reversed";
+  const bool reversed = argc > 5 && std::string(argv[5]) == "reversed";
   const K::Vector_2 step(0, FT(-(2 * h + 2)) / FT(steps)); // 2h + 2 in all: below the box from any row
   for(int r = 0; r < h; ++r)
     for(int i = 0; i < w; ++i) {
@@ -63,4 +82,15 @@ int main(int argc, char** argv)
   std::printf("| %d x %d, %d steps%s | %zu | %zu | %.3f | %.3f | %s | %.0f |\n", w, h, steps, reversed ? ", reversed" : "", v.pieces, v.moves, build, v.seconds,
               v.valid ? "yes" : ("NO: " + v.problem).c_str(), static_cast<double>(u.ru_maxrss) / 1024.0);
   return v.valid != reversed ? 0 : 1; // the expected verdict
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if(mode == "decomposition" && argc > 2) return decomposition(argc, argv);
+  if(mode == "verify" && argc > 4) return verify(argc, argv);
+  std::fprintf(stderr, "usage: upper_bound_benchmark decomposition FILE... | verify W H S [reversed]\n");
+  return 2;
 }

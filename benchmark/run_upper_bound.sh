@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Builds and runs the package-2 benchmarks; writes benchmark/RESULTS-upper-bound.md.
+#   bash benchmark/run_upper_bound.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source benchmark/common.sh
+build_target upper_bound_benchmark
+out=benchmark/RESULTS-upper-bound.md
+{
+  results_header "Upper bound benchmarks (package 2, exact)" "bash benchmark/run_upper_bound.sh"
+  echo "## Convex decomposition of box - A (constrained triangulation, then the Hertel-Mehlhorn merge)"
+  echo
+  echo "The box: the bounding box of B (the ice block itself for POLYGON input)."
+  echo
+  echo "| shape | edges of A | triangles | convex cells | full | empty | seconds |"
+  echo "|---|---|---|---|---|---|---|"
+  build/bin/upper_bound_benchmark decomposition examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt
+  echo
+  echo "## The exact plan verifier on large synthetic plans"
+  echo
+  echo "Synthetic valid plans (\`build/bin/upper_bound_benchmark verify W H S\`): A = [0, W] x [0, 1] on a slab of ice"
+  echo "[0, W] x [-H, 0] cut into W x H unit squares, each leaving downwards in S steps, row by row from the"
+  echo "bottom. Every check of verify_plan_2 runs (tiling, every swept region against A and the pieces still"
+  echo "present, every piece gone); neighbouring squares touch along edges, so the exact predicates meet"
+  echo "degenerate (zero) orientations all the time. The reversed plan lets the top row leave first, through"
+  echo "the squares below: the verifier must reject its first move."
+  echo
+  echo "| plan | pieces | moves | build s | verify s | valid | peak MiB |"
+  echo "|---|---|---|---|---|---|---|"
+  for args in "10 10 1" "30 30 3" "100 100 1" "100 100 10" "100 100 10 reversed"; do
+    build/bin/upper_bound_benchmark verify $args
+  done
+} | tee "$out"

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_CONVEX_DECOMPOSITION_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_CONVEX_DECOMPOSITION_2_H
+
+#include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
+#include <CGAL/Separation_lower_bound_2/Invalid_input.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Iso_rectangle_2.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+
+#include <cstddef>
+#include <map>
+#include <numeric>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+A convex polygon of the decomposition of box - A: *full* if it lies in B, *empty* otherwise.
+*/
+template <class K>
+struct Convex_cell_2
+{
+  CGAL::Polygon_2<K> polygon; ///< convex, counter-clockwise (collinear vertices possible where cells meet)
+  bool full;                  ///< inside B
+};
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The result of `convex_decomposition_2()`.
+*/
+template <class K>
+struct Convex_decomposition_2
+{
+  std::vector<Convex_cell_2<K>> cells;
+  std::size_t triangles = 0; ///< triangles of the constrained triangulation, before merging
+};
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+
+Decomposes box - A into convex polygons that respect the boundary of B (DESIGN §4.2),
+exactly: a constrained Delaunay triangulation of the box, of A and of B's rings (with exact
+intersections: A's and B's boundaries share their contact segments), each triangle classified
+by the position of its centroid (inside A: dropped; inside B: full; otherwise empty), then,
+when `merge`, the Hertel-Mehlhorn merge: every unconstrained diagonal between two polygons of
+the same kind is removed when the union stays convex (at most four times the minimum number
+of convex pieces of each region).
+
+\throws Invalid_input if the box does not contain A and B.
+*/
+template <class K>
+Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                                                 const CGAL::Iso_rectangle_2<K>& box, bool merge = true)
+{
+  typedef typename K::Point_2 Point;
+  struct Info { int kind = 0; }; // -1 inside A, 0 empty, 1 full
+  typedef CGAL::Triangulation_vertex_base_2<K> Vb;
+  typedef CGAL::Triangulation_face_base_with_info_2<Info, K> Fbi;
+  typedef CGAL::Constrained_triangulation_face_base_2<K, Fbi> Fb;
+  typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
+  typedef CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_intersections_tag> CDT;
+  typedef typename CDT::Face_handle Face_handle;
+  typedef typename CDT::Vertex_handle Vertex_handle;
+
+  const CGAL::Polygon_2<K>& a = pair.atomic();
+  const auto& b = pair.divisible();
+  for(const auto& ring : {a, b.outer_boundary()})
+    for(const Point& q : ring.vertices())
+      if(box.has_on_unbounded_side(q)) throw Separation_lower_bound_2::Invalid_input("the box does not contain A and B");
+  CDT cdt;
+  auto constrain = [&](const CGAL::Polygon_2<K>& ring) {
+    for(std::size_t i = 0; i < ring.size(); ++i)
+      cdt.insert_constraint(ring.vertex(static_cast<int>(i)), ring.vertex(static_cast<int>((i + 1) % ring.size())));
+  };
+  CGAL::Polygon_2<K> frame;
+  for(int i = 0; i < 4; ++i) frame.push_back(box.vertex(i));
+  constrain(frame);
+  constrain(a);
+  constrain(b.outer_boundary());
+  for(auto h = b.holes_begin(); h != b.holes_end(); ++h) constrain(*h);
+
+  auto in_b = [&](const Point& c) {
+    if(b.outer_boundary().bounded_side(c) != CGAL::ON_BOUNDED_SIDE) return false;
+    for(auto h = b.holes_begin(); h != b.holes_end(); ++h)
+      if(h->bounded_side(c) != CGAL::ON_UNBOUNDED_SIDE) return false;
+    return true;
+  };
+  // the faces inside the box, each with its kind; a polygon per face to begin with
+  std::vector<Face_handle> faces;
+  std::vector<std::vector<Vertex_handle>> cycles;
+  std::vector<bool> full;
+  std::map<Face_handle, std::size_t> id;
+  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const Point c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    if(a.bounded_side(c) == CGAL::ON_BOUNDED_SIDE) { f->info().kind = -1; continue; }
+    f->info().kind = in_b(c) ? 1 : 0;
+    id[f] = faces.size();
+    faces.push_back(f);
+    cycles.push_back({f->vertex(0), f->vertex(1), f->vertex(2)}); // counter-clockwise
+    full.push_back(f->info().kind == 1);
+  }
+  Convex_decomposition_2<K> out;
+  out.triangles = faces.size();
+  // union-find over the polygons
+  std::vector<std::size_t> parent(faces.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  if(merge) {
+    for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+      if(cdt.is_constrained(*e)) continue; // the boundaries of A, B and the box stay
+      const Face_handle f = e->first, g = f->neighbor(e->second);
+      const auto fi = id.find(f), gi = id.find(g);
+      if(fi == id.end() || gi == id.end() || full[fi->second] != full[gi->second]) continue;
+      const std::size_t p = find(fi->second), q = find(gi->second);
+      if(p == q) continue;
+      // the diagonal u -> v as it runs in f (counter-clockwise), hence v -> u in g
+      const Vertex_handle u = f->vertex(CDT::ccw(e->second)), v = f->vertex(CDT::cw(e->second));
+      const auto& P = cycles[p];
+      const auto& Q = cycles[q];
+      auto position = [](const std::vector<Vertex_handle>& c, Vertex_handle x, Vertex_handle y) {
+        for(std::size_t k = 0; k < c.size(); ++k)
+          if(c[k] == x && c[(k + 1) % c.size()] == y) return k;
+        return c.size();
+      };
+      const std::size_t pu = position(P, u, v), qv = position(Q, v, u);
+      if(pu == P.size() || qv == Q.size()) continue; // not a boundary edge of both (cannot happen)
+      // merged: u, Q after u up to v, then P after v up to u
+      std::vector<Vertex_handle> m;
+      for(std::size_t k = 0; k + 1 < Q.size(); ++k) m.push_back(Q[(qv + 1 + k) % Q.size()]); // u ... (before v)
+      for(std::size_t k = 0; k + 1 < P.size(); ++k) m.push_back(P[(pu + 1 + k) % P.size()]); // v ... (before u)
+      // convex at u and at v (collinear allowed)
+      bool convex = true;
+      for(std::size_t k = 0; k < m.size() && convex; ++k) {
+        if(m[k] != u && m[k] != v) continue;
+        const Point& prev = m[(k + m.size() - 1) % m.size()]->point();
+        const Point& next = m[(k + 1) % m.size()]->point();
+        convex = CGAL::orientation(prev, m[k]->point(), next) != CGAL::RIGHT_TURN;
+      }
+      if(!convex) continue;
+      parent[q] = p;
+      cycles[p] = std::move(m);
+      cycles[q].clear();
+    }
+  }
+  for(std::size_t k = 0; k < faces.size(); ++k) {
+    if(find(k) != k) continue;
+    CGAL::Polygon_2<K> poly;
+    for(const Vertex_handle& x : cycles[k]) poly.push_back(x->point());
+    out.cells.push_back({std::move(poly), full[k]});
+  }
+  return out;
+}
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_CONVEX_DECOMPOSITION_2_H
