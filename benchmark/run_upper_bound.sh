@@ -10,10 +10,12 @@ out=benchmark/RESULTS-upper-bound.md
   results_header "Upper bound benchmarks (package 2, exact)" "bash benchmark/run_upper_bound.sh"
   echo "## Convex decomposition of box - A (constrained triangulation, then the Hertel-Mehlhorn merge)"
   echo
-  echo "The box: the bounding box of B (the ice block itself for POLYGON input)."
+  echo "The box: the bounding box of B (the ice block itself for POLYGON input). Grid width w (DESIGN 4.4): half the"
+  echo "smallest axis-aligned transit square on the spanning tree that maximises it, relative to the box side, for the"
+  echo "triangles alone and for the merged cells; seconds: decomposition, transit squares and grid (merged)."
   echo
-  echo "| shape | edges of A | triangles | convex cells | full | empty | seconds |"
-  echo "|---|---|---|---|---|---|---|"
+  echo "| shape | edges of A | triangles | convex cells | full | empty | w / side (triangles) | w / side (merged) | gain | seconds |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
   build/bin/upper_bound_benchmark decomposition examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt
   echo
   echo "## The exact plan verifier on large synthetic plans"

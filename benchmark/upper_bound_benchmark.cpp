@@ -2,7 +2,8 @@
 // Benchmarks of package 2 (the upper bound).
 //
 //   upper_bound_benchmark decomposition FILE...   the convex decomposition of box - A: triangles,
-//                                                 cells after the Hertel-Mehlhorn merge, seconds
+//                                                 cells after the Hertel-Mehlhorn merge, the grid
+//                                                 width without and with the merge, seconds
 //   upper_bound_benchmark verify W H S [reversed] the exact plan verifier on a large synthetic plan:
 //
 // A = [0, W] x [0, 1] on a slab of ice B = [0, W] x [-H, 0], cut into W * H unit squares;
@@ -48,11 +49,18 @@ int decomposition(int argc, char** argv)
     const CGAL::Iso_rectangle_2<K> box = CGAL::bounding_box(pts.begin(), pts.end());
     const auto t = std::chrono::steady_clock::now();
     const auto d = DP::convex_decomposition_2(pair, box);
+    const auto g = DP::grid_2<K>(d.cells.size(), DP::transit_squares_2(d, box));
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    // the same without the merge: how much larger cells help the grid
+    const auto dt = DP::convex_decomposition_2(pair, box, false);
+    const auto gt = DP::grid_2<K>(dt.cells.size(), DP::transit_squares_2(dt, box));
     std::size_t full = 0;
     for(const auto& c : d.cells) full += c.full;
-    std::printf("| %s | %zu | %zu | %zu | %zu | %zu | %.3f |\n", std::filesystem::path(argv[f]).stem().string().c_str(),
-                pair.atomic().size(), d.triangles, d.cells.size(), full, d.cells.size() - full, secs);
+    const double side = CGAL::to_double(box.xmax() - box.xmin());
+    std::printf("| %s | %zu | %zu | %zu | %zu | %zu | %.3g | %.3g | %.2f | %.3f |\n", std::filesystem::path(argv[f]).stem().string().c_str(),
+                pair.atomic().size(), d.triangles, d.cells.size(), full, d.cells.size() - full,
+                gt ? CGAL::to_double(gt->width) / side : 0.0, g ? CGAL::to_double(g->width) / side : 0.0,
+                g && gt ? CGAL::to_double(g->width / gt->width) : 0.0, secs);
   }
   return 0;
 }

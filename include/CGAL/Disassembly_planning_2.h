@@ -4,13 +4,15 @@
 // Package 2, Disassembly_planning_2 (namespace CGAL::Disassembly_planning_2): the upper bound.
 // It includes package 1 (Separation_lower_bound_2), never the reverse. So far: the plan
 // (Plan_2.h), its exact verifier (verify_plan_2.h), the "divsep-plan-1" JSON (IO/plan_io.h)
-// and the convex decomposition of box - A (Convex_decomposition_2.h).
+// the convex decomposition of box - A (Convex_decomposition_2.h) and its transit squares
+// (Transit_square_2.h).
 
 #ifndef CGAL_DISASSEMBLY_PLANNING_2_H
 #define CGAL_DISASSEMBLY_PLANNING_2_H
 
 #include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Disassembly_planning_2/Transit_square_2.h>
 #include <CGAL/Disassembly_planning_2/verify_plan_2.h>
 #include <CGAL/Disassembly_planning_2/IO/plan_io.h>
 

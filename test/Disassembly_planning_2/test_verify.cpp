@@ -247,3 +247,93 @@ TEST_CASE("convex decomposition: a box that does not hold A and B is refused", "
   const SLB::Interlocked_pair_2<K> pair(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0)));
   CHECK_THROWS_AS(DP::convex_decomposition_2(pair, CGAL::Iso_rectangle_2<K>(Point(0, 0), Point(1, 1))), SLB::Invalid_input);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Transit squares: known answers by elementary geometry, and on every decomposition the
+// defining properties checked exactly (the square in Q, its mirror in P, a side on s).
+
+namespace {
+
+CGAL::Polygon_2<K> polygon(std::initializer_list<Point> pts)
+{
+  return CGAL::Polygon_2<K>(pts.begin(), pts.end());
+}
+
+bool in_closed(const CGAL::Polygon_2<K>& p, const Point& q) { return p.bounded_side(q) != CGAL::ON_UNBOUNDED_SIDE; }
+
+} // namespace
+
+TEST_CASE("transit squares: known answers", "[transit]")
+{
+  typedef K::Segment_2 Segment;
+  // two unit squares: the whole upper one
+  const auto up = polygon({Point(0, 0), Point(1, 0), Point(1, 1), Point(0, 1)});
+  auto t = DP::transit_square_2(polygon({Point(0, -1), Point(1, -1), Point(1, 0), Point(0, 0)}), &up, Segment(Point(0, 0), Point(1, 0)));
+  REQUIRE(t);
+  CHECK(t->side_in_segment_units == 1);
+  CHECK(t->axis_aligned_side == 1);
+  CHECK(t->square[2] == Point(1, 1));
+  CHECK(t->mirror[0] == Point(0, -1));
+  // a square on the base of a triangle of base b = 2 and height H = 1: side b H / (b + H) = 2/3
+  const auto tri = polygon({Point(0, 0), Point(2, 0), Point(1, 1)});
+  t = DP::transit_square_2(rect(0, -2, 2, 0), &tri, Segment(Point(0, 0), Point(2, 0)));
+  REQUIRE(t);
+  CHECK(t->side_in_segment_units == FT(1) / 3); // in units of |d| = 2
+  CHECK(t->axis_aligned_side == FT(2) / 3);
+  // across the diagonal of the unit square: the square on the hypotenuse of a right isosceles
+  // triangle with legs 1 has side sqrt(2) / 3, and holds an axis-aligned square of side 1/3
+  const auto upper = polygon({Point(0, 0), Point(1, 1), Point(0, 1)});
+  t = DP::transit_square_2(polygon({Point(0, 0), Point(1, 0), Point(1, 1)}), &upper, Segment(Point(0, 0), Point(1, 1)));
+  REQUIRE(t);
+  CHECK(t->side_in_segment_units == FT(1) / 3);
+  CHECK(t->axis_aligned_side == FT(1) / 3);
+  // into the exit (no polygon beyond): limited by the mirror in P only
+  t = DP::transit_square_2<K>(rect(0, 0, 4, 1), nullptr, Segment(Point(0, 1), Point(4, 1))); // the outside on its left
+  REQUIRE(t);
+  CHECK(t->side_in_segment_units == FT(1) / 4);
+  CHECK(t->axis_aligned_side == 1);
+}
+
+TEST_CASE("transit squares: the square lies in Q, its mirror in P, a side on s, on every decomposition", "[transit]")
+{
+  std::vector<SLB::Interlocked_pair_2<K>> pairs;
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"})
+    pairs.push_back(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt"));
+  pairs.emplace_back(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0)));
+  for(const auto& pair : pairs) {
+    const auto box = box_of(pair);
+    const auto d = DP::convex_decomposition_2(pair, box);
+    const auto ts = DP::transit_squares_2(d, box);
+    std::size_t exits = 0;
+    for(const auto& t : ts) {
+      const auto& p = d.cells[t.from].polygon;
+      CHECK(t.side_in_segment_units > 0);
+      CHECK(t.axis_aligned_side > 0);
+      for(const Point& c : t.mirror) REQUIRE(in_closed(p, c));
+      if(t.to == DP::Transit_square_2<K>::exit) {
+        ++exits;
+        for(const Point& c : t.square) REQUIRE((box.has_on_unbounded_side(c) || box.has_on_boundary(c)));
+      } else {
+        for(const Point& c : t.square) REQUIRE(in_closed(d.cells[t.to].polygon, c));
+      }
+      CHECK(t.shared.has_on(t.square[0]));
+      CHECK(t.shared.has_on(t.square[1]));
+      CHECK(t.square[0] == t.mirror[3]);
+      CHECK(t.square[1] == t.mirror[2]);
+    }
+    CHECK(exits > 0); // the box's sides are reached
+    // the grid: a spanning tree whose smallest square is as large as possible
+    const auto g = DP::grid_2<K>(d.cells.size(), ts);
+    REQUIRE(g);
+    CHECK(g->tree.size() == d.cells.size());
+    FT smallest = -1;
+    for(std::size_t k : g->tree)
+      if(smallest < 0 || ts[k].axis_aligned_side < smallest) smallest = ts[k].axis_aligned_side;
+    CHECK(g->width * 2 == smallest);
+    // no spanning tree does better: without the squares below the bottleneck the graph falls apart
+    std::vector<DP::Transit_square_2<K>> larger;
+    for(const auto& t : ts)
+      if(t.axis_aligned_side > smallest) larger.push_back(t);
+    CHECK_FALSE(DP::grid_2<K>(d.cells.size(), larger));
+  }
+}

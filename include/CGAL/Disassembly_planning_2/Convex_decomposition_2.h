@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <numeric>
@@ -117,8 +118,25 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
     return x;
   };
   if(merge) {
-    for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
-      if(cdt.is_constrained(*e)) continue; // the boundaries of A, B and the box stay
+    // the diagonals, longest first (ties by their endpoints): a deterministic order, whatever
+    // the triangulation's memory layout
+    std::vector<typename CDT::Edge> diagonals;
+    for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
+      if(!cdt.is_constrained(*e)) diagonals.push_back(*e); // the boundaries of A, B and the box stay
+    auto ends = [](const typename CDT::Edge& e) {
+      Point p = e.first->vertex(CDT::ccw(e.second))->point(), q = e.first->vertex(CDT::cw(e.second))->point();
+      if(CGAL::compare_xy(q, p) == CGAL::SMALLER) std::swap(p, q);
+      return std::make_pair(p, q);
+    };
+    std::sort(diagonals.begin(), diagonals.end(), [&](const typename CDT::Edge& x, const typename CDT::Edge& y) {
+      const auto ex = ends(x), ey = ends(y);
+      const auto lx = CGAL::squared_distance(ex.first, ex.second), ly = CGAL::squared_distance(ey.first, ey.second);
+      if(lx != ly) return lx > ly;
+      if(ex.first != ey.first) return CGAL::compare_xy(ex.first, ey.first) == CGAL::SMALLER;
+      return CGAL::compare_xy(ex.second, ey.second) == CGAL::SMALLER;
+    });
+    for(const auto& diagonal : diagonals) {
+      const auto* e = &diagonal;
       const Face_handle f = e->first, g = f->neighbor(e->second);
       const auto fi = id.find(f), gi = id.find(g);
       if(fi == id.end() || gi == id.end() || full[fi->second] != full[gi->second]) continue;
@@ -155,10 +173,22 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
   }
   for(std::size_t k = 0; k < faces.size(); ++k) {
     if(find(k) != k) continue;
+    // each cycle from its lexicographically smallest vertex
+    std::size_t first = 0;
+    for(std::size_t v = 1; v < cycles[k].size(); ++v)
+      if(CGAL::compare_xy(cycles[k][v]->point(), cycles[k][first]->point()) == CGAL::SMALLER) first = v;
     CGAL::Polygon_2<K> poly;
-    for(const Vertex_handle& x : cycles[k]) poly.push_back(x->point());
+    for(std::size_t v = 0; v < cycles[k].size(); ++v) poly.push_back(cycles[k][(first + v) % cycles[k].size()]->point());
     out.cells.push_back({std::move(poly), full[k]});
   }
+  // cells in the order of their first vertices (then of their second): deterministic too
+  std::sort(out.cells.begin(), out.cells.end(), [](const Convex_cell_2<K>& x, const Convex_cell_2<K>& y) {
+    for(int i = 0; i < 2; ++i) {
+      const CGAL::Comparison_result c = CGAL::compare_xy(x.polygon.vertex(i), y.polygon.vertex(i));
+      if(c != CGAL::EQUAL) return c == CGAL::SMALLER;
+    }
+    return false;
+  });
   return out;
 }
 

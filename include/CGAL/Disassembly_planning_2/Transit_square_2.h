@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_TRANSIT_SQUARE_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_TRANSIT_SQUARE_2_H
+
+#include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+
+#include <CGAL/Iso_rectangle_2.h>
+#include <CGAL/Polygon_2.h>
+
+#include <array>
+#include <algorithm>
+#include <cstddef>
+#include <numeric>
+#include <optional>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The transit square of two adjacent convex polygons P (`from`) and Q (`to`) sharing the
+segment `shared` (DESIGN §4.3): the largest square with one side on `shared` that lies in Q
+and whose mirror image across `shared` lies in P. `square` is that square (in Q), `mirror`
+its mirror (in P); together they form a rectangle inside P and Q. Exact, without square roots:
+in the frame of the segment (its direction d and d rotated by a quarter turn, both of length
+|d|) the square is [a0, a0 + h] x [0, h], found by a two-variable linear program.
+*/
+template <class K>
+struct Transit_square_2
+{
+  std::size_t from = 0, to = 0;       ///< cell indices; `to == exit` for the outside of the box
+  typename K::Segment_2 shared;       ///< the common segment, Q on its left
+  std::array<typename K::Point_2, 4> square, mirror; ///< counter-clockwise corners
+  typename K::FT side_in_segment_units; ///< h: the side is h |d|
+  typename K::FT axis_aligned_side;     ///< the side of the largest axis-aligned square inside `square`
+  static constexpr std::size_t exit = static_cast<std::size_t>(-1);
+};
+
+namespace internal {
+
+// a . x + b . y >= c
+template <class FT>
+struct Half_plane_2v { FT a, b, c; };
+
+// max y subject to the half-planes, over the vertices of the feasible polygon (bounded by the
+// caller's constraints); nothing when infeasible
+template <class FT>
+std::optional<std::pair<FT, FT>> maximise_second(const std::vector<Half_plane_2v<FT>>& hs)
+{
+  std::optional<std::pair<FT, FT>> best;
+  for(std::size_t i = 0; i < hs.size(); ++i)
+    for(std::size_t j = i + 1; j < hs.size(); ++j) {
+      const FT det = hs[i].a * hs[j].b - hs[i].b * hs[j].a;
+      if(det == 0) continue;
+      const FT x = (hs[i].c * hs[j].b - hs[i].b * hs[j].c) / det, y = (hs[i].a * hs[j].c - hs[i].c * hs[j].a) / det;
+      bool ok = true;
+      for(const auto& h : hs)
+        if(h.a * x + h.b * y < h.c) { ok = false; break; }
+      if(ok && (!best || y > best->second)) best = std::make_pair(x, y);
+    }
+  return best;
+}
+
+template <class K>
+typename K::FT cross(const typename K::Vector_2& u, const typename K::Vector_2& v)
+{
+  return u.x() * v.y() - u.y() * v.x();
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The transit square from `p` into `q` across `shared`, a segment on the boundary of both,
+oriented with `q` on its left; `q` may be null for the exit (the open half-plane left of
+`shared`, beyond a side of the box). Empty only if `shared` is degenerate.
+*/
+template <class K>
+std::optional<Transit_square_2<K>> transit_square_2(const CGAL::Polygon_2<K>& p, const CGAL::Polygon_2<K>* q,
+                                                    const typename K::Segment_2& shared)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Vector_2 Vector;
+  typedef internal::Half_plane_2v<FT> H;
+  const typename K::Point_2 o = shared.source();
+  const Vector d = shared.target() - o;
+  if(d == CGAL::NULL_VECTOR) return std::nullopt;
+  const Vector n(-d.y(), d.x()); // into q
+  // variables (a0, h); the base [a0, a0 + h] within the segment, h >= 0
+  std::vector<H> hs{{FT(1), FT(0), FT(0)}, {FT(-1), FT(-1), FT(-1)}, {FT(0), FT(1), FT(0)}};
+  // every corner o + (a0 + u h) d + s v h n, u, v in {0, 1}, inside the convex polygon; the
+  // worst corner per edge: s = +1 for q, -1 for the mirror in p
+  auto constrain = [&](const CGAL::Polygon_2<K>& poly, int s) {
+    const bool ccw = poly.orientation() == CGAL::COUNTERCLOCKWISE;
+    for(std::size_t i = 0; i < poly.size(); ++i) {
+      typename K::Point_2 e0 = poly.vertex(static_cast<int>(i)), e1 = poly.vertex(static_cast<int>((i + 1) % poly.size()));
+      if(!ccw) std::swap(e0, e1);
+      const Vector e = e1 - e0;
+      const FT c0 = internal::cross<K>(e, o - e0), ca = internal::cross<K>(e, d), cb = FT(s) * internal::cross<K>(e, n);
+      // c0 + ca (a0 + u h) + cb v h >= 0 for every corner
+      hs.push_back({ca, (CGAL::min)(ca, FT(0)) + (CGAL::min)(cb, FT(0)), -c0});
+    }
+  };
+  if(q) constrain(*q, 1);
+  constrain(p, -1);
+  const auto best = internal::maximise_second(hs);
+  if(!best) return std::nullopt;
+  const FT a0 = best->first, h = best->second;
+  Transit_square_2<K> t;
+  t.shared = shared;
+  const typename K::Point_2 b0 = o + d * a0, b1 = o + d * (a0 + h);
+  t.square = {b0, b1, b1 + n * h, b0 + n * h};
+  t.mirror = {b0 - n * h, b1 - n * h, b1, b0};
+  t.side_in_segment_units = h;
+  // a square of side L turned by theta holds an axis-aligned one of side L / (|cos| + |sin|):
+  // here L = h |d| and |cos| + |sin| = (|d.x| + |d.y|) / |d|
+  t.axis_aligned_side = h * d.squared_length() / (CGAL::abs(d.x()) + CGAL::abs(d.y()));
+  return t;
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The transit squares of a convex decomposition (DESIGN §4.3): for every two cells sharing a
+segment of positive length, both directions, and for every cell edge on a side of the box, the
+square into the exit. Cells are compared pairwise after a bounding-box test.
+*/
+template <class K>
+std::vector<Transit_square_2<K>> transit_squares_2(const Convex_decomposition_2<K>& d, const CGAL::Iso_rectangle_2<K>& box)
+{
+  typedef typename K::Point_2 Point;
+  typedef typename K::Segment_2 Segment;
+  std::vector<Transit_square_2<K>> out;
+  const auto& cells = d.cells;
+  auto push = [&](std::size_t from, std::size_t to, const Segment& s) {
+    auto t = transit_square_2(cells[from].polygon, to == Transit_square_2<K>::exit ? nullptr : &cells[to].polygon, s);
+    if(!t) return;
+    t->from = from;
+    t->to = to;
+    out.push_back(*t);
+  };
+  for(std::size_t i = 0; i < cells.size(); ++i) {
+    const auto& p = cells[i].polygon;
+    for(std::size_t j = i + 1; j < cells.size(); ++j) {
+      const auto& q = cells[j].polygon;
+      if(!CGAL::do_overlap(p.bbox(), q.bbox())) continue;
+      // the common boundary of two convex polygons is one segment: the extremes of the overlaps
+      std::optional<Point> lo, hi;
+      for(std::size_t a = 0; a < p.size(); ++a) {
+        const Segment e(p.vertex(static_cast<int>(a)), p.vertex(static_cast<int>((a + 1) % p.size())));
+        for(std::size_t b = 0; b < q.size(); ++b) {
+          const Segment f(q.vertex(static_cast<int>(b)), q.vertex(static_cast<int>((b + 1) % q.size())));
+          if(!CGAL::collinear(e.source(), e.target(), f.source()) || !CGAL::collinear(e.source(), e.target(), f.target())) continue;
+          const auto x = CGAL::intersection(e, f);
+          if(!x) continue;
+          const Segment* s = boost::get<Segment>(&*x);
+          if(!s) continue;
+          for(const Point& v : {s->source(), s->target()}) {
+            if(!lo || CGAL::compare_xy(v, *lo) == CGAL::SMALLER) lo = v;
+            if(!hi || CGAL::compare_xy(v, *hi) == CGAL::LARGER) hi = v;
+          }
+        }
+      }
+      if(!lo || *lo == *hi) continue;
+      // orient the segment with q on its left (p, counter-clockwise, runs it the other way)
+      Segment s(*lo, *hi);
+      typename K::Vector_2 sum = CGAL::NULL_VECTOR; // the vertex average: inside the convex q
+      for(const Point& v : q.vertices()) sum = sum + (v - CGAL::ORIGIN);
+      const Point qc = CGAL::ORIGIN + sum / typename K::FT(static_cast<int>(q.size()));
+      if(CGAL::orientation(s.source(), s.target(), qc) != CGAL::LEFT_TURN) s = s.opposite();
+      push(i, j, s);
+      push(j, i, s.opposite());
+    }
+    // the exit: an edge on a side of the box, the outside on its left
+    for(std::size_t a = 0; a < p.size(); ++a) {
+      const Point& u = p.vertex(static_cast<int>(a));
+      const Point& v = p.vertex(static_cast<int>((a + 1) % p.size()));
+      const bool on_side = (u.x() == box.xmin() && v.x() == box.xmin()) || (u.x() == box.xmax() && v.x() == box.xmax()) ||
+                           (u.y() == box.ymin() && v.y() == box.ymin()) || (u.y() == box.ymax() && v.y() == box.ymax());
+      if(on_side) push(i, Transit_square_2<K>::exit, Segment(v, u)); // p is on the right of v -> u
+    }
+  }
+  return out;
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The grid of DESIGN §4.4: the spanning tree of the polygon graph (the cells and the exit,
+joined by their transit squares) that maximises its smallest axis-aligned transit square (the
+paper's "remove the smallest edges while connected": Kruskal on the squares, largest first),
+and the grid width w, half of that smallest square. `tree` holds indices into the transit
+squares (one direction per joined pair).
+*/
+template <class K>
+struct Grid_2
+{
+  typename K::FT width = 0;
+  std::vector<std::size_t> tree;
+};
+
+/// The grid of `cells` cells with transit squares `ts`; nothing when some cell cannot reach the exit.
+template <class K>
+std::optional<Grid_2<K>> grid_2(std::size_t cells, const std::vector<Transit_square_2<K>>& ts)
+{
+  std::vector<std::size_t> order(ts.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ts[a].axis_aligned_side > ts[b].axis_aligned_side; });
+  std::vector<std::size_t> parent(cells + 1); // node `cells` is the exit
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto node = [&](std::size_t c) { return c == Transit_square_2<K>::exit ? cells : c; };
+  Grid_2<K> g;
+  for(std::size_t k : order) {
+    const std::size_t a = find(node(ts[k].from)), b = find(node(ts[k].to));
+    if(a == b) continue;
+    parent[a] = b;
+    g.tree.push_back(k);
+    g.width = ts[k].axis_aligned_side / 2; // the smallest so far: the squares come largest first
+  }
+  if(g.tree.size() != cells) return std::nullopt; // a spanning tree of cells + 1 nodes has `cells` edges
+  return g;
+}
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_TRANSIT_SQUARE_2_H
