@@ -18,6 +18,8 @@ out=benchmark/RESULTS-upper-bound.md
   echo "|---|---|---|---|---|---|---|---|---|---|"
   build/bin/upper_bound_benchmark decomposition examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt
   echo
+  build/bin/upper_bound_benchmark figure examples/data/mammoth.wkt doc/figures/mammoth-decomposition.svg
+  echo
   echo "## The exact plan verifier on large synthetic plans"
   echo
   echo "Synthetic valid plans (\`build/bin/upper_bound_benchmark verify W H S\`): A = [0, W] x [0, 1] on a slab of ice"

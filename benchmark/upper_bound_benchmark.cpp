@@ -4,6 +4,7 @@
 //   upper_bound_benchmark decomposition FILE...   the convex decomposition of box - A: triangles,
 //                                                 cells after the Hertel-Mehlhorn merge, the grid
 //                                                 width without and with the merge, seconds
+//   upper_bound_benchmark figure IN.wkt OUT.svg   the decomposition, the grid's transit squares
 //   upper_bound_benchmark verify W H S [reversed] the exact plan verifier on a large synthetic plan:
 //
 // A = [0, W] x [0, 1] on a slab of ice B = [0, W] x [-H, 0], cut into W * H unit squares;
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 typedef CGAL::Exact_predicates_exact_constructions_kernel K;
@@ -38,15 +40,36 @@ CGAL::Polygon_2<K> rect(FT x0, FT y0, FT x1, FT y1)
   return p;
 }
 
-// One row per instance; the box is B's bounding box (the box itself for POLYGON input).
+namespace SLB = CGAL::Separation_lower_bound_2;
+
+// The box used here: the bounding box of B and A (the ice block itself for POLYGON input).
+CGAL::Iso_rectangle_2<K> box_of(const SLB::Interlocked_pair_2<K>& pair)
+{
+  std::vector<Point> pts(pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
+  pts.insert(pts.end(), pair.atomic().vertices_begin(), pair.atomic().vertices_end());
+  return CGAL::bounding_box(pts.begin(), pts.end());
+}
+
+int figure(const std::string& in, const std::string& out)
+{
+  const auto pair = SLB::read_interlocked_pair_wkt_file<K>(in);
+  const auto box = box_of(pair);
+  const auto d = DP::convex_decomposition_2(pair, box);
+  const auto squares = DP::transit_squares_2(d, box);
+  const auto grid = DP::grid_2<K>(d.cells.size(), squares);
+  std::ofstream os(out);
+  DP::write_decomposition_svg(os, pair, box, d, squares, grid ? &*grid : nullptr,
+                              std::filesystem::path(in).filename().string() + ": convex decomposition and the grid's transit squares");
+  std::printf("figure: %s\n", out.c_str());
+  return os ? 0 : 1;
+}
+
+// One row per instance.
 int decomposition(int argc, char** argv)
 {
-  namespace SLB = CGAL::Separation_lower_bound_2;
   for(int f = 2; f < argc; ++f) {
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(argv[f]);
-    std::vector<Point> pts(pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
-    pts.insert(pts.end(), pair.atomic().vertices_begin(), pair.atomic().vertices_end());
-    const CGAL::Iso_rectangle_2<K> box = CGAL::bounding_box(pts.begin(), pts.end());
+    const CGAL::Iso_rectangle_2<K> box = box_of(pair);
     const auto t = std::chrono::steady_clock::now();
     const auto d = DP::convex_decomposition_2(pair, box);
     const auto g = DP::grid_2<K>(d.cells.size(), DP::transit_squares_2(d, box));
@@ -99,6 +122,7 @@ int main(int argc, char** argv)
   const std::string mode = argc > 1 ? argv[1] : "";
   if(mode == "decomposition" && argc > 2) return decomposition(argc, argv);
   if(mode == "verify" && argc > 4) return verify(argc, argv);
-  std::fprintf(stderr, "usage: upper_bound_benchmark decomposition FILE... | verify W H S [reversed]\n");
+  if(mode == "figure" && argc > 3) return figure(argv[2], argv[3]);
+  std::fprintf(stderr, "usage: upper_bound_benchmark decomposition FILE... | figure IN.wkt OUT.svg | verify W H S [reversed]\n");
   return 2;
 }

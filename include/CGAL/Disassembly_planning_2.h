@@ -14,6 +14,7 @@
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/Transit_square_2.h>
 #include <CGAL/Disassembly_planning_2/verify_plan_2.h>
+#include <CGAL/Disassembly_planning_2/IO/decomposition_svg.h>
 #include <CGAL/Disassembly_planning_2/IO/plan_io.h>
 
 #endif // CGAL_DISASSEMBLY_PLANNING_2_H

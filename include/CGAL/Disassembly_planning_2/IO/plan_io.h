@@ -9,6 +9,11 @@
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
 #include <CGAL/Separation_lower_bound_2/exact_number_io.h>
 
+// Boost 1.74's property_tree includes the deprecated <boost/bind.hpp>, which prints a
+// #pragma message unless the old global placeholders are asked for explicitly
+#ifndef BOOST_BIND_GLOBAL_PLACEHOLDERS
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
+#endif
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
