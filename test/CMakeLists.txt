@@ -33,6 +33,11 @@ add_test(NAME example_algebraic_lower_bound_2 COMMAND algebraic_lower_bound_2)
 set_tests_properties(example_algebraic_lower_bound_2 PROPERTIES
   PASS_REGULAR_EXPRESSION "great circles, [0-9]+ vertices on the sphere; B needs at least [4-9] pieces, certificate valid")
 
+# package 2's first stages on the mammoth: convex cells, transit squares, a grid width
+add_test(NAME example_grid_2 COMMAND grid_2)
+set_tests_properties(example_grid_2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "[0-9]+ convex cells \\(from [0-9]+ triangles\\), [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?")
+
 # --- the package: install, then find_package(divsep) from a project of its own ---
 add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
