@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <map>
 #include <numeric>
 #include <vector>
 
@@ -62,7 +61,7 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
                                                  const CGAL::Iso_rectangle_2<K>& box, bool merge = true)
 {
   typedef typename K::Point_2 Point;
-  struct Info { int kind = 0; }; // -1 inside A, 0 empty, 1 full
+  struct Info { std::size_t index = static_cast<std::size_t>(-1); }; // the face's polygon; none inside A (or infinite)
   typedef CGAL::Triangulation_vertex_base_2<K> Vb;
   typedef CGAL::Triangulation_face_base_with_info_2<Info, K> Fbi;
   typedef CGAL::Constrained_triangulation_face_base_2<K, Fbi> Fb;
@@ -98,15 +97,13 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
   std::vector<Face_handle> faces;
   std::vector<std::vector<Vertex_handle>> cycles;
   std::vector<bool> full;
-  std::map<Face_handle, std::size_t> id;
   for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     const Point c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-    if(a.bounded_side(c) == CGAL::ON_BOUNDED_SIDE) { f->info().kind = -1; continue; }
-    f->info().kind = in_b(c) ? 1 : 0;
-    id[f] = faces.size();
+    if(a.bounded_side(c) == CGAL::ON_BOUNDED_SIDE) continue;
+    f->info().index = faces.size();
     faces.push_back(f);
     cycles.push_back({f->vertex(0), f->vertex(1), f->vertex(2)}); // counter-clockwise
-    full.push_back(f->info().kind == 1);
+    full.push_back(in_b(c));
   }
   Convex_decomposition_2<K> out;
   out.triangles = faces.size();
@@ -138,9 +135,9 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
     for(const auto& diagonal : diagonals) {
       const auto* e = &diagonal;
       const Face_handle f = e->first, g = f->neighbor(e->second);
-      const auto fi = id.find(f), gi = id.find(g);
-      if(fi == id.end() || gi == id.end() || full[fi->second] != full[gi->second]) continue;
-      const std::size_t p = find(fi->second), q = find(gi->second);
+      const std::size_t fi = f->info().index, gi = g->info().index, none = static_cast<std::size_t>(-1);
+      if(fi == none || gi == none || full[fi] != full[gi]) continue;
+      const std::size_t p = find(fi), q = find(gi);
       if(p == q) continue;
       // the diagonal u -> v as it runs in f (counter-clockwise), hence v -> u in g
       const Vertex_handle u = f->vertex(CDT::ccw(e->second)), v = f->vertex(CDT::cw(e->second));

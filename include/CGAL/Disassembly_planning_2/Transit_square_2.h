@@ -64,12 +64,6 @@ std::optional<std::pair<FT, FT>> maximise_second(const std::vector<Half_plane_2v
   return best;
 }
 
-template <class K>
-typename K::FT cross(const typename K::Vector_2& u, const typename K::Vector_2& v)
-{
-  return u.x() * v.y() - u.y() * v.x();
-}
-
 } // namespace internal
 
 /*!
@@ -99,7 +93,7 @@ std::optional<Transit_square_2<K>> transit_square_2(const CGAL::Polygon_2<K>& p,
       typename K::Point_2 e0 = poly.vertex(static_cast<int>(i)), e1 = poly.vertex(static_cast<int>((i + 1) % poly.size()));
       if(!ccw) std::swap(e0, e1);
       const Vector e = e1 - e0;
-      const FT c0 = internal::cross<K>(e, o - e0), ca = internal::cross<K>(e, d), cb = FT(s) * internal::cross<K>(e, n);
+      const FT c0 = CGAL::determinant(e, o - e0), ca = CGAL::determinant(e, d), cb = FT(s) * CGAL::determinant(e, n);
       // c0 + ca (a0 + u h) + cb v h >= 0 for every corner
       hs.push_back({ca, (CGAL::min)(ca, FT(0)) + (CGAL::min)(cb, FT(0)), -c0});
     }

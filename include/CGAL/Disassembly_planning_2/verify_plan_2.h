@@ -300,7 +300,6 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
   internal::Box_grid grid(region, owner.size());
   // tiling: pairwise interior-disjoint, inside B, and as large as B
   {
-    internal::Boxed<K> placed;
     for(std::size_t g = 0; g < owner.size(); ++g) {
       const Convex& p = parts[owner[g].first][owner[g].second];
       std::size_t hit = static_cast<std::size_t>(-1);
@@ -311,11 +310,9 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
       });
       if(hit != static_cast<std::size_t>(-1)) return fail(part_name(g) + " overlaps " + part_name(hit));
       grid.insert(g, boxes[g]);
-      placed.add(p);
     }
-    // the complement of B inside a frame around everything
-    CGAL::Bbox_2 all = plan.divisible.outer_boundary().bbox() + box.bbox();
-    for(const auto& b : placed.boxes) all += b;
+    // the complement of B inside a frame around everything (the box and the parts are in `region`)
+    const CGAL::Bbox_2 all = region + plan.divisible.outer_boundary().bbox();
     const typename K::FT x0 = std::floor(all.xmin()) - 1, y0 = std::floor(all.ymin()) - 1, x1 = std::ceil(all.xmax()) + 1,
                          y1 = std::ceil(all.ymax()) + 1;
     std::vector<std::vector<Point>> rings{{Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)},
@@ -323,8 +320,9 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
     for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) rings.push_back({h->vertices_begin(), h->vertices_end()});
     internal::Boxed<K> outside_b;
     for(auto& t : internal::odd_depth_triangles<K>(rings)) outside_b.add(std::move(t));
-    for(std::size_t k = 0; k < placed.polygons.size(); ++k)
-      if(outside_b.first_overlap(placed.polygons[k]) != static_cast<std::size_t>(-1)) return fail(part_name(k) + " is not inside B");
+    for(std::size_t g = 0; g < owner.size(); ++g)
+      if(outside_b.first_overlap(parts[owner[g].first][owner[g].second]) != static_cast<std::size_t>(-1))
+        return fail(part_name(g) + " is not inside B");
     typename K::FT b_area = CGAL::abs(plan.divisible.outer_boundary().area());
     for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) b_area -= CGAL::abs(h->area());
     if(parts_area != b_area)
