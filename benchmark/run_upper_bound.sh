@@ -5,12 +5,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source benchmark/common.sh
 build_target upper_bound_benchmark
+build_target divsep_cli
 out=benchmark/RESULTS-upper-bound.md
 {
   results_header "Upper bound benchmarks (package 2, exact)" "bash benchmark/run_upper_bound.sh"
   echo "## Convex decomposition of box - A (constrained triangulation, then the Hertel-Mehlhorn merge)"
   echo
-  echo "The box: the bounding box of B (the ice block itself for POLYGON input). Grid width w (DESIGN 4.4): half the"
+  echo "The box: the plan's square around A and B (\`planning_box_2\`, margin 0; the ice block itself for POLYGON input). Grid width w (DESIGN 4.4): half the"
   echo "smallest axis-aligned transit square on the spanning tree that maximises it, relative to the box side, for the"
   echo "triangles alone and for the merged cells; seconds: decomposition, transit squares and grid (merged)."
   echo
@@ -19,6 +20,27 @@ out=benchmark/RESULTS-upper-bound.md
   build/bin/upper_bound_benchmark decomposition examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt
   echo
   build/bin/upper_bound_benchmark figure examples/data/mammoth.wkt doc/figures/mammoth-decomposition.svg
+  echo
+  echo "## The complete plan (upper_bound_2: the paper's Algorithm 1, exact, verified)"
+  echo
+  echo "\`build/bin/upper_bound_benchmark plan FILE...\`: convex polygons of box - A; grid widths relative to the box side"
+  echo "(each polygon's grid: half the smallest axis-aligned transit square on its way to the exit; smallest - largest);"
+  echo "components (= pieces here, one per grid cell and full polygon, cut along the transit square); moves; seconds:"
+  echo "decomposition, planning (transit squares, grid, components, moves), exact verification (verify_plan_2, which"
+  echo "must accept the plan), total; the paper's Table II (components; decomposition + planning seconds) where it"
+  echo "has the shape. Our reconstructions of the paper's shapes are not its exact coordinates."
+  echo
+  echo "| shape | convex polygons | w / side | components | pieces | moves | decomposition s | planning s | verification s | total s | verified | paper: components | paper: seconds | peak MiB |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  build/bin/upper_bound_benchmark plan examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt
+  for n in 3 4 5 6 7 8; do
+    build/bin/divsep generate leaves $n -o build/leaves$n.wkt > /dev/null
+    build/bin/upper_bound_benchmark plan build/leaves$n.wkt
+  done
+  echo
+  build/bin/divsep upper-bound examples/data/mammoth.wkt --svg doc/figures/mammoth-pieces.svg > /dev/null 2>&1
+  build/bin/divsep upper-bound examples/data/cavity.wkt --svg doc/figures/cavity-pieces.svg --animate doc/figures/cavity-plan.svg > /dev/null 2>&1
+  echo "figures: doc/figures/mammoth-pieces.svg, doc/figures/cavity-pieces.svg, doc/figures/cavity-plan.svg (animation)"
   echo
   echo "## The exact plan verifier on large synthetic plans"
   echo

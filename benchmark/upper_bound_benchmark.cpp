@@ -4,6 +4,10 @@
 //   upper_bound_benchmark decomposition FILE...   the convex decomposition of box - A: triangles,
 //                                                 cells after the Hertel-Mehlhorn merge, the grid
 //                                                 width without and with the merge, seconds
+//   upper_bound_benchmark plan FILE...            the planner (upper_bound_2) with its exact
+//                                                 verification: polygons, grid widths, components,
+//                                                 pieces, moves, seconds per stage, the paper's
+//                                                 Table II next to it
 //   upper_bound_benchmark figure IN.wkt OUT.svg   the decomposition, the grid's transit squares
 //   upper_bound_benchmark verify W H S [reversed] the exact plan verifier on a large synthetic plan:
 //
@@ -16,7 +20,6 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
 #include <CGAL/Separation_lower_bound_2.h>
-#include <CGAL/bounding_box.h>
 
 #include <sys/resource.h>
 
@@ -42,18 +45,10 @@ CGAL::Polygon_2<K> rect(FT x0, FT y0, FT x1, FT y1)
 
 namespace SLB = CGAL::Separation_lower_bound_2;
 
-// The box used here: the bounding box of B and A (the ice block itself for POLYGON input).
-CGAL::Iso_rectangle_2<K> box_of(const SLB::Interlocked_pair_2<K>& pair)
-{
-  std::vector<Point> pts(pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
-  pts.insert(pts.end(), pair.atomic().vertices_begin(), pair.atomic().vertices_end());
-  return CGAL::bounding_box(pts.begin(), pts.end());
-}
-
 int figure(const std::string& in, const std::string& out)
 {
   const auto pair = SLB::read_interlocked_pair_wkt_file<K>(in);
-  const auto box = box_of(pair);
+  const auto box = DP::planning_box_2(pair);
   const auto d = DP::convex_decomposition_2(pair, box);
   const auto squares = DP::transit_squares_2(d, box);
   const auto grid = DP::grid_2<K>(d.cells.size(), squares);
@@ -69,7 +64,7 @@ int decomposition(int argc, char** argv)
 {
   for(int f = 2; f < argc; ++f) {
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(argv[f]);
-    const CGAL::Iso_rectangle_2<K> box = box_of(pair);
+    const CGAL::Iso_rectangle_2<K> box = DP::planning_box_2(pair);
     const auto t = std::chrono::steady_clock::now();
     const auto d = DP::convex_decomposition_2(pair, box);
     const auto g = DP::grid_2<K>(d.cells.size(), DP::transit_squares_2(d, box));
@@ -84,6 +79,38 @@ int decomposition(int argc, char** argv)
                 pair.atomic().size(), d.triangles, d.cells.size(), full, d.cells.size() - full,
                 gt ? CGAL::to_double(gt->width) / side : 0.0, g ? CGAL::to_double(g->width) / side : 0.0,
                 g && gt ? CGAL::to_double(g->width / gt->width) : 0.0, secs);
+  }
+  return 0;
+}
+
+// The planner (upper_bound_2, with its verification) on each instance: one row each, with the
+// paper's Table II where it has the shape (components; decomposition + planning seconds).
+int plan(int argc, char** argv)
+{
+  for(int f = 2; f < argc; ++f) {
+    const std::string name = std::filesystem::path(argv[f]).stem().string();
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(argv[f]);
+    const auto r = DP::upper_bound_2(pair);
+    FT widest = r.grid.width;
+    for(const FT& w : r.polygon_width) widest = (CGAL::max)(widest, w);
+    std::size_t full = 0;
+    for(const auto& c : r.decomposition.cells) full += c.full;
+    const double side = CGAL::to_double(r.plan.box.xmax() - r.plan.box.xmin());
+    const auto& s = r.seconds;
+    const double planning = s.transit_squares + s.grid + s.components + s.plan;
+    std::string paper = "";
+    if(name == "cavity") paper = "144 | 0.862 + 0.822";
+    else if(name == "spiral") paper = "462 | 0.786 + 1.500";
+    else if(name == "dumbbell") paper = "269 | 0.529 + 0.496";
+    else if(name == "mammoth" && pair.atomic().size() == 64) paper = "9954 | 16.816 + 149.192";
+    else paper = "- | -";
+    rusage u;
+    getrusage(RUSAGE_SELF, &u);
+    std::printf("| %s | %zu (%zu full) | %.3g - %.3g | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %s | %s | %.0f |\n", name.c_str(),
+                r.decomposition.cells.size(), full, CGAL::to_double(r.grid.width) / side, CGAL::to_double(widest) / side, r.components(),
+                r.pieces(), r.moves(), s.decomposition, planning, s.verification, s.total, r.verification.valid ? "yes" : "NO", paper.c_str(),
+                static_cast<double>(u.ru_maxrss) / 1024.0);
+    std::fflush(stdout);
   }
   return 0;
 }
@@ -122,7 +149,8 @@ int main(int argc, char** argv)
   const std::string mode = argc > 1 ? argv[1] : "";
   if(mode == "decomposition" && argc > 2) return decomposition(argc, argv);
   if(mode == "verify" && argc > 4) return verify(argc, argv);
+  if(mode == "plan" && argc > 2) return plan(argc, argv);
   if(mode == "figure" && argc > 3) return figure(argv[2], argv[3]);
-  std::fprintf(stderr, "usage: upper_bound_benchmark decomposition FILE... | figure IN.wkt OUT.svg | verify W H S [reversed]\n");
+  std::fprintf(stderr, "usage: upper_bound_benchmark decomposition FILE... | plan FILE... | figure IN.wkt OUT.svg | verify W H S [reversed]\n");
   return 2;
 }

@@ -33,10 +33,10 @@ add_test(NAME example_algebraic_lower_bound_2 COMMAND algebraic_lower_bound_2)
 set_tests_properties(example_algebraic_lower_bound_2 PROPERTIES
   PASS_REGULAR_EXPRESSION "great circles, [0-9]+ vertices on the sphere; B needs at least [4-9] pieces, certificate valid")
 
-# package 2's first stages on the mammoth: convex cells, transit squares, a grid width
-add_test(NAME example_grid_2 COMMAND grid_2)
-set_tests_properties(example_grid_2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "[0-9]+ convex cells \\(from [0-9]+ triangles\\), [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?")
+# package 2 on the mammoth: a verified plan (the example exits 1 if the verifier rejects it)
+add_test(NAME example_upper_bound_2 COMMAND upper_bound_2)
+set_tests_properties(example_upper_bound_2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "[0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
 
 # --- the package: install, then find_package(divsep) from a project of its own ---
 add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}
@@ -129,6 +129,23 @@ divsep_cli_test(verify_clips_a 1 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=move 0 .pi
 divsep_cli_test(verify_other_instance 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=is.not.for -- verify ${DIVSEP_DATA_DIR}/cavity.wkt ${PLANS}/slab_valid.json)
 divsep_cli_test(verify_bad_json 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=not.JSON -- verify ${PLANS}/slab.wkt ${PLANS}/bad.json)
 divsep_cli_test(verify_missing_plan 2 -DONE_LINE_STDERR=ON -- verify ${PLANS}/slab.wkt)
+
+# upper-bound: the plan, its figures and animation written; then the plan judged by divsep verify
+divsep_cli_test(upper_bound_help 0 -DSTDOUT_MATCH=animate -- upper-bound --help)
+divsep_cli_test(upper_bound_no_input 2 -DONE_LINE_STDERR=ON -- upper-bound)
+divsep_cli_test(upper_bound_bad_margin 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=box-margin -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --box-margin -1)
+divsep_cli_test(upper_bound_bad_margin_text 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=box-margin -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --box-margin 1/0)
+divsep_cli_test(upper_bound_bad_input 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=not.simple -- upper-bound ${DIVSEP_TEST_DATA}/bad/bowtie.wkt)
+divsep_cli_test(upper_bound_cavity 0 "-DSTDOUT_MATCH=upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
+  "-DEXPECT_FILES=${OUT}/ub.json@@${OUT}/ub.svg@@${OUT}/ub_decomposition.svg@@${OUT}/ub_animation.svg"
+  -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --json ${OUT}/ub.json --svg ${OUT}/ub.svg
+     --decomposition-svg ${OUT}/ub_decomposition.svg --animate ${OUT}/ub_animation.svg)
+divsep_cli_test(verify_planned 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/cavity.wkt ${OUT}/ub.json)
+set_tests_properties(cli_verify_planned PROPERTIES DEPENDS cli_upper_bound_cavity)
+divsep_cli_test(verify_planned_other 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=is.not.for -- verify ${DIVSEP_DATA_DIR}/spiral.wkt ${OUT}/ub.json)
+set_tests_properties(cli_verify_planned_other PROPERTIES DEPENDS cli_upper_bound_cavity)
+divsep_cli_test(upper_bound_leaves 0 "-DSTDOUT_MATCH=verified: yes" -- upper-bound ${OUT}/leaves7.wkt --no-merge --box-margin 0.1)
+set_tests_properties(cli_upper_bound_leaves PROPERTIES DEPENDS cli_generate_leaves_file)
 
 # every bad input: exit code 1 and a one-line message naming the problem
 foreach(bad touching_self:not.simple bowtie:not.simple two_vertices:fewer.than.3 zero_area:zero.area

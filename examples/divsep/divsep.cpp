@@ -6,6 +6,7 @@
 //                     [--vertex-model strong|paper|split] [--points-per-edge K]
 //                     [--cover exact|lp|greedy] [--time-limit S] [--json F] [--svg F] [--arrangement-svg F]
 //                     [--sphere-svg F]
+//   divsep upper-bound IN.wkt [--json PLAN] [--svg F] [--decomposition-svg F] [--animate F] [--box-margin M] [--no-merge]
 //   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
 //   divsep verify IN.wkt PLAN.json
 //
@@ -378,6 +379,75 @@ int command_generate(const std::vector<std::string>& args)
   return 0;
 }
 
+int command_upper_bound(const std::vector<std::string>& args)
+{
+  po::options_description opts("divsep upper-bound IN.wkt [options]\n\n"
+    "An upper bound on the number of pieces of B, with its certificate: a complete translational\n"
+    "disassembly plan (paper Section III, Algorithm 1, exactly): box - A cut into convex polygons,\n"
+    "their transit squares, the grid (each polygon's width half the smallest transit square on its\n"
+    "way out), components = grid cells x full polygons, emptied breadth first from the exit. The\n"
+    "plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
+  opts.add_options()
+    ("help,h", "this help")
+    ("json", po::value<std::string>(), "write the plan (format divsep-plan-1)")
+    ("svg", po::value<std::string>(), "write a figure of the pieces (paper Fig. 10)")
+    ("decomposition-svg", po::value<std::string>(), "write a figure of the convex polygons and transit squares (Fig. 7-8)")
+    ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
+    ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
+    ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
+  add_instance_options(opts);
+  const std::optional<po::variables_map> parsed = parse_with_input(args, opts, "upper-bound");
+  if(!parsed) return 0;
+  const po::variables_map& vm = *parsed;
+  DP::Upper_bound_options<K> o;
+  try {
+    o.margin = SLB::parse_exact_number<FT>(vm["box-margin"].as<std::string>());
+  } catch(const SLB::Invalid_input& e) {
+    throw Usage_error(std::string("--box-margin: ") + e.what());
+  }
+  if(o.margin < 0) throw Usage_error("--box-margin must not be negative");
+  o.merge = vm.count("no-merge") == 0;
+  const std::string input = vm["input"].as<std::string>();
+  const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
+  std::cerr << "divsep: planning the disassembly of " << input << " ...\n";
+  const DP::Upper_bound_2<K> r = DP::upper_bound_2(pair, o);
+  FT widest = r.grid.width;
+  for(const FT& w : r.polygon_width) widest = (CGAL::max)(widest, w);
+  std::size_t full = 0;
+  for(const auto& c : r.decomposition.cells) full += c.full ? 1 : 0;
+  auto w_text = [](const FT& w) { return SLB::to_exact_string(w) + " (~" + std::to_string(CGAL::to_double(w)) + ")"; };
+  const auto& s = r.seconds;
+  std::cout << "instance: " << input << "\n"
+            << "convex polygons: " << r.decomposition.cells.size() << " (" << full << " full, from " << r.decomposition.triangles
+            << " triangles), transit squares: " << r.transit_squares.size() << " (both ways, and to the exit)\n"
+            << "grid width: " << w_text(r.grid.width) << " smallest, " << w_text(widest) << " largest\n"
+            << "components: " << r.components() << " (" << r.components_in_squares << " inside transit squares)\n"
+            << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
+            << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.seconds << " s)\n"
+            << "seconds: decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
+            << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
+  const std::string name = std::filesystem::path(input).stem().string();
+  if(vm.count("json")) {
+    auto f = open_output(vm["json"].as<std::string>());
+    DP::write_plan_json(f, r.plan);
+  }
+  if(vm.count("svg")) {
+    auto f = open_output(vm["svg"].as<std::string>());
+    DP::write_pieces_svg(f, r.plan, name + ": upper bound " + std::to_string(r.pieces()) + " pieces",
+                         std::to_string(r.moves()) + " moves, verified exactly; grid width ~" + std::to_string(CGAL::to_double(r.grid.width)) +
+                           " to ~" + std::to_string(CGAL::to_double(widest)));
+  }
+  if(vm.count("decomposition-svg")) {
+    auto f = open_output(vm["decomposition-svg"].as<std::string>());
+    DP::write_decomposition_svg(f, pair, r.plan.box, r.decomposition, r.transit_squares, &r.grid, name + ": convex polygons and transit squares");
+  }
+  if(vm.count("animate")) {
+    auto f = open_output(vm["animate"].as<std::string>());
+    DP::write_plan_animation_svg(f, r.plan, name + ": the plan, " + std::to_string(r.pieces()) + " pieces");
+  }
+  return 0;
+}
+
 } // namespace
 
 int command_verify(const std::vector<std::string>& args)
@@ -421,6 +491,7 @@ int main(int argc, char** argv)
     if(command == "info") return command_info(args);
     if(command == "lower-bound") return command_lower_bound(args);
     if(command == "generate") return command_generate(args);
+    if(command == "upper-bound") return command_upper_bound(args);
     if(command == "verify") return command_verify(args);
     throw Usage_error("unknown command '" + command + "' (divsep --help lists the commands)");
   } catch(const Usage_error& e) {
@@ -428,6 +499,9 @@ int main(int argc, char** argv)
     return 2;
   } catch(const SLB::Invalid_input& e) {
     std::cerr << "divsep: invalid input: " << e.what() << "\n";
+    return 1;
+  } catch(const std::length_error& e) {
+    std::cerr << "divsep: cannot plan: " << e.what() << "\n";
     return 1;
   } catch(const std::exception& e) {
     std::cerr << "divsep: internal error: " << e.what() << "\n";

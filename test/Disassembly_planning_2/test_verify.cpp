@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Tests of the exact plan verifier (package 2): hand-made plans whose validity is evident
-// from the geometry, each invalid one with the violation the verifier must name.
+// Tests of package 2: the exact plan verifier on hand-made plans whose validity is evident from
+// the geometry (each invalid one with the violation it must name), the plan JSON, the convex
+// decomposition, the transit squares and grid, and the planner, whose plans the verifier judges.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
 #include <CGAL/Separation_lower_bound_2.h>
 
-#include <CGAL/bounding_box.h>
-
 #include <catch2/catch.hpp>
+
+#include "../Separation_lower_bound_2/test_support.h"
 
 #include <sstream>
 #include <string>
@@ -176,17 +177,9 @@ TEST_CASE("plan JSON: round trip, exact numbers, bad input", "[verify][json]")
 
 namespace {
 
-CGAL::Iso_rectangle_2<K> box_of(const SLB::Interlocked_pair_2<K>& pair)
-{
-  std::vector<Point> pts(pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
-  pts.insert(pts.end(), pair.atomic().vertices_begin(), pair.atomic().vertices_end());
-  const CGAL::Iso_rectangle_2<K> r = CGAL::bounding_box(pts.begin(), pts.end());
-  return CGAL::Iso_rectangle_2<K>(Point(r.xmin() - 1, r.ymin() - 1), Point(r.xmax() + 1, r.ymax() + 1));
-}
-
 void check_decomposition(const SLB::Interlocked_pair_2<K>& pair, bool merge)
 {
-  const auto box = box_of(pair);
+  const auto box = DP::planning_box_2(pair, FT(1) / FT(8));
   const auto d = DP::convex_decomposition_2(pair, box, merge);
   FT full_area = 0, all_area = 0;
   for(const auto& c : d.cells) {
@@ -229,7 +222,7 @@ TEST_CASE("convex decomposition: convex cells, full ones tiling B, on every bund
     check_decomposition(pair, true);
     check_decomposition(pair, false);
     // merging helps: fewer cells than triangles
-    const auto box = box_of(pair);
+    const auto box = DP::planning_box_2(pair, FT(1) / FT(8));
     CHECK(DP::convex_decomposition_2(pair, box).cells.size() < DP::convex_decomposition_2(pair, box, false).cells.size());
   }
   for(int n = 3; n <= 6; ++n) check_decomposition(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n)), true);
@@ -301,7 +294,7 @@ TEST_CASE("transit squares: the square lies in Q, its mirror in P, a side on s, 
     pairs.push_back(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt"));
   pairs.emplace_back(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0)));
   for(const auto& pair : pairs) {
-    const auto box = box_of(pair);
+    const auto box = DP::planning_box_2(pair, FT(1) / FT(8));
     const auto d = DP::convex_decomposition_2(pair, box);
     const auto ts = DP::transit_squares_2(d, box);
     std::size_t exits = 0;
@@ -336,4 +329,146 @@ TEST_CASE("transit squares: the square lies in Q, its mirror in P, a side on s, 
       if(t.axis_aligned_side > smallest) larger.push_back(t);
     CHECK_FALSE(DP::grid_2<K>(d.cells.size(), larger));
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The planner (upper_bound_2, the paper's Algorithm 1 made exact): every plan goes through the
+// verifier (planned without the planner's own check, judged here), and through checks of what
+// the verifier does not know: each piece lies in its grid cell and in its convex polygon, every
+// move is a whole multiple of its polygon's grid width, the widths are at least the grid's.
+
+namespace {
+
+DP::Upper_bound_2<K> checked_upper_bound(const SLB::Interlocked_pair_2<K>& pair, DP::Upper_bound_options<K> o = {})
+{
+  o.verify = false;
+  DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
+  const DP::Plan_verification v = DP::verify_plan_2(ub.plan);
+  INFO("verifier: " << v.problem);
+  REQUIRE(v.valid);
+  CHECK(DP::is_plan_for(ub.plan, pair));
+  CHECK(ub.plan.box == DP::planning_box_2(pair, o.margin));
+  REQUIRE(ub.component_cell.size() == ub.pieces());
+  REQUIRE(ub.component_polygon.size() == ub.pieces());
+  REQUIRE(ub.polygon_width.size() == ub.decomposition.cells.size());
+  const Point o0 = ub.grid_origin;
+  CHECK(o0 == Point(ub.plan.box.xmin(), ub.plan.box.ymin()));
+  std::vector<FT> width_of_piece;
+  for(std::size_t k = 0; k < ub.pieces(); ++k) {
+    const std::size_t p = ub.component_polygon[k];
+    REQUIRE(ub.decomposition.cells[p].full);
+    const FT w = ub.polygon_width[p];
+    REQUIRE(w >= ub.grid.width);
+    const DP::Grid_cell_2 c = ub.component_cell[k];
+    const FT x0 = o0.x() + FT(double(c.i)) * w, y0 = o0.y() + FT(double(c.j)) * w;
+    const CGAL::Iso_rectangle_2<K> cell(Point(x0, y0), Point(x0 + w, y0 + w));
+    REQUIRE(ub.plan.pieces[k].parts.size() == 1);
+    for(const Point& q : ub.plan.pieces[k].parts[0].vertices()) {
+      REQUIRE_FALSE(cell.has_on_unbounded_side(q));
+      REQUIRE(ub.decomposition.cells[p].polygon.bounded_side(q) != CGAL::ON_UNBOUNDED_SIDE);
+    }
+    width_of_piece.push_back(w);
+  }
+  for(const auto& m : ub.plan.moves) {
+    REQUIRE(m.piece < ub.pieces());
+    const FT w = width_of_piece[m.piece];
+    for(const FT& t : {m.translation.x() / w, m.translation.y() / w}) {
+      const FT f = FT(std::floor(CGAL::to_double(t)));
+      REQUIRE((t == f || t == f + 1 || t == f - 1)); // an integer (rounding picks a neighbour at worst)
+    }
+    REQUIRE(m.translation != CGAL::NULL_VECTOR);
+  }
+  return ub;
+}
+
+} // namespace
+
+TEST_CASE("planner: a verified plan on every bundled shape", "[upper]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
+    INFO(name);
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const auto ub = checked_upper_bound(pair);
+    CHECK(ub.pieces() > 1); // every bundled shape is interlocked
+    // the planner's own check agrees
+    const auto checked = DP::upper_bound_2(pair);
+    CHECK(checked.verification.valid);
+    CHECK(checked.pieces() == ub.pieces());
+    CHECK(checked.moves() == ub.moves());
+  }
+  // without merging (triangles only) and with a margin around the box: still valid
+  const auto cavity = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/cavity.wkt");
+  DP::Upper_bound_options<K> o;
+  o.merge = false;
+  checked_upper_bound(cavity, o);
+  o.merge = true;
+  o.margin = FT(1) / FT(4);
+  checked_upper_bound(cavity, o);
+}
+
+TEST_CASE("planner: the leaves shapes of Theorem 3", "[upper]")
+{
+  for(int n = 3; n <= 8; ++n) {
+    INFO("leaves " << n);
+    const auto ub = checked_upper_bound(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n)));
+    // the lower bound of Theorem 3 holds for any valid plan
+    CHECK(ub.pieces() >= static_cast<std::size_t>(n));
+  }
+}
+
+TEST_CASE("planner: B with holes, B only partly around A, empty space in the box", "[upper]")
+{
+  // B a slab under A: empty polygons around, one piece suffices in truth
+  checked_upper_bound(SLB::Interlocked_pair_2<K>(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0))));
+  // A in a hole of B (B a frame around A), and a frame with a second, empty, hole
+  CGAL::Polygon_with_holes_2<K> frame(rect(0, 0, 6, 4));
+  CGAL::Polygon_2<K> hole = rect(1, 1, 3, 3);
+  hole.reverse_orientation();
+  frame.add_hole(hole);
+  checked_upper_bound(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame));
+  CGAL::Polygon_2<K> second = rect(4, 1, 5, 3);
+  second.reverse_orientation();
+  frame.add_hole(second);
+  checked_upper_bound(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame));
+  // B inside a U-shaped A only (the material of the cavity, nothing outside)
+  const CGAL::Polygon_2<K> u = polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(5, 5), Point(5, 1), Point(1, 1), Point(1, 5), Point(0, 5)});
+  const auto ub = checked_upper_bound(SLB::Interlocked_pair_2<K>(u, CGAL::Polygon_with_holes_2<K>(rect(1, 1, 5, 4))));
+  CHECK(ub.pieces() >= 1);
+  // a narrow neck: B = box - A with a thin slot, rational coordinates
+  checked_upper_bound(SLB::read_interlocked_pair_wkt<K>("POLYGON((0 0, 10 0, 10 10, 5.05 10, 5.05 3, 4.95 3, 4.95 10, 0 10, 0 0))"));
+}
+
+TEST_CASE("planner: seeded random polygons", "[upper]")
+{
+  std::mt19937 rng(20261214);
+  int planned = 0;
+  for(int k = 0; k < 40; ++k) {
+    const std::string wkt = divsep_test::random_star(rng, 6 + k % 10);
+    INFO(wkt);
+    if(const auto pair = divsep_test::random_pair<K>(wkt)) {
+      checked_upper_bound(*pair);
+      ++planned;
+    }
+  }
+  for(int k = 0; k < 20; ++k) {
+    const std::string wkt = divsep_test::random_histogram(rng, 3 + k % 6);
+    INFO(wkt);
+    if(const auto pair = divsep_test::random_pair<K>(wkt)) {
+      checked_upper_bound(*pair);
+      ++planned;
+    }
+  }
+  CHECK(planned >= 50);
+}
+
+TEST_CASE("planner: bad options and limits are refused clearly", "[upper]")
+{
+  const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/cavity.wkt");
+  DP::Upper_bound_options<K> o;
+  o.margin = -1;
+  CHECK_THROWS_AS(DP::upper_bound_2(pair, o), SLB::Invalid_input);
+  CHECK_THROWS_AS(DP::planning_box_2(pair, FT(-1)), SLB::Invalid_input);
+  o.margin = 0;
+  o.max_components = 10;
+  CHECK_THROWS_AS(DP::upper_bound_2(pair, o), std::length_error);
 }

@@ -13,6 +13,11 @@
 #include <CGAL/Constrained_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Filtered_kernel.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
@@ -20,9 +25,11 @@
 #include <cmath>
 #include <chrono>
 #include <cstddef>
+#include <limits>
 #include <list>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -73,6 +80,61 @@ CGAL::Bbox_2 bbox_of(const Convex<K>& p)
   CGAL::Bbox_2 b = p.front().bbox();
   for(const auto& v : p) b += v.bbox();
   return b;
+}
+
+// The exact bounding box of a convex polygon: two whose boxes' interiors are disjoint have
+// disjoint interiors (the cheap exact answer for pieces side by side on a grid)
+template <class K>
+struct Exact_box
+{
+  typename K::FT x0, y0, x1, y1;
+
+  explicit Exact_box(const Convex<K>& p)
+    : x0(p.front().x()), y0(p.front().y()), x1(x0), y1(y0)
+  {
+    for(const auto& q : p) {
+      if(q.x() < x0) x0 = q.x();
+      if(x1 < q.x()) x1 = q.x();
+      if(q.y() < y0) y0 = q.y();
+      if(y1 < q.y()) y1 = q.y();
+    }
+  }
+
+  bool interiors_overlap(const Exact_box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+// An enclosure of the x-extent of a convex polygon (counter-clockwise corners given as
+// enclosing intervals) between the heights ylo and yhi, by interval arithmetic: the corners in
+// that range and the edges' crossings of its two lines. Empty (first > second) if none.
+inline std::pair<double, double> x_extent(const std::vector<std::array<CGAL::Interval_nt<false>, 2>>& p, double ylo, double yhi)
+{
+  typedef CGAL::Interval_nt<false> I;
+  CGAL::Protect_FPU_rounding<true> guard;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto add = [&](double a, double b) {
+    lo = (std::min)(lo, a);
+    hi = (std::max)(hi, b);
+  };
+  for(std::size_t k = 0; k < p.size(); ++k) {
+    const auto& a = p[k];
+    const auto& b = p[(k + 1) % p.size()];
+    if(a[1].sup() >= ylo && a[1].inf() <= yhi) add(a[0].inf(), a[0].sup());
+    const double ex0 = (std::min)(a[0].inf(), b[0].inf()), ex1 = (std::max)(a[0].sup(), b[0].sup());
+    const double ey0 = (std::min)(a[1].inf(), b[1].inf()), ey1 = (std::max)(a[1].sup(), b[1].sup());
+    for(double y : {ylo, yhi}) {
+      if(y < ey0 || y > ey1) continue;
+      const I d = b[1] - a[1];
+      if(d.inf() > 0 || d.sup() < 0) {
+        const I x = a[0] + (b[0] - a[0]) * (I(y) - a[1]) / d;
+        const double x0 = (std::max)(x.inf(), ex0), x1 = (std::min)(x.sup(), ex1);
+        if(x0 <= x1) add(x0, x1);
+        else add(ex0, ex1);
+      } else {
+        add(ex0, ex1);
+      }
+    }
+  }
+  return {lo, hi};
 }
 
 // The triangles of the region at odd nesting depth of a set of disjoint rings: the interior
@@ -173,15 +235,37 @@ public:
   template <class F>
   void for_each_candidate(const CGAL::Bbox_2& b, F f)
   {
+    for_each_candidate(b, f, [&](double, double) { return std::make_pair(b.xmin(), b.xmax()); });
+  }
+
+  // only where a convex region may be: `x_range(y0, y1)` encloses the x-extent of the region
+  // between the heights y0 and y1 (asked for every row of cells, the row slightly enlarged, a
+  // margin far above the rounding of `cell_of`; the border rows, which also hold everything
+  // beyond the region, use the whole box)
+  template <class F, class X_range>
+  void for_each_candidate(const CGAL::Bbox_2& b, F f, X_range x_range)
+  {
     ++m_now;
-    for_cells(b, [&](std::vector<std::size_t>& cell) {
-      for(std::size_t id : cell) {
-        if(id >= m_stamp.size()) m_stamp.resize(id + 1, 0);
-        if(m_stamp[id] == m_now) continue;
-        m_stamp[id] = m_now;
-        f(id);
+    const std::size_t x0 = cell_of(b.xmin(), m_region.xmin(), m_region.xmax(), m_nx), x1 = cell_of(b.xmax(), m_region.xmin(), m_region.xmax(), m_nx);
+    const std::size_t y0 = cell_of(b.ymin(), m_region.ymin(), m_region.ymax(), m_ny), y1 = cell_of(b.ymax(), m_region.ymin(), m_region.ymax(), m_ny);
+    const double ch = (m_region.ymax() - m_region.ymin()) / static_cast<double>(m_ny);
+    const double margin = 1e-6 * ch + 1e-12 * (std::max)(std::fabs(m_region.ymin()), std::fabs(m_region.ymax()));
+    for(std::size_t y = y0; y <= y1; ++y) {
+      std::size_t lo = x0, hi = x1;
+      if(y != 0 && y + 1 != m_ny && x1 > x0) {
+        const auto r = x_range(m_region.ymin() + static_cast<double>(y) * ch - margin, m_region.ymin() + static_cast<double>(y + 1) * ch + margin);
+        if(!(r.first <= r.second)) continue;
+        lo = (std::max)(lo, cell_of(r.first, m_region.xmin(), m_region.xmax(), m_nx));
+        hi = (std::min)(hi, cell_of(r.second, m_region.xmin(), m_region.xmax(), m_nx));
       }
-    });
+      for(std::size_t x = lo; x <= hi; ++x)
+        for(std::size_t id : m_cells[x * m_ny + y]) {
+          if(id >= m_stamp.size()) m_stamp.resize(id + 1, 0);
+          if(m_stamp[id] == m_now) continue;
+          m_stamp[id] = m_now;
+          f(id);
+        }
+    }
   }
 
 private:
@@ -217,23 +301,12 @@ std::string text(const typename K::Vector_2& v)
 
 } // namespace internal
 
-/*!
-\ingroup PkgDisassemblyPlanning2Ref
+namespace internal {
 
-Verifies a plan exactly, independently of how it was made, and reports the first violation
-(DESIGN §4.8 and §6). It reads only A, B, the box, the pieces and the moves, and checks:
-- A and B form a valid interlocked pair and lie in the box;
-- every part is a simple, convex, counter-clockwise polygon of positive area;
-- the pieces tile B: no two parts overlap (interiors), every part lies in B, and their areas
-  add up to B's (so that no gap is left);
-- every move sweeps each part of the moving piece (the convex hull of the part and its
-  translate) without meeting the interior of A or of any part of a piece still present;
-- every piece is gone in the end: all its parts in one closed half-plane beyond a box side.
-
-Only orientation predicates and exact sums of areas are used; boxes filter the pairs.
-*/
+// verify_plan_2() in a kernel with eager exact constructions (no lazy evaluation: the
+// predicates here are degenerate all the time, pieces touching each other and their sweeps)
 template <class K>
-Plan_verification verify_plan_2(const Plan_2<K>& plan)
+Plan_verification verify_plan_exact(const Plan_2<K>& plan)
 {
   typedef typename K::Point_2 Point;
   typedef internal::Convex<K> Convex;
@@ -286,12 +359,14 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
   std::vector<std::pair<std::size_t, std::size_t>> owner;
   std::vector<std::vector<std::size_t>> ids(parts.size());
   std::vector<CGAL::Bbox_2> boxes;
+  std::vector<internal::Exact_box<K>> exact_boxes;
   CGAL::Bbox_2 region = box.bbox();
   for(std::size_t i = 0; i < parts.size(); ++i)
     for(std::size_t j = 0; j < parts[i].size(); ++j) {
       ids[i].push_back(owner.size());
       owner.push_back({i, j});
       boxes.push_back(internal::bbox_of<K>(parts[i][j]));
+      exact_boxes.emplace_back(parts[i][j]);
       region += boxes.back();
     }
   auto part_name = [&](std::size_t g) {
@@ -347,8 +422,10 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
   for(std::size_t m = 0; m < plan.moves.size(); ++m) {
     const auto& mv = plan.moves[m];
     const auto it = index.find(mv.piece);
-    const std::string name = "move " + std::to_string(m) + " (piece " + std::to_string(mv.piece) + " by " + internal::text<K>(mv.translation) + ")";
-    if(it == index.end()) return fail(name + ": there is no such piece");
+    auto name = [&]() {
+      return "move " + std::to_string(m) + " (piece " + std::to_string(mv.piece) + " by " + internal::text<K>(mv.translation) + ")";
+    };
+    if(it == index.end()) return fail(name() + ": there is no such piece");
     const std::size_t i = it->second;
     if(gone[i]) continue; // out of the box already: nothing left to hit
     for(std::size_t j = 0; j < parts[i].size(); ++j) {
@@ -356,22 +433,29 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
       for(const Point& q : parts[i][j]) both.push_back(q + mv.translation);
       Convex swept;
       CGAL::convex_hull_2(both.begin(), both.end(), std::back_inserter(swept));
-      if(a_triangles.first_overlap(swept) != static_cast<std::size_t>(-1)) return fail(name + ": part " + std::to_string(j) + " sweeps through A");
-      // the parts still present (gone pieces are no longer in the grid)
+      if(a_triangles.first_overlap(swept) != static_cast<std::size_t>(-1)) return fail(name() + ": part " + std::to_string(j) + " sweeps through A");
+      // the parts still present (gone pieces are no longer in the grid), in the grid cells the
+      // sweep may meet (an interval test against its edges), whose exact boxes overlap its own
       const CGAL::Bbox_2 sb = internal::bbox_of<K>(swept);
+      const internal::Exact_box<K> sx(swept);
+      typedef CGAL::Interval_nt<false> I;
+      std::vector<std::array<I, 2>> hull;
+      for(const Point& q : swept) hull.push_back({I(CGAL::to_interval(q.x())), I(CGAL::to_interval(q.y()))});
+      auto x_range = [&](double ylo, double yhi) { return internal::x_extent(hull, ylo, yhi); };
       std::size_t hit = static_cast<std::size_t>(-1);
       grid.for_each_candidate(sb, [&](std::size_t h) {
-        if(hit == static_cast<std::size_t>(-1) && owner[h].first != i && CGAL::do_overlap(sb, boxes[h]) &&
+        if(hit == static_cast<std::size_t>(-1) && owner[h].first != i && CGAL::do_overlap(sb, boxes[h]) && sx.interiors_overlap(exact_boxes[h]) &&
            !internal::interiors_disjoint<K>(swept, parts[owner[h].first][owner[h].second]))
           hit = h;
-      });
-      if(hit != static_cast<std::size_t>(-1)) return fail(name + ": part " + std::to_string(j) + " sweeps through " + part_name(hit));
+      }, x_range);
+      if(hit != static_cast<std::size_t>(-1)) return fail(name() + ": part " + std::to_string(j) + " sweeps through " + part_name(hit));
     }
     for(std::size_t j = 0; j < parts[i].size(); ++j) {
       const std::size_t g = ids[i][j];
       grid.erase(g, boxes[g]);
       for(Point& q : parts[i][j]) q = q + mv.translation;
       boxes[g] = internal::bbox_of<K>(parts[i][j]);
+      exact_boxes[g] = internal::Exact_box<K>(parts[i][j]);
     }
     gone[i] = beyond_a_side(parts[i]);
     if(!gone[i])
@@ -382,6 +466,65 @@ Plan_verification verify_plan_2(const Plan_2<K>& plan)
   v.valid = true;
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return v;
+}
+
+typedef CGAL::Filtered_kernel<CGAL::Simple_cartesian<CGAL::Exact_rational>> Verification_kernel;
+
+template <class K>
+CGAL::Polygon_2<Verification_kernel> converted(const CGAL::Polygon_2<K>& p)
+{
+  CGAL::Cartesian_converter<K, Verification_kernel> c;
+  CGAL::Polygon_2<Verification_kernel> out;
+  for(const auto& q : p.vertices()) out.push_back(c(q));
+  return out;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+
+Verifies a plan exactly, independently of how it was made, and reports the first violation
+(DESIGN §4.8 and §6). It reads only A, B, the box, the pieces and the moves, and checks:
+- A and B form a valid interlocked pair and lie in the box;
+- every part is a simple, convex, counter-clockwise polygon of positive area;
+- the pieces tile B: no two parts overlap (interiors), every part lies in B, and their areas
+  add up to B's (so that no gap is left);
+- every move sweeps each part of the moving piece (the convex hull of the part and its
+  translate) without meeting the interior of A or of any part of a piece still present;
+- every piece is gone in the end: all its parts in one closed half-plane beyond a box side.
+
+Only orientation predicates and exact sums of areas are used, on the plan's coordinates
+converted to exact rationals (`CGAL::Exact_rational`, any kernel: a plan in doubles is
+verified exactly too); boxes filter the pairs, and a sweep is only compared with the parts
+near the sweep itself, not with everything in its bounding box.
+*/
+template <class K>
+Plan_verification verify_plan_2(const Plan_2<K>& plan)
+{
+  typedef internal::Verification_kernel EK;
+  if constexpr(std::is_same<K, EK>::value) {
+    return internal::verify_plan_exact(plan);
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    CGAL::Cartesian_converter<K, EK> c;
+    Plan_2<EK> e;
+    e.atomic = internal::converted(plan.atomic);
+    e.divisible = CGAL::Polygon_with_holes_2<EK>(internal::converted(plan.divisible.outer_boundary()));
+    for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) e.divisible.add_hole(internal::converted(*h));
+    e.box = CGAL::Iso_rectangle_2<EK>(c(plan.box.min()), c(plan.box.max()));
+    e.pieces.reserve(plan.pieces.size());
+    for(const auto& p : plan.pieces) {
+      Piece_2<EK> q{p.id, {}};
+      for(const auto& part : p.parts) q.parts.push_back(internal::converted(part));
+      e.pieces.push_back(std::move(q));
+    }
+    e.moves.reserve(plan.moves.size());
+    for(const auto& m : plan.moves) e.moves.push_back({m.piece, c(m.translation)});
+    Plan_verification v = internal::verify_plan_exact(e);
+    v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return v;
+  }
 }
 
 namespace internal {

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_IO_PLAN_SVG_H
+#define CGAL_DISASSEMBLY_PLANNING_2_IO_PLAN_SVG_H
+
+#include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Separation_lower_bound_2/IO/SVG.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+namespace internal {
+
+// a colour per piece: golden-angle hues, so that neighbours differ
+inline std::string piece_color(std::size_t k)
+{
+  const double h = std::fmod(static_cast<double>(k) * 137.508, 360.0);
+  char c[48];
+  std::snprintf(c, sizeof c, "hsl(%.0f,62%%,%s)", h, k % 2 ? "62%" : "72%");
+  return c;
+}
+
+// the canvas: the box and, around it, room for the pieces once they are out
+template <class K>
+Separation_lower_bound_2::Svg_canvas plan_canvas(const Plan_2<K>& plan, double border_fraction, double width_px)
+{
+  const CGAL::Bbox_2 b = plan.box.bbox();
+  const double border = border_fraction * (std::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
+  return Separation_lower_bound_2::Svg_canvas(b.xmin() - border, b.ymin() - border, b.xmax() + border, b.ymax() + border, width_px, 56);
+}
+
+template <class K>
+void draw_piece_path(Separation_lower_bound_2::Svg_canvas& svg, const Piece_2<K>& piece, const std::string& fill, const std::string& extra)
+{
+  std::vector<std::vector<std::pair<double, double>>> rings;
+  for(const auto& part : piece.parts) rings.push_back(Separation_lower_bound_2::internal::to_double_ring(part));
+  svg.rings(rings, fill, "#37474f", 0.25, extra);
+}
+
+template <class K>
+void draw_frame(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K>& plan)
+{
+  const CGAL::Bbox_2 b = plan.box.bbox();
+  svg.rings({{{b.xmin(), b.ymin()}, {b.xmax(), b.ymin()}, {b.xmax(), b.ymax()}, {b.xmin(), b.ymax()}}}, "none", "#9e9e9e", 0.8,
+            "stroke-dasharray=\"4 3\"");
+  svg.rings({Separation_lower_bound_2::internal::to_double_ring(plan.atomic)}, "#9e9e9e", "#424242", 1.2);
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+SVG figure of a plan's pieces in place, each in its own colour (the paper's Fig. 10), with A
+and the box (dashed). Display only, in `double`.
+*/
+template <class K>
+void write_pieces_svg(std::ostream& os, const Plan_2<K>& plan, const std::string& title, const std::string& subtitle = "",
+                      double width_px = 800)
+{
+  Separation_lower_bound_2::Svg_canvas svg = internal::plan_canvas(plan, 0.03, width_px);
+  for(std::size_t k = 0; k < plan.pieces.size(); ++k) internal::draw_piece_path(svg, plan.pieces[k], internal::piece_color(k), "");
+  internal::draw_frame(svg, plan);
+  svg.label(16, 22, title, 14, "#111", "bold");
+  if(!subtitle.empty()) svg.label(16, 40, subtitle, 12);
+  svg.write(os);
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+SVG animation (SMIL, plays in a web browser) of a plan: the moves one after another, each
+`seconds_per_move` long (shortened so that the whole plan lasts at most `max_seconds`); a
+piece fades once it has left the box. Display only, in `double`.
+*/
+template <class K>
+void write_plan_animation_svg(std::ostream& os, const Plan_2<K>& plan, const std::string& title, double seconds_per_move = 0.3,
+                              double max_seconds = 60, double width_px = 800)
+{
+  Separation_lower_bound_2::Svg_canvas svg = internal::plan_canvas(plan, 0.25, width_px);
+  const double dt = plan.moves.empty() ? seconds_per_move
+                                       : (std::min)(seconds_per_move, max_seconds / static_cast<double>(plan.moves.size()));
+  // each piece's moves: when they start and the offsets (pixels) after each
+  std::vector<std::size_t> index_of_id;
+  for(std::size_t k = 0; k < plan.pieces.size(); ++k) {
+    if(plan.pieces[k].id >= index_of_id.size()) index_of_id.resize(plan.pieces[k].id + 1, plan.pieces.size());
+    index_of_id[plan.pieces[k].id] = k;
+  }
+  struct Track { std::vector<double> times; std::vector<std::pair<double, double>> at; };
+  std::vector<Track> tracks(plan.pieces.size());
+  for(std::size_t m = 0; m < plan.moves.size(); ++m) {
+    const auto& mv = plan.moves[m];
+    if(mv.piece >= index_of_id.size() || index_of_id[mv.piece] == plan.pieces.size()) continue;
+    Track& t = tracks[index_of_id[mv.piece]];
+    if(t.times.empty()) {
+      t.times.push_back(static_cast<double>(m) * dt);
+      t.at.push_back({0, 0});
+    }
+    const auto last = t.at.back();
+    t.times.push_back(static_cast<double>(m + 1) * dt);
+    t.at.push_back({last.first + CGAL::to_double(mv.translation.x()) * svg.scale(), last.second - CGAL::to_double(mv.translation.y()) * svg.scale()});
+  }
+  using Separation_lower_bound_2::Svg_canvas;
+  for(std::size_t k = 0; k < plan.pieces.size(); ++k) {
+    const Track& t = tracks[k];
+    svg.raw() << "<g>";
+    if(t.times.size() >= 2) {
+      const double begin = t.times.front(), dur = t.times.back() - begin;
+      std::string values, key_times;
+      for(std::size_t s = 0; s < t.times.size(); ++s) {
+        values += (s ? ";" : "") + Svg_canvas::fmt(t.at[s].first) + " " + Svg_canvas::fmt(t.at[s].second);
+        char kt[32];
+        std::snprintf(kt, sizeof kt, "%s%.6f", s ? ";" : "", dur > 0 ? (t.times[s] - begin) / dur : 0.0);
+        key_times += kt;
+      }
+      svg.raw() << "<animateTransform attributeName=\"transform\" type=\"translate\" begin=\"" << begin << "s\" dur=\"" << dur
+                << "s\" values=\"" << values << "\" keyTimes=\"" << key_times << "\" fill=\"freeze\"/>"
+                << "<set attributeName=\"opacity\" to=\"0.15\" begin=\"" << t.times.back() << "s\" fill=\"freeze\"/>";
+    }
+    svg.raw() << "\n";
+    internal::draw_piece_path(svg, plan.pieces[k], internal::piece_color(k), "");
+    svg.raw() << "</g>\n";
+  }
+  internal::draw_frame(svg, plan);
+  svg.label(16, 22, title, 14, "#111", "bold");
+  char sub[160];
+  std::snprintf(sub, sizeof sub, "%zu pieces, %zu moves, %.3g s per move (reload to replay)", plan.pieces.size(), plan.moves.size(), dt);
+  svg.label(16, 40, sub, 12);
+  svg.write(os);
+}
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_IO_PLAN_SVG_H

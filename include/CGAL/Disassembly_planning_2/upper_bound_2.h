@@ -1,0 +1,491 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_2_H
+
+#include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Disassembly_planning_2/Transit_square_2.h>
+#include <CGAL/Disassembly_planning_2/verify_plan_2.h>
+#include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
+#include <CGAL/Separation_lower_bound_2/Invalid_input.h>
+
+#include <CGAL/Iso_rectangle_2.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The box of the plan (DESIGN §4.1): the axis-aligned square centred on the bounding box of A
+and B, its side `(1 + 2 * margin)` times the larger side of that bounding box. With B not
+given (the square block around A) and margin 0 it is B's outer ring. Exact.
+\throws Invalid_input if `margin < 0`.
+*/
+template <class K>
+CGAL::Iso_rectangle_2<K> planning_box_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                                        const typename K::FT& margin = typename K::FT(0))
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  if(margin < 0) throw Separation_lower_bound_2::Invalid_input("the box margin must not be negative");
+  const Point* first = &pair.atomic().vertex(0);
+  FT x0 = first->x(), x1 = x0, y0 = first->y(), y1 = y0;
+  for(const auto* ring : {&pair.atomic(), &pair.divisible().outer_boundary()})
+    for(const Point& p : ring->vertices()) {
+      x0 = (CGAL::min)(x0, p.x());
+      x1 = (CGAL::max)(x1, p.x());
+      y0 = (CGAL::min)(y0, p.y());
+      y1 = (CGAL::max)(y1, p.y());
+    }
+  const FT half = (CGAL::max)(x1 - x0, y1 - y0) * (FT(1) + FT(2) * margin) / FT(2);
+  const FT cx = (x0 + x1) / FT(2), cy = (y0 + y1) / FT(2);
+  return CGAL::Iso_rectangle_2<K>(Point(cx - half, cy - half), Point(cx + half, cy + half));
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+Options of `upper_bound_2()`.
+*/
+template <class K>
+struct Upper_bound_options
+{
+  typename K::FT margin = 0;           ///< of the box, see `planning_box_2()`
+  bool merge = true;                   ///< merge the triangles into larger convex polygons (Hertel-Mehlhorn)
+  bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
+  std::size_t max_components = 4000000; ///< refuse a finer grid (memory)
+};
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+A grid cell: the square `[o.x + i w, o.x + (i + 1) w] x [o.y + j w, o.y + (j + 1) w]` of the
+grid of width w and origin o (the lower left corner of the box).
+*/
+struct Grid_cell_2
+{
+  long i = 0, j = 0;
+  bool operator==(const Grid_cell_2& o) const { return i == o.i && j == o.j; }
+  bool operator!=(const Grid_cell_2& o) const { return !(*this == o); }
+};
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The upper bound of `upper_bound_2()`, with everything that led to it: the decomposition, the
+transit squares, the grid, the components and the plan, whose pieces are the components
+(the paper's Algorithm 1, one piece per component), and the verifier's verdict.
+*/
+template <class K>
+struct Upper_bound_2
+{
+  Plan_2<K> plan;                              ///< the certificate: pieces and moves ("divsep-plan-1")
+  Convex_decomposition_2<K> decomposition;     ///< box - A in convex polygons, full or empty
+  std::vector<Transit_square_2<K>> transit_squares; ///< of every adjacent pair, both ways, and to the exit
+  Grid_2<K> grid;                              ///< spanning tree and width
+  typename K::Point_2 grid_origin;             ///< the lower left corner of the box
+  std::vector<std::size_t> parent_square;      ///< per polygon: its transit square towards the exit (tree edge)
+  std::vector<typename K::FT> polygon_width;   ///< per polygon: the width of its grid (>= `grid.width`)
+  std::vector<std::size_t> polygon_order;      ///< the polygons, breadth first from the exit (the order they are emptied)
+  std::vector<std::size_t> component_polygon;  ///< per piece of `plan`: the convex polygon it was cut from
+  std::vector<Grid_cell_2> component_cell;     ///< per piece of `plan`: its grid cell
+  std::size_t components_in_squares = 0;       ///< components inside their polygon's transit square (moved first)
+  Plan_verification verification;              ///< of `plan` (not run when the options say so)
+  struct Seconds { double decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
+
+  std::size_t components() const { return plan.pieces.size(); }
+  std::size_t pieces() const { return plan.pieces.size(); }
+  std::size_t moves() const { return plan.moves.size(); }
+};
+
+namespace internal {
+
+// the largest integer <= x, exactly
+template <class FT>
+long floor_to_long(const FT& x)
+{
+  const double d = std::floor(CGAL::to_double(x));
+  if(!(std::fabs(d) < 1e15)) throw std::length_error("a grid index does not fit");
+  long g = static_cast<long>(d);
+  while(FT(static_cast<double>(g)) > x) --g;
+  while(FT(static_cast<double>(g + 1)) <= x) ++g;
+  return g;
+}
+
+// a convex counter-clockwise ring without repeated or collinear vertices (empty if no area left)
+template <class K>
+std::vector<typename K::Point_2> cleaned(std::vector<typename K::Point_2> r)
+{
+  bool changed = true;
+  while(changed && r.size() >= 3) {
+    changed = false;
+    for(std::size_t k = 0; k < r.size() && r.size() >= 3; ++k) {
+      const auto& p = r[(k + r.size() - 1) % r.size()];
+      const auto& q = r[(k + 1) % r.size()];
+      if(r[k] == q || CGAL::orientation(p, r[k], q) == CGAL::COLLINEAR) {
+        r.erase(r.begin() + static_cast<std::ptrdiff_t>(k));
+        changed = true;
+        --k;
+      }
+    }
+  }
+  if(r.size() < 3) r.clear();
+  return r;
+}
+
+// the part of a convex ring in the closed half-plane left of a -> b (Sutherland-Hodgman), exact
+template <class K>
+std::vector<typename K::Point_2> clip_left(const std::vector<typename K::Point_2>& r, const typename K::Point_2& a,
+                                           const typename K::Point_2& b)
+{
+  typedef typename K::FT FT;
+  std::vector<typename K::Point_2> out;
+  const typename K::Vector_2 d = b - a;
+  for(std::size_t k = 0; k < r.size(); ++k) {
+    const auto& p = r[k];
+    const auto& q = r[(k + 1) % r.size()];
+    const CGAL::Orientation op = CGAL::orientation(a, b, p), oq = CGAL::orientation(a, b, q);
+    if(op != CGAL::RIGHT_TURN) out.push_back(p);
+    if((op == CGAL::LEFT_TURN && oq == CGAL::RIGHT_TURN) || (op == CGAL::RIGHT_TURN && oq == CGAL::LEFT_TURN)) {
+      const FT dp = CGAL::determinant(d, p - a), dq = CGAL::determinant(d, q - a);
+      out.push_back(p + (q - p) * (dp / (dp - dq)));
+    }
+  }
+  return out;
+}
+
+template <class K>
+bool inside_convex(const std::vector<typename K::Point_2>& ccw, const typename K::Point_2& p)
+{
+  for(std::size_t k = 0; k < ccw.size(); ++k)
+    if(CGAL::orientation(ccw[k], ccw[(k + 1) % ccw.size()], p) == CGAL::RIGHT_TURN) return false;
+  return true;
+}
+
+template <class K>
+bool all_inside_convex(const std::vector<typename K::Point_2>& ccw, const std::vector<typename K::Point_2>& ps)
+{
+  for(const auto& p : ps)
+    if(!inside_convex<K>(ccw, p)) return false;
+  return true;
+}
+
+// the swept region of a convex ring translated by v: the convex hull of the ring and its translate
+template <class K>
+std::vector<typename K::Point_2> swept_hull(const std::vector<typename K::Point_2>& r, const typename K::Vector_2& v)
+{
+  std::vector<typename K::Point_2> both(r), hull;
+  for(const auto& p : r) both.push_back(p + v);
+  CGAL::convex_hull_2(both.begin(), both.end(), std::back_inserter(hull));
+  return hull;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+
+Computes an upper bound on the number of pieces B must be cut into, with its certificate: a
+complete translational disassembly plan (DESIGN §4, the paper's Theorem 4 and Algorithm 1
+made rigorous). Exact throughout:
+
+1. box - A is cut into convex polygons respecting the boundary of B (`convex_decomposition_2()`);
+2. each adjacent pair, and each polygon on a box side with the exit, gets its transit square
+   (`transit_squares_2()`); the grid width w is half the smallest axis-aligned square on the
+   spanning tree rooted at the exit that maximises it (`grid_2()`); every axis-aligned square
+   of side 2w, hence every transit square on the tree, contains a whole grid cell;
+3. the components are the grid cells intersected with the full polygons, those crossing the
+   border of their polygon's transit square S_P (towards its parent) cut along it; each
+   component is one convex piece;
+4. the polygons are emptied breadth first from the exit (parents before children). In polygon
+   P with parent Q: first the components inside S_P move, nearest first, to a grid cell of the
+   square S_Q in Q (the sweep stays in the rectangle S_P + S_Q, which holds nothing else of P
+   and nothing of the emptied Q); then the remaining components move, nearest first, to a grid
+   cell of the now empty S_P (inside the convex P: every grid cell the sweep enters is strictly
+   nearer to the target than the piece's own, hence empty already; parts of one cell go in an
+   order where none blocks another). Every piece then goes on at once: across to S_Q, through Q
+   to its transit square, and so on to the exit, where it is beyond a box side.
+
+Every move is a whole multiple of w in x and y. Unless `options.verify` is false, the plan is
+checked by `verify_plan_2()` before it is returned.
+
+\throws Invalid_input if some region of box - A cannot reach the exit, or the margin is negative.
+\throws std::length_error if the grid would have more than `options.max_components` cells.
+\throws std::logic_error if the plan does not verify (a bug: please report it).
+*/
+template <class K>
+Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                               const Upper_bound_options<K>& options = Upper_bound_options<K>())
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  typedef typename K::Vector_2 Vector;
+  typedef std::vector<Point> Ring;
+  typedef Transit_square_2<K> Square;
+  const std::size_t none = static_cast<std::size_t>(-1), exit = Square::exit;
+  typedef std::chrono::steady_clock Clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto start = Clock::now();
+
+  Upper_bound_2<K> out;
+  const CGAL::Iso_rectangle_2<K> box = planning_box_2(pair, options.margin);
+  out.plan.atomic = pair.atomic();
+  out.plan.divisible = pair.divisible();
+  out.plan.box = box;
+  auto t = Clock::now();
+  out.decomposition = convex_decomposition_2(pair, box, options.merge);
+  out.seconds.decomposition = since(t);
+  const auto& polys = out.decomposition.cells;
+  const std::size_t n = polys.size();
+  t = Clock::now();
+  out.transit_squares = transit_squares_2(out.decomposition, box);
+  out.seconds.transit_squares = since(t);
+  const auto& ts = out.transit_squares;
+
+  // the grid and its tree, rooted at the exit
+  t = Clock::now();
+  const auto grid = grid_2<K>(n, ts);
+  if(!grid) throw Separation_lower_bound_2::Invalid_input("a region of the box outside A cannot reach the box's sides (a void of A)");
+  out.grid = *grid;
+  const FT w = grid->width;
+  out.grid_origin = Point(box.xmin(), box.ymin());
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> square_of; // (from, to) -> index
+  for(std::size_t k = 0; k < ts.size(); ++k) square_of.emplace(std::make_pair(ts[k].from, ts[k].to), k);
+  std::vector<std::vector<std::size_t>> neighbours(n + 1); // node n: the exit
+  auto node = [&](std::size_t c) { return c == exit ? n : c; };
+  for(std::size_t k : grid->tree) {
+    neighbours[node(ts[k].from)].push_back(ts[k].to);
+    neighbours[node(ts[k].to)].push_back(ts[k].from);
+  }
+  out.parent_square.assign(n, none);
+  {
+    std::deque<std::size_t> queue{exit};
+    std::vector<bool> seen(n + 1, false);
+    seen[n] = true;
+    while(!queue.empty()) {
+      const std::size_t x = queue.front();
+      queue.pop_front();
+      for(std::size_t y : neighbours[node(x)]) {
+        if(seen[node(y)]) continue;
+        seen[node(y)] = true;
+        out.parent_square[y] = square_of.at(std::make_pair(y, x));
+        out.polygon_order.push_back(y);
+        queue.push_back(y);
+      }
+    }
+  }
+  // each polygon's grid: its width is half the smallest axis-aligned transit square on its
+  // way to the exit (the tree maximises that bottleneck for every polygon at once), never less
+  // than w; the grid lines and steps of each width are shared numbers (one exact value each)
+  const FT ox = out.grid_origin.x(), oy = out.grid_origin.y();
+  struct Frame
+  {
+    FT w;
+    std::map<long, FT> xs, ys, steps;
+  };
+  std::vector<Frame> frames;
+  std::vector<std::size_t> frame_of(n, none), bottleneck(n, none);
+  for(std::size_t p : out.polygon_order) {
+    const std::size_t k = out.parent_square[p], q = ts[k].to;
+    bottleneck[p] = k;
+    if(q != exit && ts[bottleneck[q]].axis_aligned_side < ts[k].axis_aligned_side) bottleneck[p] = bottleneck[q];
+  }
+  {
+    std::map<std::size_t, std::size_t> frame_of_square;
+    for(std::size_t p : out.polygon_order) {
+      const auto it = frame_of_square.emplace(bottleneck[p], frames.size());
+      if(it.second) frames.push_back({ts[bottleneck[p]].axis_aligned_side / FT(2), {}, {}, {}});
+      frame_of[p] = it.first->second;
+    }
+  }
+  out.polygon_width.assign(n, w);
+  for(std::size_t p = 0; p < n; ++p) out.polygon_width[p] = frames[frame_of[p]].w;
+  auto cached = [](std::map<long, FT>& m, long i, const FT& o, const FT& step) -> const FT& {
+    auto it = m.find(i);
+    if(it == m.end()) it = m.emplace(i, o + FT(static_cast<double>(i)) * step).first;
+    return it->second;
+  };
+  auto square_ring = [&](Frame& f, const Grid_cell_2& c) {
+    const FT &x0 = cached(f.xs, c.i, ox, f.w), &x1 = cached(f.xs, c.i + 1, ox, f.w);
+    const FT &y0 = cached(f.ys, c.j, oy, f.w), &y1 = cached(f.ys, c.j + 1, oy, f.w);
+    return Ring{Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)};
+  };
+  // a whole grid cell inside a square on the polygon's way out: the axis-aligned square of side
+  // a >= 2 w centred on the transit square holds one
+  auto cell_inside = [&](Frame& f, const std::array<Point, 4>& q, const FT& a) {
+    const FT cx = (q[0].x() + q[1].x() + q[2].x() + q[3].x()) / FT(4), cy = (q[0].y() + q[1].y() + q[2].y() + q[3].y()) / FT(4);
+    // the first grid line at or after the inner square's lower left corner, in each axis
+    const long i = -internal::floor_to_long((ox - (cx - a / FT(2))) / f.w), j = -internal::floor_to_long((oy - (cy - a / FT(2))) / f.w);
+    const Grid_cell_2 c{i, j};
+    if(!internal::all_inside_convex<K>(Ring(q.begin(), q.end()), square_ring(f, c)))
+      throw std::logic_error("internal error: no grid cell found inside a transit square");
+    return c;
+  };
+  out.seconds.grid = since(t);
+
+  // the components of every full polygon
+  t = Clock::now();
+  struct Component { Ring ring; Grid_cell_2 cell; bool in_square; };
+  std::vector<std::vector<Component>> components(n);
+  std::size_t total = 0;
+  for(std::size_t p = 0; p < n; ++p) {
+    if(!polys[p].full) continue;
+    Frame& f = frames[frame_of[p]];
+    const Ring poly = internal::cleaned<K>(Ring(polys[p].polygon.vertices_begin(), polys[p].polygon.vertices_end()));
+    const Square& up = ts[out.parent_square[p]];
+    const Ring sp(up.mirror.begin(), up.mirror.end());
+    FT x0 = poly[0].x(), x1 = x0, y0 = poly[0].y(), y1 = y0;
+    for(const Point& v : poly) {
+      x0 = (CGAL::min)(x0, v.x());
+      x1 = (CGAL::max)(x1, v.x());
+      y0 = (CGAL::min)(y0, v.y());
+      y1 = (CGAL::max)(y1, v.y());
+    }
+    const long i0 = internal::floor_to_long((x0 - ox) / f.w), i1 = -internal::floor_to_long((ox - x1) / f.w); // floor, ceil
+    const long j0 = internal::floor_to_long((y0 - oy) / f.w), j1 = -internal::floor_to_long((oy - y1) / f.w);
+    if(static_cast<double>(i1 - i0) * static_cast<double>(j1 - j0) + static_cast<double>(total) > static_cast<double>(options.max_components))
+      throw std::length_error("the grid is too fine: more than " + std::to_string(options.max_components) + " components");
+    for(long i = i0; i < i1; ++i)
+      for(long j = j0; j < j1; ++j) {
+        const Grid_cell_2 c{i, j};
+        const Ring g = square_ring(f, c);
+        Ring piece;
+        if(internal::all_inside_convex<K>(poly, g)) piece = g;
+        else {
+          piece = g;
+          for(std::size_t e = 0; e < poly.size() && !piece.empty(); ++e) piece = internal::clip_left<K>(piece, poly[e], poly[(e + 1) % poly.size()]);
+          piece = internal::cleaned<K>(std::move(piece));
+          if(piece.empty()) continue;
+        }
+        // cut along the border of S_P
+        if(internal::all_inside_convex<K>(sp, piece)) components[p].push_back({std::move(piece), c, true});
+        else if(internal::interiors_disjoint<K>(sp, piece)) components[p].push_back({std::move(piece), c, false});
+        else {
+          Ring inside = piece;
+          for(std::size_t e = 0; e < 4; ++e) inside = internal::clip_left<K>(inside, sp[e], sp[(e + 1) % 4]);
+          inside = internal::cleaned<K>(std::move(inside));
+          if(!inside.empty()) components[p].push_back({std::move(inside), c, true});
+          Ring rest = piece; // beyond edge e, inside the edges before it
+          for(std::size_t e = 0; e < 4 && !rest.empty(); ++e) {
+            Ring beyond = internal::cleaned<K>(internal::clip_left<K>(rest, sp[(e + 1) % 4], sp[e]));
+            if(!beyond.empty()) components[p].push_back({std::move(beyond), c, false});
+            rest = internal::cleaned<K>(internal::clip_left<K>(rest, sp[e], sp[(e + 1) % 4]));
+          }
+        }
+      }
+    total += components[p].size();
+  }
+  out.seconds.components = since(t);
+
+  // the plan
+  t = Clock::now();
+  auto distance2 = [](const Grid_cell_2& a, const Grid_cell_2& b) {
+    const double di = static_cast<double>(a.i - b.i), dj = static_cast<double>(a.j - b.j);
+    return di * di + dj * dj; // exact: integers far below 2^53
+  };
+  for(std::size_t p : out.polygon_order) {
+    auto& cs = components[p];
+    if(cs.empty()) continue;
+    Frame& f = frames[frame_of[p]];
+    auto translation = [&](const Grid_cell_2& from, const Grid_cell_2& to) {
+      return Vector(cached(f.steps, to.i - from.i, FT(0), f.w), cached(f.steps, to.j - from.j, FT(0), f.w));
+    };
+    // the way out in this polygon's grid: a cell in its transit square S_P, then one in the
+    // parent's square S_Q, then one in Q's own transit square, and so on to the exit
+    const std::size_t k = out.parent_square[p];
+    const Grid_cell_2 into_square = cell_inside(f, ts[k].mirror, ts[k].axis_aligned_side);
+    std::vector<Grid_cell_2> route{cell_inside(f, ts[k].square, ts[k].axis_aligned_side)};
+    for(std::size_t q = ts[k].to; q != exit; q = ts[out.parent_square[q]].to) {
+      const Square& up = ts[out.parent_square[q]];
+      route.push_back(cell_inside(f, up.mirror, up.axis_aligned_side));
+      route.push_back(cell_inside(f, up.square, up.axis_aligned_side));
+    }
+    const Grid_cell_2 into_parent = route.front();
+    auto emit = [&](Component& c, const Grid_cell_2& first, std::size_t skip) {
+      const std::size_t id = out.plan.pieces.size();
+      out.plan.pieces.push_back({id, {CGAL::Polygon_2<K>(c.ring.begin(), c.ring.end())}});
+      out.component_polygon.push_back(p);
+      out.component_cell.push_back(c.cell);
+      Grid_cell_2 at = c.cell;
+      auto go = [&](const Grid_cell_2& to) {
+        if(to != at) out.plan.moves.push_back({id, translation(at, to)});
+        at = to;
+      };
+      go(first);
+      for(std::size_t r = skip; r < route.size(); ++r) go(route[r]);
+    };
+    // phase 1: inside S_P, nearest to the target in S_Q first
+    std::vector<std::size_t> first, second;
+    for(std::size_t c = 0; c < cs.size(); ++c) (cs[c].in_square ? first : second).push_back(c);
+    auto by_distance = [&](const Grid_cell_2& target) {
+      return [&, target](std::size_t a, std::size_t b) {
+        const double da = distance2(cs[a].cell, target), db = distance2(cs[b].cell, target);
+        if(da != db) return da < db;
+        if(cs[a].cell.i != cs[b].cell.i) return cs[a].cell.i < cs[b].cell.i;
+        if(cs[a].cell.j != cs[b].cell.j) return cs[a].cell.j < cs[b].cell.j;
+        return a < b;
+      };
+    };
+    std::sort(first.begin(), first.end(), by_distance(into_parent));
+    for(std::size_t c : first) {
+      out.components_in_squares++;
+      emit(cs[c], into_parent, 1);
+    }
+    // phase 2: the rest, nearest to the target in S_P first; the parts of one grid cell in an
+    // order where no part's sweep meets a part still waiting
+    std::sort(second.begin(), second.end(), by_distance(into_square));
+    for(std::size_t s = 0; s < second.size();) {
+      std::size_t e = s + 1;
+      while(e < second.size() && cs[second[e]].cell == cs[second[s]].cell) ++e;
+      std::vector<std::size_t> group(second.begin() + static_cast<std::ptrdiff_t>(s), second.begin() + static_cast<std::ptrdiff_t>(e));
+      if(group.size() > 1) {
+        const Vector v = translation(cs[group[0]].cell, into_square);
+        std::vector<std::size_t> ordered;
+        while(!group.empty()) {
+          bool moved = false;
+          for(std::size_t a = 0; a < group.size() && !moved; ++a) {
+            const Ring sw = internal::swept_hull<K>(cs[group[a]].ring, v);
+            bool free = true;
+            for(std::size_t b = 0; b < group.size() && free; ++b)
+              if(b != a && !internal::interiors_disjoint<K>(sw, cs[group[b]].ring)) free = false;
+            if(free) {
+              ordered.push_back(group[a]);
+              group.erase(group.begin() + static_cast<std::ptrdiff_t>(a));
+              moved = true;
+            }
+          }
+          if(!moved) throw std::logic_error("internal error: the parts of a grid cell block each other");
+        }
+        group = std::move(ordered);
+      }
+      for(std::size_t c : group) emit(cs[c], into_square, 0);
+      s = e;
+    }
+  }
+  out.seconds.plan = since(t);
+  if(options.verify) {
+    t = Clock::now();
+    out.verification = verify_plan_2(out.plan);
+    out.seconds.verification = since(t);
+    if(!out.verification.valid) throw std::logic_error("internal error: the plan does not verify: " + out.verification.problem);
+  }
+  out.seconds.total = since(start);
+  return out;
+}
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_2_H
