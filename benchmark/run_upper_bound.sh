@@ -24,7 +24,7 @@ out=benchmark/RESULTS-upper-bound.md
   echo "## The complete plan (upper_bound_2: the paper's Algorithm 1, exact, verified)"
   echo
   echo "\`build/bin/upper_bound_benchmark plan FILE...\`: convex polygons of box - A; grid widths relative to the box side"
-  echo "(each polygon's grid: half the smallest axis-aligned transit square on its way to the exit; smallest - largest);"
+  echo "(each polygon's grid: the smallest axis-aligned transit square on its way to the exit; smallest - largest);"
   echo "components (= pieces here, one per grid cell and full polygon, cut along the transit square); moves; seconds:"
   echo "decomposition, planning (transit squares, grid, components, moves), exact verification (verify_plan_2, which"
   echo "must accept the plan), total; the paper's Table II (components; decomposition + planning seconds) where it"
@@ -32,10 +32,9 @@ out=benchmark/RESULTS-upper-bound.md
   echo
   echo "| shape | convex polygons | w / side | components | pieces | moves | decomposition s | planning s | verification s | total s | verified | paper: components | paper: seconds | peak MiB |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-  build/bin/upper_bound_benchmark plan examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt
-  for n in 3 4 5 6 7 8; do
-    build/bin/divsep generate leaves $n -o build/leaves$n.wkt > /dev/null
-    build/bin/upper_bound_benchmark plan build/leaves$n.wkt
+  for n in 3 4 5 6 7 8; do build/bin/divsep generate leaves $n -o build/leaves$n.wkt > /dev/null; done
+  for f in examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt build/leaves{3,4,5,6,7,8}.wkt; do
+    build/bin/upper_bound_benchmark plan "$f" # one process each: the peak memory is the shape's own
   done
   echo
   build/bin/divsep upper-bound examples/data/mammoth.wkt --svg doc/figures/mammoth-pieces.svg > /dev/null 2>&1

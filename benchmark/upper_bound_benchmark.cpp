@@ -91,8 +91,11 @@ int plan(int argc, char** argv)
     const std::string name = std::filesystem::path(argv[f]).stem().string();
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(argv[f]);
     const auto r = DP::upper_bound_2(pair);
-    FT widest = r.grid.width;
-    for(const FT& w : r.polygon_width) widest = (CGAL::max)(widest, w);
+    FT narrowest = r.polygon_width.front(), widest = narrowest;
+    for(const FT& w : r.polygon_width) {
+      narrowest = (CGAL::min)(narrowest, w);
+      widest = (CGAL::max)(widest, w);
+    }
     std::size_t full = 0;
     for(const auto& c : r.decomposition.cells) full += c.full;
     const double side = CGAL::to_double(r.plan.box.xmax() - r.plan.box.xmin());
@@ -107,7 +110,7 @@ int plan(int argc, char** argv)
     rusage u;
     getrusage(RUSAGE_SELF, &u);
     std::printf("| %s | %zu (%zu full) | %.3g - %.3g | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %s | %s | %.0f |\n", name.c_str(),
-                r.decomposition.cells.size(), full, CGAL::to_double(r.grid.width) / side, CGAL::to_double(widest) / side, r.components(),
+                r.decomposition.cells.size(), full, CGAL::to_double(narrowest) / side, CGAL::to_double(widest) / side, r.components(),
                 r.pieces(), r.moves(), s.decomposition, planning, s.verification, s.total, r.verification.valid ? "yes" : "NO", paper.c_str(),
                 static_cast<double>(u.ru_maxrss) / 1024.0);
     std::fflush(stdout);

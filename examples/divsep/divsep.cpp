@@ -384,8 +384,8 @@ int command_upper_bound(const std::vector<std::string>& args)
   po::options_description opts("divsep upper-bound IN.wkt [options]\n\n"
     "An upper bound on the number of pieces of B, with its certificate: a complete translational\n"
     "disassembly plan (paper Section III, Algorithm 1, exactly): box - A cut into convex polygons,\n"
-    "their transit squares, the grid (each polygon's width half the smallest transit square on its\n"
-    "way out), components = grid cells x full polygons, emptied breadth first from the exit. The\n"
+    "their transit squares, a grid per polygon (its width the smallest transit square on its way\n"
+    "out), components = grid cells x full polygons, emptied breadth first from the exit. The\n"
     "plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
@@ -411,8 +411,11 @@ int command_upper_bound(const std::vector<std::string>& args)
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
   std::cerr << "divsep: planning the disassembly of " << input << " ...\n";
   const DP::Upper_bound_2<K> r = DP::upper_bound_2(pair, o);
-  FT widest = r.grid.width;
-  for(const FT& w : r.polygon_width) widest = (CGAL::max)(widest, w);
+  FT narrowest = r.polygon_width.front(), widest = narrowest;
+  for(const FT& w : r.polygon_width) {
+    narrowest = (CGAL::min)(narrowest, w);
+    widest = (CGAL::max)(widest, w);
+  }
   std::size_t full = 0;
   for(const auto& c : r.decomposition.cells) full += c.full ? 1 : 0;
   auto w_text = [](const FT& w) { return SLB::to_exact_string(w) + " (~" + std::to_string(CGAL::to_double(w)) + ")"; };
@@ -420,7 +423,8 @@ int command_upper_bound(const std::vector<std::string>& args)
   std::cout << "instance: " << input << "\n"
             << "convex polygons: " << r.decomposition.cells.size() << " (" << full << " full, from " << r.decomposition.triangles
             << " triangles), transit squares: " << r.transit_squares.size() << " (both ways, and to the exit)\n"
-            << "grid width: " << w_text(r.grid.width) << " smallest, " << w_text(widest) << " largest\n"
+            << "grid widths: " << w_text(narrowest) << " to " << w_text(widest) << " (one grid per polygon; the paper's single grid: "
+            << w_text(r.grid.width) << ")\n"
             << "components: " << r.components() << " (" << r.components_in_squares << " inside transit squares)\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.seconds << " s)\n"
@@ -434,7 +438,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   if(vm.count("svg")) {
     auto f = open_output(vm["svg"].as<std::string>());
     DP::write_pieces_svg(f, r.plan, name + ": upper bound " + std::to_string(r.pieces()) + " pieces",
-                         std::to_string(r.moves()) + " moves, verified exactly; grid width ~" + std::to_string(CGAL::to_double(r.grid.width)) +
+                         std::to_string(r.moves()) + " moves, verified exactly; grid widths ~" + std::to_string(CGAL::to_double(narrowest)) +
                            " to ~" + std::to_string(CGAL::to_double(widest)));
   }
   if(vm.count("decomposition-svg")) {

@@ -334,8 +334,8 @@ TEST_CASE("transit squares: the square lies in Q, its mirror in P, a side on s, 
 // ---------------------------------------------------------------------------------------------
 // The planner (upper_bound_2, the paper's Algorithm 1 made exact): every plan goes through the
 // verifier (planned without the planner's own check, judged here), and through checks of what
-// the verifier does not know: each piece lies in its grid cell and in its convex polygon, every
-// move is a whole multiple of its polygon's grid width, the widths are at least the grid's.
+// the verifier does not know: each piece lies in its grid cell and in its convex polygon, each
+// polygon's grid is at least twice the paper's width and starts in its transit square.
 
 namespace {
 
@@ -351,32 +351,33 @@ DP::Upper_bound_2<K> checked_upper_bound(const SLB::Interlocked_pair_2<K>& pair,
   REQUIRE(ub.component_cell.size() == ub.pieces());
   REQUIRE(ub.component_polygon.size() == ub.pieces());
   REQUIRE(ub.polygon_width.size() == ub.decomposition.cells.size());
-  const Point o0 = ub.grid_origin;
-  CHECK(o0 == Point(ub.plan.box.xmin(), ub.plan.box.ymin()));
-  std::vector<FT> width_of_piece;
+  REQUIRE(ub.polygon_origin.size() == ub.decomposition.cells.size());
   for(std::size_t k = 0; k < ub.pieces(); ++k) {
     const std::size_t p = ub.component_polygon[k];
     REQUIRE(ub.decomposition.cells[p].full);
     const FT w = ub.polygon_width[p];
-    REQUIRE(w >= ub.grid.width);
+    REQUIRE(w >= 2 * ub.grid.width);
+    const Point origin = ub.polygon_origin[p];
     const DP::Grid_cell_2 c = ub.component_cell[k];
-    const FT x0 = o0.x() + FT(double(c.i)) * w, y0 = o0.y() + FT(double(c.j)) * w;
+    const FT x0 = origin.x() + FT(double(c.i)) * w, y0 = origin.y() + FT(double(c.j)) * w;
     const CGAL::Iso_rectangle_2<K> cell(Point(x0, y0), Point(x0 + w, y0 + w));
     REQUIRE(ub.plan.pieces[k].parts.size() == 1);
     for(const Point& q : ub.plan.pieces[k].parts[0].vertices()) {
       REQUIRE_FALSE(cell.has_on_unbounded_side(q));
       REQUIRE(ub.decomposition.cells[p].polygon.bounded_side(q) != CGAL::ON_UNBOUNDED_SIDE);
     }
-    width_of_piece.push_back(w);
   }
   for(const auto& m : ub.plan.moves) {
     REQUIRE(m.piece < ub.pieces());
-    const FT w = width_of_piece[m.piece];
-    for(const FT& t : {m.translation.x() / w, m.translation.y() / w}) {
-      const FT f = FT(std::floor(CGAL::to_double(t)));
-      REQUIRE((t == f || t == f + 1 || t == f - 1)); // an integer (rounding picks a neighbour at worst)
-    }
     REQUIRE(m.translation != CGAL::NULL_VECTOR);
+  }
+  // each polygon's grid cell (0, 0) lies in its transit square towards the exit
+  for(std::size_t p = 0; p < ub.decomposition.cells.size(); ++p) {
+    const auto& sq = ub.transit_squares[ub.parent_square[p]];
+    const CGAL::Polygon_2<K> mirror(sq.mirror.begin(), sq.mirror.end());
+    const Point origin = ub.polygon_origin[p];
+    const FT w = ub.polygon_width[p];
+    for(const Point& q : {origin, origin + Vector(w, 0), origin + Vector(w, w), origin + Vector(0, w)}) REQUIRE(mirror.bounded_side(q) != CGAL::ON_UNBOUNDED_SIDE);
   }
   return ub;
 }

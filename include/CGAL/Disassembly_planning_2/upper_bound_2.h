@@ -43,17 +43,11 @@ CGAL::Iso_rectangle_2<K> planning_box_2(const Separation_lower_bound_2::Interloc
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
   if(margin < 0) throw Separation_lower_bound_2::Invalid_input("the box margin must not be negative");
-  const Point* first = &pair.atomic().vertex(0);
-  FT x0 = first->x(), x1 = x0, y0 = first->y(), y1 = y0;
-  for(const auto* ring : {&pair.atomic(), &pair.divisible().outer_boundary()})
-    for(const Point& p : ring->vertices()) {
-      x0 = (CGAL::min)(x0, p.x());
-      x1 = (CGAL::max)(x1, p.x());
-      y0 = (CGAL::min)(y0, p.y());
-      y1 = (CGAL::max)(y1, p.y());
-    }
-  const FT half = (CGAL::max)(x1 - x0, y1 - y0) * (FT(1) + FT(2) * margin) / FT(2);
-  const FT cx = (x0 + x1) / FT(2), cy = (y0 + y1) / FT(2);
+  std::vector<Point> all(pair.atomic().vertices_begin(), pair.atomic().vertices_end());
+  all.insert(all.end(), pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
+  const internal::Exact_box<K> b(all);
+  const FT half = (CGAL::max)(b.x1 - b.x0, b.y1 - b.y0) * (FT(1) + FT(2) * margin) / FT(2);
+  const FT cx = (b.x0 + b.x1) / FT(2), cy = (b.y0 + b.y1) / FT(2);
   return CGAL::Iso_rectangle_2<K>(Point(cx - half, cy - half), Point(cx + half, cy + half));
 }
 
@@ -72,8 +66,8 @@ struct Upper_bound_options
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-A grid cell: the square `[o.x + i w, o.x + (i + 1) w] x [o.y + j w, o.y + (j + 1) w]` of the
-grid of width w and origin o (the lower left corner of the box).
+A grid cell: the square `[o.x + i w, o.x + (i + 1) w] x [o.y + j w, o.y + (j + 1) w]` of a
+grid of width w and origin o (each convex polygon of the plan has its own).
 */
 struct Grid_cell_2
 {
@@ -95,9 +89,9 @@ struct Upper_bound_2
   Convex_decomposition_2<K> decomposition;     ///< box - A in convex polygons, full or empty
   std::vector<Transit_square_2<K>> transit_squares; ///< of every adjacent pair, both ways, and to the exit
   Grid_2<K> grid;                              ///< spanning tree and width
-  typename K::Point_2 grid_origin;             ///< the lower left corner of the box
   std::vector<std::size_t> parent_square;      ///< per polygon: its transit square towards the exit (tree edge)
-  std::vector<typename K::FT> polygon_width;   ///< per polygon: the width of its grid (>= `grid.width`)
+  std::vector<typename K::FT> polygon_width;   ///< per polygon: the width of its grid (at least 2 `grid.width`)
+  std::vector<typename K::Point_2> polygon_origin; ///< per polygon: the origin of its grid (cell (0, 0) lies in its transit square)
   std::vector<std::size_t> polygon_order;      ///< the polygons, breadth first from the exit (the order they are emptied)
   std::vector<std::size_t> component_polygon;  ///< per piece of `plan`: the convex polygon it was cut from
   std::vector<Grid_cell_2> component_cell;     ///< per piece of `plan`: its grid cell
@@ -182,16 +176,6 @@ bool all_inside_convex(const std::vector<typename K::Point_2>& ccw, const std::v
   return true;
 }
 
-// the swept region of a convex ring translated by v: the convex hull of the ring and its translate
-template <class K>
-std::vector<typename K::Point_2> swept_hull(const std::vector<typename K::Point_2>& r, const typename K::Vector_2& v)
-{
-  std::vector<typename K::Point_2> both(r), hull;
-  for(const auto& p : r) both.push_back(p + v);
-  CGAL::convex_hull_2(both.begin(), both.end(), std::back_inserter(hull));
-  return hull;
-}
-
 } // namespace internal
 
 /*!
@@ -203,23 +187,26 @@ made rigorous). Exact throughout:
 
 1. box - A is cut into convex polygons respecting the boundary of B (`convex_decomposition_2()`);
 2. each adjacent pair, and each polygon on a box side with the exit, gets its transit square
-   (`transit_squares_2()`); the grid width w is half the smallest axis-aligned square on the
-   spanning tree rooted at the exit that maximises it (`grid_2()`); every axis-aligned square
-   of side 2w, hence every transit square on the tree, contains a whole grid cell;
-3. the components are the grid cells intersected with the full polygons, those crossing the
-   border of their polygon's transit square S_P (towards its parent) cut along it; each
-   component is one convex piece;
-4. the polygons are emptied breadth first from the exit (parents before children). In polygon
-   P with parent Q: first the components inside S_P move, nearest first, to a grid cell of the
-   square S_Q in Q (the sweep stays in the rectangle S_P + S_Q, which holds nothing else of P
-   and nothing of the emptied Q); then the remaining components move, nearest first, to a grid
-   cell of the now empty S_P (inside the convex P: every grid cell the sweep enters is strictly
-   nearer to the target than the piece's own, hence empty already; parts of one cell go in an
-   order where none blocks another). Every piece then goes on at once: across to S_Q, through Q
-   to its transit square, and so on to the exit, where it is beyond a box side.
+   (`transit_squares_2()`); `grid_2()` finds the spanning tree rooted at the exit that
+   maximises its smallest axis-aligned transit square (the paper's grid width w is half of that
+   one). Each polygon P gets its own grid: its width w_P is the smallest axis-aligned transit
+   square a on P's way to the exit (the maximum spanning tree maximises this bottleneck for every
+   polygon at once; w_P >= 2 w), its origin the lower left corner of the axis-aligned square
+   inscribed in P's transit square S_P towards its parent, so that the cell (0, 0) lies in S_P;
+3. the components are P's grid cells intersected with the full polygon P, those crossing the
+   border of S_P cut along it; each component is one convex piece;
+4. the polygons are emptied breadth first from the exit (parents before children). In P with
+   parent Q: first the components inside S_P cross into the square S_Q (in the emptied Q) by
+   the translation taking S_P onto S_Q, the foremost along it first (a sweep inside the
+   rectangle S_P + S_Q only enters grid cells further along, and nothing of P outside S_P);
+   then the others move, nearest first, into the cell (0, 0) of the emptied S_P (inside the
+   convex P every grid cell such a sweep enters is strictly nearer to the target than the
+   piece's own, hence empty already; parts of one cell go in an order where none blocks another)
+   and cross into S_Q. Every piece goes on at once through the emptied ancestors: in each, to a
+   square of side w_P inside its transit square, then across it, and finally into the exit
+   square beyond a side of the box.
 
-Every move is a whole multiple of w in x and y. Unless `options.verify` is false, the plan is
-checked by `verify_plan_2()` before it is returned.
+Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
 
 \throws Invalid_input if some region of box - A cannot reach the exit, or the margin is negative.
 \throws std::length_error if the grid would have more than `options.max_components` cells.
@@ -259,8 +246,6 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   const auto grid = grid_2<K>(n, ts);
   if(!grid) throw Separation_lower_bound_2::Invalid_input("a region of the box outside A cannot reach the box's sides (a void of A)");
   out.grid = *grid;
-  const FT w = grid->width;
-  out.grid_origin = Point(box.xmin(), box.ymin());
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> square_of; // (from, to) -> index
   for(std::size_t k = 0; k < ts.size(); ++k) square_of.emplace(std::make_pair(ts[k].from, ts[k].to), k);
   std::vector<std::vector<std::size_t>> neighbours(n + 1); // node n: the exit
@@ -286,52 +271,50 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
       }
     }
   }
-  // each polygon's grid: its width is half the smallest axis-aligned transit square on its
-  // way to the exit (the tree maximises that bottleneck for every polygon at once), never less
-  // than w; the grid lines and steps of each width are shared numbers (one exact value each)
-  const FT ox = out.grid_origin.x(), oy = out.grid_origin.y();
+  // each polygon's grid: its width is the smallest axis-aligned transit square on its way to
+  // the exit (the tree maximises that bottleneck for every polygon at once), at least 2 w; its
+  // origin the lower left corner of the axis-aligned square inscribed in its own transit square
+  // S_P, so that the cell (0, 0) lies in S_P. Grid lines and steps are shared numbers (one
+  // exact value each).
   struct Frame
   {
-    FT w;
+    FT w, ox, oy;
     std::map<long, FT> xs, ys, steps;
   };
-  std::vector<Frame> frames;
-  std::vector<std::size_t> frame_of(n, none), bottleneck(n, none);
+  // the lower left corner of the axis-aligned square (side a) inscribed in a transit square
+  auto inscribed_corner = [](const std::array<Point, 4>& q, const FT& a) {
+    const FT cx = (q[0].x() + q[1].x() + q[2].x() + q[3].x()) / FT(4), cy = (q[0].y() + q[1].y() + q[2].y() + q[3].y()) / FT(4);
+    return Point(cx - a / FT(2), cy - a / FT(2));
+  };
+  std::vector<FT> bottleneck(n, FT(0));
+  std::vector<Frame> frames(n);
+  out.polygon_width.assign(n, FT(0));
+  out.polygon_origin.assign(n, Point(0, 0));
   for(std::size_t p : out.polygon_order) {
-    const std::size_t k = out.parent_square[p], q = ts[k].to;
-    bottleneck[p] = k;
-    if(q != exit && ts[bottleneck[q]].axis_aligned_side < ts[k].axis_aligned_side) bottleneck[p] = bottleneck[q];
+    const Square& up = ts[out.parent_square[p]];
+    bottleneck[p] = up.axis_aligned_side;
+    if(up.to != exit) bottleneck[p] = (CGAL::min)(bottleneck[p], bottleneck[up.to]);
+    const Point o = inscribed_corner(up.mirror, up.axis_aligned_side);
+    frames[p].w = out.polygon_width[p] = bottleneck[p];
+    frames[p].ox = o.x();
+    frames[p].oy = o.y();
+    out.polygon_origin[p] = o;
   }
-  {
-    std::map<std::size_t, std::size_t> frame_of_square;
-    for(std::size_t p : out.polygon_order) {
-      const auto it = frame_of_square.emplace(bottleneck[p], frames.size());
-      if(it.second) frames.push_back({ts[bottleneck[p]].axis_aligned_side / FT(2), {}, {}, {}});
-      frame_of[p] = it.first->second;
-    }
-  }
-  out.polygon_width.assign(n, w);
-  for(std::size_t p = 0; p < n; ++p) out.polygon_width[p] = frames[frame_of[p]].w;
   auto cached = [](std::map<long, FT>& m, long i, const FT& o, const FT& step) -> const FT& {
     auto it = m.find(i);
     if(it == m.end()) it = m.emplace(i, o + FT(static_cast<double>(i)) * step).first;
     return it->second;
   };
   auto square_ring = [&](Frame& f, const Grid_cell_2& c) {
-    const FT &x0 = cached(f.xs, c.i, ox, f.w), &x1 = cached(f.xs, c.i + 1, ox, f.w);
-    const FT &y0 = cached(f.ys, c.j, oy, f.w), &y1 = cached(f.ys, c.j + 1, oy, f.w);
+    const FT &x0 = cached(f.xs, c.i, f.ox, f.w), &x1 = cached(f.xs, c.i + 1, f.ox, f.w);
+    const FT &y0 = cached(f.ys, c.j, f.oy, f.w), &y1 = cached(f.ys, c.j + 1, f.oy, f.w);
     return Ring{Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)};
   };
-  // a whole grid cell inside a square on the polygon's way out: the axis-aligned square of side
-  // a >= 2 w centred on the transit square holds one
-  auto cell_inside = [&](Frame& f, const std::array<Point, 4>& q, const FT& a) {
-    const FT cx = (q[0].x() + q[1].x() + q[2].x() + q[3].x()) / FT(4), cy = (q[0].y() + q[1].y() + q[2].y() + q[3].y()) / FT(4);
-    // the first grid line at or after the inner square's lower left corner, in each axis
-    const long i = -internal::floor_to_long((ox - (cx - a / FT(2))) / f.w), j = -internal::floor_to_long((oy - (cy - a / FT(2))) / f.w);
-    const Grid_cell_2 c{i, j};
-    if(!internal::all_inside_convex<K>(Ring(q.begin(), q.end()), square_ring(f, c)))
-      throw std::logic_error("internal error: no grid cell found inside a transit square");
-    return c;
+  // a square of side s with lower left corner c inside the convex ring q (exactly)
+  auto check_inside = [&](const std::array<Point, 4>& q, const Point& c, const FT& side) {
+    const Ring r{c, c + Vector(side, 0), c + Vector(side, side), c + Vector(0, side)};
+    if(!internal::all_inside_convex<K>(Ring(q.begin(), q.end()), r))
+      throw std::logic_error("internal error: a grid cell is not inside its transit square");
   };
   out.seconds.grid = since(t);
 
@@ -342,19 +325,13 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   std::size_t total = 0;
   for(std::size_t p = 0; p < n; ++p) {
     if(!polys[p].full) continue;
-    Frame& f = frames[frame_of[p]];
+    Frame& f = frames[p];
     const Ring poly = internal::cleaned<K>(Ring(polys[p].polygon.vertices_begin(), polys[p].polygon.vertices_end()));
     const Square& up = ts[out.parent_square[p]];
     const Ring sp(up.mirror.begin(), up.mirror.end());
-    FT x0 = poly[0].x(), x1 = x0, y0 = poly[0].y(), y1 = y0;
-    for(const Point& v : poly) {
-      x0 = (CGAL::min)(x0, v.x());
-      x1 = (CGAL::max)(x1, v.x());
-      y0 = (CGAL::min)(y0, v.y());
-      y1 = (CGAL::max)(y1, v.y());
-    }
-    const long i0 = internal::floor_to_long((x0 - ox) / f.w), i1 = -internal::floor_to_long((ox - x1) / f.w); // floor, ceil
-    const long j0 = internal::floor_to_long((y0 - oy) / f.w), j1 = -internal::floor_to_long((oy - y1) / f.w);
+    const internal::Exact_box<K> bb(poly);
+    const long i0 = internal::floor_to_long((bb.x0 - f.ox) / f.w), i1 = -internal::floor_to_long((f.ox - bb.x1) / f.w); // floor, ceil
+    const long j0 = internal::floor_to_long((bb.y0 - f.oy) / f.w), j1 = -internal::floor_to_long((f.oy - bb.y1) / f.w);
     if(static_cast<double>(i1 - i0) * static_cast<double>(j1 - j0) + static_cast<double>(total) > static_cast<double>(options.max_components))
       throw std::length_error("the grid is too fine: more than " + std::to_string(options.max_components) + " components");
     for(long i = i0; i < i1; ++i)
@@ -391,72 +368,91 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
 
   // the plan
   t = Clock::now();
-  auto distance2 = [](const Grid_cell_2& a, const Grid_cell_2& b) {
-    const double di = static_cast<double>(a.i - b.i), dj = static_cast<double>(a.j - b.j);
-    return di * di + dj * dj; // exact: integers far below 2^53
-  };
   for(std::size_t p : out.polygon_order) {
     auto& cs = components[p];
     if(cs.empty()) continue;
-    Frame& f = frames[frame_of[p]];
-    auto translation = [&](const Grid_cell_2& from, const Grid_cell_2& to) {
-      return Vector(cached(f.steps, to.i - from.i, FT(0), f.w), cached(f.steps, to.j - from.j, FT(0), f.w));
-    };
-    // the way out in this polygon's grid: a cell in its transit square S_P, then one in the
-    // parent's square S_Q, then one in Q's own transit square, and so on to the exit
-    const std::size_t k = out.parent_square[p];
-    const Grid_cell_2 into_square = cell_inside(f, ts[k].mirror, ts[k].axis_aligned_side);
-    std::vector<Grid_cell_2> route{cell_inside(f, ts[k].square, ts[k].axis_aligned_side)};
-    for(std::size_t q = ts[k].to; q != exit; q = ts[out.parent_square[q]].to) {
-      const Square& up = ts[out.parent_square[q]];
-      route.push_back(cell_inside(f, up.mirror, up.axis_aligned_side));
-      route.push_back(cell_inside(f, up.square, up.axis_aligned_side));
+    Frame& f = frames[p];
+    const FT& w = f.w;
+    const Square& up = ts[out.parent_square[p]];
+    check_inside(up.mirror, Point(f.ox, f.oy), w); // the target cell (0, 0) of phase 2
+    // crossing a transit square: the translation taking the mirror onto the square
+    auto across = [](const Square& s) { return s.square[0] - s.mirror[0]; };
+    // the way out from the crossing into the parent: in each ancestor Q, to a square of side w
+    // at the corner of the square inscribed in Q's own transit square, then across it; the
+    // moves are the same for every piece of P (shared numbers) but for the first, which depends
+    // on where the piece crossed
+    const Point crossed = Point(f.ox, f.oy) + across(up); // where the target cell lands in S_Q
+    std::vector<Point> stops;      // the corners of the ancestors' squares
+    std::vector<Vector> crossings; // across each ancestor's transit square
+    for(std::size_t q = up.to; q != exit; q = ts[out.parent_square[q]].to) {
+      const Square& s = ts[out.parent_square[q]];
+      stops.push_back(inscribed_corner(s.mirror, s.axis_aligned_side));
+      check_inside(s.mirror, stops.back(), w);
+      crossings.push_back(across(s));
     }
-    const Grid_cell_2 into_parent = route.front();
-    auto emit = [&](Component& c, const Grid_cell_2& first, std::size_t skip) {
+    std::vector<Vector> onward; // from stop k, crossed, to stop k + 1
+    for(std::size_t k = 0; k + 1 < stops.size(); ++k) onward.push_back(stops[k + 1] - (stops[k] + crossings[k]));
+    const Vector into_parent = across(up);
+    const Vector from_target = stops.empty() ? Vector(0, 0) : stops[0] - crossed;
+    auto emit = [&](Component& c, const std::vector<Vector>& first) {
       const std::size_t id = out.plan.pieces.size();
       out.plan.pieces.push_back({id, {CGAL::Polygon_2<K>(c.ring.begin(), c.ring.end())}});
       out.component_polygon.push_back(p);
       out.component_cell.push_back(c.cell);
-      Grid_cell_2 at = c.cell;
-      auto go = [&](const Grid_cell_2& to) {
-        if(to != at) out.plan.moves.push_back({id, translation(at, to)});
-        at = to;
+      auto go = [&](const Vector& v) {
+        if(v != CGAL::NULL_VECTOR) out.plan.moves.push_back({id, v});
       };
-      go(first);
-      for(std::size_t r = skip; r < route.size(); ++r) go(route[r]);
+      for(const Vector& v : first) go(v);
+      for(std::size_t k = 0; k < stops.size(); ++k) {
+        if(k > 0) go(onward[k - 1]);
+        go(crossings[k]);
+      }
     };
-    // phase 1: inside S_P, nearest to the target in S_Q first
+    auto step = [&](long d) -> const FT& { return cached(f.steps, d, FT(0), w); };
+    // phase 1: the components inside S_P cross into the (empty) S_Q by the same translation,
+    // the foremost along it first: a sweep only enters grid cells further along (exact keys)
     std::vector<std::size_t> first, second;
     for(std::size_t c = 0; c < cs.size(); ++c) (cs[c].in_square ? first : second).push_back(c);
-    auto by_distance = [&](const Grid_cell_2& target) {
-      return [&, target](std::size_t a, std::size_t b) {
-        const double da = distance2(cs[a].cell, target), db = distance2(cs[b].cell, target);
-        if(da != db) return da < db;
+    {
+      std::vector<FT> key(cs.size(), FT(0));
+      for(std::size_t c : first) key[c] = FT(static_cast<double>(cs[c].cell.i)) * into_parent.x() + FT(static_cast<double>(cs[c].cell.j)) * into_parent.y();
+      std::sort(first.begin(), first.end(), [&](std::size_t a, std::size_t b) {
+        if(key[a] != key[b]) return key[a] > key[b];
         if(cs[a].cell.i != cs[b].cell.i) return cs[a].cell.i < cs[b].cell.i;
-        if(cs[a].cell.j != cs[b].cell.j) return cs[a].cell.j < cs[b].cell.j;
-        return a < b;
-      };
-    };
-    std::sort(first.begin(), first.end(), by_distance(into_parent));
+        return cs[a].cell.j < cs[b].cell.j;
+      });
+    }
     for(std::size_t c : first) {
       out.components_in_squares++;
-      emit(cs[c], into_parent, 1);
+      // after crossing, its cell's corner is at corner + into_parent; from there to the first stop
+      const Point corner(cached(f.xs, cs[c].cell.i, f.ox, w), cached(f.ys, cs[c].cell.j, f.oy, w));
+      emit(cs[c], {into_parent, stops.empty() ? Vector(0, 0) : stops[0] - (corner + into_parent)});
     }
-    // phase 2: the rest, nearest to the target in S_P first; the parts of one grid cell in an
-    // order where no part's sweep meets a part still waiting
-    std::sort(second.begin(), second.end(), by_distance(into_square));
+    // phase 2: the rest, nearest to the target cell (0, 0) in the now empty S_P first (a sweep
+    // only enters cells strictly nearer); the parts of one grid cell in an order where no
+    // part's sweep meets a part still waiting
+    auto distance2 = [](const Grid_cell_2& a) {
+      return static_cast<double>(a.i) * static_cast<double>(a.i) + static_cast<double>(a.j) * static_cast<double>(a.j); // exact
+    };
+    std::sort(second.begin(), second.end(), [&](std::size_t a, std::size_t b) {
+      const double da = distance2(cs[a].cell), db = distance2(cs[b].cell);
+      if(da != db) return da < db;
+      if(cs[a].cell.i != cs[b].cell.i) return cs[a].cell.i < cs[b].cell.i;
+      if(cs[a].cell.j != cs[b].cell.j) return cs[a].cell.j < cs[b].cell.j;
+      return a < b;
+    });
     for(std::size_t s = 0; s < second.size();) {
       std::size_t e = s + 1;
       while(e < second.size() && cs[second[e]].cell == cs[second[s]].cell) ++e;
       std::vector<std::size_t> group(second.begin() + static_cast<std::ptrdiff_t>(s), second.begin() + static_cast<std::ptrdiff_t>(e));
+      const Grid_cell_2 g = cs[group[0]].cell;
+      const Vector to_target(step(-g.i), step(-g.j));
       if(group.size() > 1) {
-        const Vector v = translation(cs[group[0]].cell, into_square);
         std::vector<std::size_t> ordered;
         while(!group.empty()) {
           bool moved = false;
           for(std::size_t a = 0; a < group.size() && !moved; ++a) {
-            const Ring sw = internal::swept_hull<K>(cs[group[a]].ring, v);
+            const Ring sw = internal::swept_hull<K>(cs[group[a]].ring, to_target);
             bool free = true;
             for(std::size_t b = 0; b < group.size() && free; ++b)
               if(b != a && !internal::interiors_disjoint<K>(sw, cs[group[b]].ring)) free = false;
@@ -470,7 +466,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
         }
         group = std::move(ordered);
       }
-      for(std::size_t c : group) emit(cs[c], into_square, 0);
+      for(std::size_t c : group) emit(cs[c], {to_target, into_parent, from_target});
       s = e;
     }
   }

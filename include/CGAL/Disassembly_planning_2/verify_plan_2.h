@@ -82,8 +82,18 @@ CGAL::Bbox_2 bbox_of(const Convex<K>& p)
   return b;
 }
 
-// The exact bounding box of a convex polygon: two whose boxes' interiors are disjoint have
-// disjoint interiors (the cheap exact answer for pieces side by side on a grid)
+// The swept region of a convex polygon translated by v: the convex hull of it and its translate.
+template <class K>
+Convex<K> swept_hull(const Convex<K>& r, const typename K::Vector_2& v)
+{
+  Convex<K> both(r), hull;
+  for(const auto& p : r) both.push_back(p + v);
+  CGAL::convex_hull_2(both.begin(), both.end(), std::back_inserter(hull));
+  return hull;
+}
+
+// The exact bounding box of points (a convex polygon): two polygons whose boxes' interiors are
+// disjoint have disjoint interiors (the cheap exact answer for pieces side by side on a grid)
 template <class K>
 struct Exact_box
 {
@@ -429,10 +439,7 @@ Plan_verification verify_plan_exact(const Plan_2<K>& plan)
     const std::size_t i = it->second;
     if(gone[i]) continue; // out of the box already: nothing left to hit
     for(std::size_t j = 0; j < parts[i].size(); ++j) {
-      std::vector<Point> both(parts[i][j]);
-      for(const Point& q : parts[i][j]) both.push_back(q + mv.translation);
-      Convex swept;
-      CGAL::convex_hull_2(both.begin(), both.end(), std::back_inserter(swept));
+      const Convex swept = internal::swept_hull<K>(parts[i][j], mv.translation);
       if(a_triangles.first_overlap(swept) != static_cast<std::size_t>(-1)) return fail(name() + ": part " + std::to_string(j) + " sweeps through A");
       // the parts still present (gone pieces are no longer in the grid), in the grid cells the
       // sweep may meet (an interval test against its edges), whose exact boxes overlap its own
