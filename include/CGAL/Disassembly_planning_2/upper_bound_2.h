@@ -61,7 +61,7 @@ struct Upper_bound_options
   typename K::FT margin = 0;           ///< of the box, see `planning_box_2()`
   bool merge = true;                   ///< merge the triangles into larger convex polygons (Hertel-Mehlhorn)
   bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
-  std::size_t max_components = 4000000; ///< refuse a finer grid (memory)
+  std::size_t max_components = 400000;  ///< refuse a finer grid: about 7 KB each (camel: 20,908 components, 141 MiB peak)
 };
 
 /*!
