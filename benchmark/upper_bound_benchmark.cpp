@@ -8,6 +8,8 @@
 //                                                 verification: polygons, grid widths, components,
 //                                                 pieces, moves, seconds per stage, the paper's
 //                                                 Table II next to it
+//   upper_bound_benchmark grouping FILE...        pieces without grouping, with peeling, the best,
+//                                                 our lower bound, the ratio, seconds
 //   upper_bound_benchmark figure IN.wkt OUT.svg   the decomposition, the grid's transit squares
 //   upper_bound_benchmark verify W H S [reversed] the exact plan verifier on a large synthetic plan:
 //
@@ -20,6 +22,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
 #include <CGAL/Separation_lower_bound_2.h>
+#include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
 
 #include <sys/resource.h>
 
@@ -90,7 +93,9 @@ int plan(int argc, char** argv)
   for(int f = 2; f < argc; ++f) {
     const std::string name = std::filesystem::path(argv[f]).stem().string();
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(argv[f]);
-    const auto r = DP::upper_bound_2(pair);
+    DP::Upper_bound_options<K> none;
+    none.grouping = DP::Grouping::none;
+    const auto r = DP::upper_bound_2(pair, none);
     FT narrowest = r.polygon_width.front(), widest = narrowest;
     for(const FT& w : r.polygon_width) {
       narrowest = (CGAL::min)(narrowest, w);
@@ -113,6 +118,36 @@ int plan(int argc, char** argv)
                 r.decomposition.cells.size(), full, CGAL::to_double(narrowest) / side, CGAL::to_double(widest) / side, r.components(),
                 r.pieces(), r.moves(), s.decomposition, planning, s.verification, s.total, r.verification.valid ? "yes" : "NO", paper.c_str(),
                 static_cast<double>(u.ru_maxrss) / 1024.0);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+// Grouping: pieces without grouping, with peeling (regions + grid components for the rest),
+// the best of the two, our exact lower bound (package 1, default options) and the ratio; the
+// paper's Algorithm 2 pieces (Table II) where it has the shape.
+int grouping(int argc, char** argv)
+{
+  for(int f = 2; f < argc; ++f) {
+    const std::string name = std::filesystem::path(argv[f]).stem().string();
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(argv[f]);
+    DP::Upper_bound_options<K> o;
+    o.grouping = DP::Grouping::none;
+    const auto none = DP::upper_bound_2(pair, o);
+    o.grouping = DP::Grouping::peel;
+    const auto peel = DP::upper_bound_2(pair, o);
+    const auto lb = SLB::compute_lower_bound_2(pair);
+    if(!SLB::check_lower_bound_2(lb).empty()) return 3;
+    const std::size_t best = (std::min)(none.pieces(), peel.pieces());
+    std::string paper = "-";
+    if(name == "cavity") paper = "6";
+    else if(name == "spiral") paper = "26";
+    else if(name == "dumbbell") paper = "8";
+    else if(name == "mammoth" && pair.atomic().size() == 64) paper = "61";
+    std::printf("| %s | %zu | %zu (%zu in %zu peels + %zu) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %s |\n", name.c_str(), none.pieces(), peel.pieces(),
+                peel.peel_regions, peel.peels.size(), peel.components(), best, paper.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)",
+                static_cast<double>(best) / static_cast<double>(lb.lower_bound), none.seconds.total, peel.seconds.total,
+                none.verification.valid && peel.verification.valid ? "yes" : "NO");
     std::fflush(stdout);
   }
   return 0;
@@ -153,7 +188,8 @@ int main(int argc, char** argv)
   if(mode == "decomposition" && argc > 2) return decomposition(argc, argv);
   if(mode == "verify" && argc > 4) return verify(argc, argv);
   if(mode == "plan" && argc > 2) return plan(argc, argv);
+  if(mode == "grouping" && argc > 2) return grouping(argc, argv);
   if(mode == "figure" && argc > 3) return figure(argv[2], argv[3]);
-  std::fprintf(stderr, "usage: upper_bound_benchmark decomposition FILE... | plan FILE... | figure IN.wkt OUT.svg | verify W H S [reversed]\n");
+  std::fprintf(stderr, "usage: upper_bound_benchmark decomposition FILE... | plan FILE... | grouping FILE... | figure IN.wkt OUT.svg | verify W H S [reversed]\n");
   return 2;
 }

@@ -6,7 +6,8 @@
 //                     [--vertex-model strong|paper|split] [--points-per-edge K]
 //                     [--cover exact|lp|greedy] [--time-limit S] [--json F] [--svg F] [--arrangement-svg F]
 //                     [--sphere-svg F]
-//   divsep upper-bound IN.wkt [--json PLAN] [--svg F] [--decomposition-svg F] [--animate F] [--box-margin M] [--no-merge]
+//   divsep upper-bound IN.wkt [--grouping none|peel|best] [--json PLAN] [--svg F] [--decomposition-svg F] [--animate F]
+//                     [--box-margin M] [--no-merge]
 //   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
 //   divsep verify IN.wkt PLAN.json
 //
@@ -385,14 +386,17 @@ int command_upper_bound(const std::vector<std::string>& args)
     "An upper bound on the number of pieces of B, with its certificate: a complete translational\n"
     "disassembly plan (paper Section III, Algorithm 1, exactly): box - A cut into convex polygons,\n"
     "their transit squares, a grid per polygon (its width the smallest transit square on its way\n"
-    "out), components = grid cells x full polygons, emptied breadth first from the exit. The\n"
-    "plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
+    "out), components = grid cells x full polygons, emptied breadth first from the exit. With\n"
+    "peeling, the material that can leave along a direction without meeting A leaves first, one\n"
+    "piece per connected region, greedily over a set of directions; the grid plan takes the rest.\n"
+    "The plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
     ("json", po::value<std::string>(), "write the plan (format divsep-plan-1)")
     ("svg", po::value<std::string>(), "write a figure of the pieces (paper Fig. 10)")
     ("decomposition-svg", po::value<std::string>(), "write a figure of the convex polygons and transit squares (Fig. 7-8)")
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
+    ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | peel (directional peeling, then the grid for the rest) | best (both; fewer pieces)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
   add_instance_options(opts);
@@ -407,11 +411,16 @@ int command_upper_bound(const std::vector<std::string>& args)
   }
   if(o.margin < 0) throw Usage_error("--box-margin must not be negative");
   o.merge = vm.count("no-merge") == 0;
+  const std::string grouping = vm["grouping"].as<std::string>();
+  if(grouping == "none") o.grouping = DP::Grouping::none;
+  else if(grouping == "peel") o.grouping = DP::Grouping::peel;
+  else if(grouping == "best") o.grouping = DP::Grouping::best;
+  else throw Usage_error("--grouping must be none, peel or best, not '" + grouping + "'");
   const std::string input = vm["input"].as<std::string>();
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
   std::cerr << "divsep: planning the disassembly of " << input << " ...\n";
   const DP::Upper_bound_2<K> r = DP::upper_bound_2(pair, o);
-  FT narrowest = r.polygon_width.front(), widest = narrowest;
+  FT narrowest = r.polygon_width.empty() ? FT(0) : r.polygon_width.front(), widest = narrowest;
   for(const FT& w : r.polygon_width) {
     narrowest = (CGAL::min)(narrowest, w);
     widest = (CGAL::max)(widest, w);
@@ -425,10 +434,19 @@ int command_upper_bound(const std::vector<std::string>& args)
             << " triangles), transit squares: " << r.transit_squares.size() << " (both ways, and to the exit)\n"
             << "grid widths: " << w_text(narrowest) << " to " << w_text(widest) << " (one grid per polygon; the paper's single grid: "
             << w_text(r.grid.width) << ")\n"
-            << "components: " << r.components() << " (" << r.components_in_squares << " inside transit squares)\n"
+            << "components: " << r.components() << " (" << r.components_in_squares << " inside transit squares)\n";
+  if(r.grouping == DP::Grouping::peel) {
+    std::cout << "peeling: " << r.peel_regions << " pieces in " << r.peels.size() << " peels (directions";
+    for(std::size_t k = 0; k < r.peels.size(); ++k)
+      std::cout << " " << point_text(CGAL::ORIGIN + r.peels[k]) << " x" << r.peel_region_counts[k];
+    std::cout << "), then " << r.components() << " grid components for the rest\n";
+  }
+  std::cout << "grouping: " << DP::to_string(r.grouping);
+  if(o.grouping == DP::Grouping::best) std::cout << " (the better of none: " << r.pieces_without_grouping << " pieces, and peel)";
+  std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.seconds << " s)\n"
-            << "seconds: decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
+            << "seconds: peeling " << s.peeling << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
             << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
   const std::string name = std::filesystem::path(input).stem().string();
   if(vm.count("json")) {

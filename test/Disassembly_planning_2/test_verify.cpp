@@ -342,6 +342,7 @@ namespace {
 DP::Upper_bound_2<K> checked_upper_bound(const SLB::Interlocked_pair_2<K>& pair, DP::Upper_bound_options<K> o = {})
 {
   o.verify = false;
+  o.grouping = DP::Grouping::none; // the grid plan alone (grouped plans: checked_grouped below)
   DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
   const DP::Plan_verification v = DP::verify_plan_2(ub.plan);
   INFO("verifier: " << v.problem);
@@ -392,7 +393,9 @@ TEST_CASE("planner: a verified plan on every bundled shape", "[upper]")
     const auto ub = checked_upper_bound(pair);
     CHECK(ub.pieces() > 1); // every bundled shape is interlocked
     // the planner's own check agrees
-    const auto checked = DP::upper_bound_2(pair);
+    DP::Upper_bound_options<K> none;
+    none.grouping = DP::Grouping::none;
+    const auto checked = DP::upper_bound_2(pair, none);
     CHECK(checked.verification.valid);
     CHECK(checked.pieces() == ub.pieces());
     CHECK(checked.moves() == ub.moves());
@@ -472,4 +475,94 @@ TEST_CASE("planner: bad options and limits are refused clearly", "[upper]")
   o.margin = 0;
   o.max_components = 10;
   CHECK_THROWS_AS(DP::upper_bound_2(pair, o), std::length_error);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Grouping by directional peeling: every grouped plan judged by the verifier, its piece count
+// (connected regions + grid components) checked against what the plan holds, and the peel
+// region of a hand example equal to the set the ray argument predicts.
+
+namespace {
+
+DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP::Grouping g = DP::Grouping::peel)
+{
+  DP::Upper_bound_options<K> o;
+  o.verify = false;
+  o.grouping = g;
+  DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
+  const DP::Plan_verification v = DP::verify_plan_2(ub.plan);
+  INFO("verifier: " << v.problem);
+  REQUIRE(v.valid);
+  CHECK(DP::is_plan_for(ub.plan, pair));
+  // the plan: the peel entries, then one entry per grid component
+  REQUIRE(ub.first_component + ub.components() == ub.plan.pieces.size());
+  CHECK(ub.first_component <= ub.peel_regions);
+  std::size_t regions = 0;
+  for(std::size_t c : ub.peel_region_counts) regions += c;
+  CHECK(regions == ub.peel_regions);
+  CHECK(ub.peels.size() == ub.peel_region_counts.size());
+  CHECK(ub.pieces() == ub.peel_regions + ub.components());
+  if(ub.grouping == DP::Grouping::peel) CHECK(ub.first_component >= ub.peels.size());
+  return ub;
+}
+
+} // namespace
+
+TEST_CASE("peeling: the ray argument on a U-shaped A", "[upper][peel]")
+{
+  // A = U open at the top, B = its default box [-3/5, 33/5] x [-11/10, 61/10] minus A. Upwards,
+  // every point leaves except those under A: x in [0, 1] or [5, 6] below y = 5, x in [1, 5]
+  // below y = 1. That is one region (inside the U, around and above it) of area
+  // (36/5)^2 - (2 * 61/10 + 4 * 21/10) = 781/25; what is left (under the base) leaves next.
+  const CGAL::Polygon_2<K> u = polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(5, 5), Point(5, 1), Point(1, 1), Point(1, 5), Point(0, 5)});
+  const SLB::Interlocked_pair_2<K> pair(u);
+  const CGAL::Iso_rectangle_2<K> box = DP::planning_box_2(pair);
+  REQUIRE(box == CGAL::Iso_rectangle_2<K>(Point(FT(-3) / 5, FT(-11) / 10), Point(FT(33) / 5, FT(61) / 10)));
+  const K::Vector_2 up(0, 1), far_up(0, 20);
+  const auto shadow = DP::shadow_2(u, far_up);
+  const auto peel = DP::peel_2(CGAL::Polygon_set_2<K>(pair.divisible()), shadow, up, far_up);
+  REQUIRE(peel.regions.size() == 1);
+  CHECK(peel.area == FT(781) / 25);
+  CHECK(peel.regions[0].outer_boundary().bounded_side(Point(3, 3)) == CGAL::ON_BOUNDED_SIDE); // inside the U
+  CHECK(peel.regions[0].outer_boundary().bounded_side(Point(3, FT(1) / 2)) == CGAL::ON_UNBOUNDED_SIDE); // in A's base
+  CHECK(peel.regions[0].outer_boundary().bounded_side(Point(3, FT(-1) / 2)) == CGAL::ON_UNBOUNDED_SIDE); // under it
+  // the planner takes that peel first, then the rest in one more: two pieces
+  const auto ub = checked_grouped(pair);
+  REQUIRE(ub.peels.size() == 2);
+  CHECK(ub.peels[0] == up);
+  CHECK(ub.peel_region_counts == std::vector<std::size_t>{1, 1});
+  CHECK(ub.pieces() == 2);
+  CHECK(ub.components() == 0);
+}
+
+TEST_CASE("peeling: verified plans on the bundled shapes, the leaves, odd B, random polygons", "[upper][peel]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
+    INFO(name);
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const auto peel = checked_grouped(pair);
+    CHECK(peel.peel_regions >= 1);
+    // best: the fewer pieces of the two
+    const auto best = checked_grouped(pair, DP::Grouping::best);
+    CHECK(best.pieces() == (std::min)(peel.pieces(), best.pieces_without_grouping));
+  }
+  for(int n = 3; n <= 8; ++n) {
+    INFO("leaves " << n);
+    // Theorem 3: no valid plan has fewer than n pieces; the regions are counted one by one
+    CHECK(checked_grouped(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n))).pieces() >= static_cast<std::size_t>(n));
+  }
+  checked_grouped(SLB::Interlocked_pair_2<K>(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0))));
+  CGAL::Polygon_with_holes_2<K> frame(rect(0, 0, 6, 4));
+  CGAL::Polygon_2<K> hole = rect(1, 1, 3, 3), second = rect(4, 1, 5, 3);
+  hole.reverse_orientation();
+  second.reverse_orientation();
+  frame.add_hole(hole);
+  frame.add_hole(second);
+  checked_grouped(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame));
+  std::mt19937 rng(7);
+  for(int k = 0; k < 20; ++k) {
+    const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k % 9) : divsep_test::random_histogram(rng, 3 + k % 5);
+    INFO(wkt);
+    if(const auto pair = divsep_test::random_pair<K>(wkt)) checked_grouped(*pair);
+  }
 }

@@ -11,6 +11,7 @@
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
 #include <algorithm>
@@ -46,7 +47,9 @@ struct Convex_decomposition_2
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 
-Decomposes box - A into convex polygons that respect the boundary of B (DESIGN §4.2),
+Decomposes box - A into convex polygons that respect the boundary of B, given as polygons
+with holes with disjoint interiors (one for an instance; several for what is left of B after
+some pieces have gone) (DESIGN §4.2),
 exactly: a constrained Delaunay triangulation of the box, of A and of B's rings (with exact
 intersections: A's and B's boundaries share their contact segments), each triangle classified
 by the position of its centroid (inside A: dropped; inside B: full; otherwise empty), then,
@@ -57,7 +60,7 @@ of convex pieces of each region).
 \throws Invalid_input if the box does not contain A and B.
 */
 template <class K>
-Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+Convex_decomposition_2<K> convex_decomposition_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
                                                  const CGAL::Iso_rectangle_2<K>& box, bool merge = true)
 {
   typedef typename K::Point_2 Point;
@@ -70,10 +73,10 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
   typedef typename CDT::Face_handle Face_handle;
   typedef typename CDT::Vertex_handle Vertex_handle;
 
-  const CGAL::Polygon_2<K>& a = pair.atomic();
-  const auto& b = pair.divisible();
-  for(const auto& ring : {a, b.outer_boundary()})
-    for(const Point& q : ring.vertices())
+  for(const Point& q : a.vertices())
+    if(box.has_on_unbounded_side(q)) throw Separation_lower_bound_2::Invalid_input("the box does not contain A and B");
+  for(const auto& b : bs)
+    for(const Point& q : b.outer_boundary().vertices())
       if(box.has_on_unbounded_side(q)) throw Separation_lower_bound_2::Invalid_input("the box does not contain A and B");
   CDT cdt;
   auto constrain = [&](const CGAL::Polygon_2<K>& ring) {
@@ -84,14 +87,20 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
   for(int i = 0; i < 4; ++i) frame.push_back(box.vertex(i));
   constrain(frame);
   constrain(a);
-  constrain(b.outer_boundary());
-  for(auto h = b.holes_begin(); h != b.holes_end(); ++h) constrain(*h);
+  for(const auto& b : bs) {
+    constrain(b.outer_boundary());
+    for(auto h = b.holes_begin(); h != b.holes_end(); ++h) constrain(*h);
+  }
 
+  // inside one of B's polygons (a point on no ring: the centroid of a constrained triangle)
   auto in_b = [&](const Point& c) {
-    if(b.outer_boundary().bounded_side(c) != CGAL::ON_BOUNDED_SIDE) return false;
-    for(auto h = b.holes_begin(); h != b.holes_end(); ++h)
-      if(h->bounded_side(c) != CGAL::ON_UNBOUNDED_SIDE) return false;
-    return true;
+    for(const auto& b : bs) {
+      if(b.outer_boundary().bounded_side(c) != CGAL::ON_BOUNDED_SIDE) continue;
+      bool in_hole = false;
+      for(auto h = b.holes_begin(); h != b.holes_end() && !in_hole; ++h) in_hole = h->bounded_side(c) != CGAL::ON_UNBOUNDED_SIDE;
+      if(!in_hole) return true;
+    }
+    return false;
   };
   // the faces inside the box, each with its kind; a polygon per face to begin with
   std::vector<Face_handle> faces;
@@ -187,6 +196,18 @@ Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2:
     return false;
   });
   return out;
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The same for an interlocked pair: A and its B.
+\throws Invalid_input if the box does not contain A and B.
+*/
+template <class K>
+Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                                                 const CGAL::Iso_rectangle_2<K>& box, bool merge = true)
+{
+  return convex_decomposition_2(pair.atomic(), std::vector<CGAL::Polygon_with_holes_2<K>>{pair.divisible()}, box, merge);
 }
 
 } // namespace Disassembly_planning_2

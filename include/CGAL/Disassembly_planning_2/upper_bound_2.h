@@ -5,6 +5,7 @@
 #define CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_2_H
 
 #include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/Transit_square_2.h>
 #include <CGAL/Disassembly_planning_2/verify_plan_2.h>
@@ -53,11 +54,58 @@ CGAL::Iso_rectangle_2<K> planning_box_2(const Separation_lower_bound_2::Interloc
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
+How components are grouped into fewer pieces: `none` (the paper's Algorithm 1: one piece per
+grid component), `peel` (directional peeling first, Algorithm 1 for what is left), `best` (both,
+the plan with fewer pieces).
+*/
+enum class Grouping { none, peel, best };
+
+inline const char* to_string(Grouping g)
+{
+  switch(g) {
+    case Grouping::none: return "none";
+    case Grouping::peel: return "peel";
+    default: return "best";
+  }
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The directions tried by the peeling when none are given: the four cardinal ones, the four
+diagonal ones and the eight (2, 1)-like ones between them, then for every edge of A its two
+senses and its two normals; each direction once (parallel vectors of the same sense are the
+same direction, compared exactly).
+*/
+template <class K>
+std::vector<typename K::Vector_2> default_peel_directions(const CGAL::Polygon_2<K>& a)
+{
+  typedef typename K::Vector_2 Vector;
+  const int d[16][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 2}, {-1, 1}, {-2, 1},
+                        {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2}, {0, -1}, {1, -2}, {1, -1}, {2, -1}};
+  std::vector<Vector> ds;
+  auto add = [&](const Vector& v) {
+    if(v == CGAL::NULL_VECTOR) return;
+    for(const Vector& u : ds)
+      if(CGAL::determinant(u, v) == 0 && u * v > 0) return;
+    ds.push_back(v);
+  };
+  for(const auto& v : d) add(Vector(v[0], v[1]));
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    const Vector e = a.vertex(static_cast<int>((i + 1) % a.size())) - a.vertex(static_cast<int>(i));
+    for(const Vector& v : {e, -e, Vector(-e.y(), e.x()), Vector(e.y(), -e.x())}) add(v);
+  }
+  return ds;
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
 Options of `upper_bound_2()`.
 */
 template <class K>
 struct Upper_bound_options
 {
+  Grouping grouping = Grouping::best;  ///< see `Grouping`
+  std::vector<typename K::Vector_2> peel_directions; ///< empty: `default_peel_directions()` of A
   typename K::FT margin = 0;           ///< of the box, see `planning_box_2()`
   bool merge = true;                   ///< merge the triangles into larger convex polygons (Hertel-Mehlhorn)
   bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
@@ -93,14 +141,22 @@ struct Upper_bound_2
   std::vector<typename K::FT> polygon_width;   ///< per polygon: the width of its grid (at least 2 `grid.width`)
   std::vector<typename K::Point_2> polygon_origin; ///< per polygon: the origin of its grid (cell (0, 0) lies in its transit square)
   std::vector<std::size_t> polygon_order;      ///< the polygons, breadth first from the exit (the order they are emptied)
-  std::vector<std::size_t> component_polygon;  ///< per piece of `plan`: the convex polygon it was cut from
-  std::vector<Grid_cell_2> component_cell;     ///< per piece of `plan`: its grid cell
+  std::vector<std::size_t> component_polygon;  ///< per component (plan piece `first_component` + k): the convex polygon it was cut from
+  std::vector<Grid_cell_2> component_cell;     ///< per component: its grid cell
   std::size_t components_in_squares = 0;       ///< components inside their polygon's transit square (moved first)
+  Grouping grouping = Grouping::none;          ///< how the plan was made (`none` or `peel`)
+  std::vector<typename K::Vector_2> peels;     ///< the directions of the peels, in order
+  std::vector<std::size_t> peel_region_counts; ///< per peel: its connected regions (pieces)
+  std::size_t peel_regions = 0;                ///< pieces made by peeling (connected regions)
+  std::size_t first_component = 0;             ///< the plan's pieces from here on are the grid components
+  std::size_t pieces_without_grouping = 0;     ///< with `Grouping::best`: the pieces of the plan without grouping
   Plan_verification verification;              ///< of `plan` (not run when the options say so)
-  struct Seconds { double decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
+  struct Seconds { double peeling = 0, decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
 
-  std::size_t components() const { return plan.pieces.size(); }
-  std::size_t pieces() const { return plan.pieces.size(); }
+  /// the grid components (pieces of the plan from `first_component` on)
+  std::size_t components() const { return component_cell.size(); }
+  /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
+  std::size_t pieces() const { return peel_regions + components(); }
   std::size_t moves() const { return plan.moves.size(); }
 };
 
@@ -178,43 +234,14 @@ bool all_inside_convex(const std::vector<typename K::Point_2>& ccw, const std::v
 
 } // namespace internal
 
-/*!
-\ingroup PkgDisassemblyPlanning2Ref
+namespace internal {
 
-Computes an upper bound on the number of pieces B must be cut into, with its certificate: a
-complete translational disassembly plan (DESIGN §4, the paper's Theorem 4 and Algorithm 1
-made rigorous). Exact throughout:
-
-1. box - A is cut into convex polygons respecting the boundary of B (`convex_decomposition_2()`);
-2. each adjacent pair, and each polygon on a box side with the exit, gets its transit square
-   (`transit_squares_2()`); `grid_2()` finds the spanning tree rooted at the exit that
-   maximises its smallest axis-aligned transit square (the paper's grid width w is half of that
-   one). Each polygon P gets its own grid: its width w_P is the smallest axis-aligned transit
-   square a on P's way to the exit (the maximum spanning tree maximises this bottleneck for every
-   polygon at once; w_P >= 2 w), its origin the lower left corner of the axis-aligned square
-   inscribed in P's transit square S_P towards its parent, so that the cell (0, 0) lies in S_P;
-3. the components are P's grid cells intersected with the full polygon P, those crossing the
-   border of S_P cut along it; each component is one convex piece;
-4. the polygons are emptied breadth first from the exit (parents before children). In P with
-   parent Q: first the components inside S_P cross into the square S_Q (in the emptied Q) by
-   the translation taking S_P onto S_Q, the foremost along it first (a sweep inside the
-   rectangle S_P + S_Q only enters grid cells further along, and nothing of P outside S_P);
-   then the others move, nearest first, into the cell (0, 0) of the emptied S_P (inside the
-   convex P every grid cell such a sweep enters is strictly nearer to the target than the
-   piece's own, hence empty already; parts of one cell go in an order where none blocks another)
-   and cross into S_Q. Every piece goes on at once through the emptied ancestors: in each, to a
-   square of side w_P inside its transit square, then across it, and finally into the exit
-   square beyond a side of the box.
-
-Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
-
-\throws Invalid_input if some region of box - A cannot reach the exit, or the margin is negative.
-\throws std::length_error if the grid would have more than `options.max_components` cells.
-\throws std::logic_error if the plan does not verify (a bug: please report it).
-*/
+// The paper's Algorithm 1 made exact (see upper_bound_2()) for the material bs (polygons with
+// holes, disjoint interiors) in `out.plan.box`: fills the decomposition, squares, grid and
+// components of `out` and appends the pieces and moves to `out.plan`.
 template <class K>
-Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
-                               const Upper_bound_options<K>& options = Upper_bound_options<K>())
+void grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
+               const Upper_bound_options<K>& options, Upper_bound_2<K>& out)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
@@ -224,15 +251,9 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   const std::size_t none = static_cast<std::size_t>(-1), exit = Square::exit;
   typedef std::chrono::steady_clock Clock;
   auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  const auto start = Clock::now();
-
-  Upper_bound_2<K> out;
-  const CGAL::Iso_rectangle_2<K> box = planning_box_2(pair, options.margin);
-  out.plan.atomic = pair.atomic();
-  out.plan.divisible = pair.divisible();
-  out.plan.box = box;
+  const CGAL::Iso_rectangle_2<K> box = out.plan.box;
   auto t = Clock::now();
-  out.decomposition = convex_decomposition_2(pair, box, options.merge);
+  out.decomposition = convex_decomposition_2(atomic, bs, box, options.merge);
   out.seconds.decomposition = since(t);
   const auto& polys = out.decomposition.cells;
   const std::size_t n = polys.size();
@@ -471,14 +492,142 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     }
   }
   out.seconds.plan = since(t);
+}
+
+// The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; what
+// is left of B, as polygons with holes
+template <class K>
+std::vector<CGAL::Polygon_with_holes_2<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                                                      const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Vector_2 Vector;
+  const auto& box = out.plan.box;
+  const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+  std::vector<Vector> ds, long_ds;
+  std::vector<CGAL::Polygon_set_2<K>> shadows;
+  for(const Vector& d : directions) {
+    const FT m = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
+    if(m == 0) continue;
+    ds.push_back(d);
+    long_ds.push_back(d * (FT(2) * side / m)); // at least twice the side in x or y: out of the box
+    shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
+  }
+  CGAL::Polygon_set_2<K> remaining(pair.divisible());
+  while(!remaining.is_empty()) {
+    std::size_t best = ds.size();
+    Peel_2<K> chosen;
+    for(std::size_t k = 0; k < ds.size(); ++k) {
+      Peel_2<K> p = peel_2(remaining, shadows[k], ds[k], long_ds[k]);
+      if(p.regions.empty()) continue;
+      // the most area per region (then the most area)
+      const FT score = p.area / FT(static_cast<double>(p.regions.size()));
+      const FT chosen_score = best == ds.size() ? FT(0) : chosen.area / FT(static_cast<double>(chosen.regions.size()));
+      if(best == ds.size() || score > chosen_score || (score == chosen_score && p.area > chosen.area)) {
+        best = k;
+        chosen = std::move(p);
+      }
+    }
+    if(best == ds.size()) break;
+    // one plan entry per group, moved once by L d
+    for(std::size_t r = 0; r < chosen.regions.size();) {
+      std::size_t e = r;
+      Piece_2<K> piece{out.plan.pieces.size(), {}};
+      while(e < chosen.regions.size() && chosen.group[e] == chosen.group[r]) {
+        for(auto& t : triangles_of(chosen.regions[e])) piece.parts.push_back(std::move(t));
+        ++e;
+      }
+      out.plan.moves.push_back({piece.id, chosen.translation});
+      out.plan.pieces.push_back(std::move(piece));
+      r = e;
+    }
+    out.peel_regions += chosen.regions.size();
+    out.peels.push_back(chosen.direction);
+    out.peel_region_counts.push_back(chosen.regions.size());
+    remaining.intersection(shadows[best]);
+  }
+  std::vector<CGAL::Polygon_with_holes_2<K>> left;
+  remaining.polygons_with_holes(std::back_inserter(left));
+  return left;
+}
+
+// the plan of `options` (no grouping or peeling), verified if asked
+template <class K>
+Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options, bool peel)
+{
+  typedef std::chrono::steady_clock Clock;
+  const auto start = Clock::now();
+  Upper_bound_2<K> out;
+  out.plan.atomic = pair.atomic();
+  out.plan.divisible = pair.divisible();
+  out.plan.box = planning_box_2(pair, options.margin);
+  std::vector<CGAL::Polygon_with_holes_2<K>> left{pair.divisible()};
+  if(peel) {
+    const auto t = Clock::now();
+    left = peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out);
+    out.seconds.peeling = std::chrono::duration<double>(Clock::now() - t).count();
+  }
+  out.first_component = out.plan.pieces.size();
+  if(!left.empty()) grid_plan(pair.atomic(), left, options, out);
   if(options.verify) {
-    t = Clock::now();
+    const auto t = Clock::now();
     out.verification = verify_plan_2(out.plan);
-    out.seconds.verification = since(t);
+    out.seconds.verification = std::chrono::duration<double>(Clock::now() - t).count();
     if(!out.verification.valid) throw std::logic_error("internal error: the plan does not verify: " + out.verification.problem);
   }
-  out.seconds.total = since(start);
+  out.grouping = peel ? Grouping::peel : Grouping::none;
+  out.seconds.total = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+
+Computes an upper bound on the number of pieces B must be cut into, with its certificate: a
+complete translational disassembly plan (DESIGN §4, the paper's Theorem 4 and Algorithm 1
+made rigorous). Exact throughout:
+
+1. box - A is cut into convex polygons respecting the boundary of B (`convex_decomposition_2()`);
+2. each adjacent pair, and each polygon on a box side with the exit, gets its transit square
+   (`transit_squares_2()`); `grid_2()` finds the spanning tree rooted at the exit that
+   maximises its smallest axis-aligned transit square (the paper's grid width w is half of that
+   one). Each polygon P gets its own grid: its width w_P is the smallest axis-aligned transit
+   square a on P's way to the exit (the maximum spanning tree maximises this bottleneck for every
+   polygon at once; w_P >= 2 w), its origin the lower left corner of the axis-aligned square
+   inscribed in P's transit square S_P towards its parent, so that the cell (0, 0) lies in S_P;
+3. the components are P's grid cells intersected with the full polygon P, those crossing the
+   border of S_P cut along it; each component is one convex piece;
+4. the polygons are emptied breadth first from the exit (parents before children). In P with
+   parent Q: first the components inside S_P cross into the square S_Q (in the emptied Q) by
+   the translation taking S_P onto S_Q, the foremost along it first (a sweep inside the
+   rectangle S_P + S_Q only enters grid cells further along, and nothing of P outside S_P);
+   then the others move, nearest first, into the cell (0, 0) of the emptied S_P (inside the
+   convex P every grid cell such a sweep enters is strictly nearer to the target than the
+   piece's own, hence empty already; parts of one cell go in an order where none blocks another)
+   and cross into S_Q. Every piece goes on at once through the emptied ancestors: in each, to a
+   square of side w_P inside its transit square, then across it, and finally into the exit
+   square beyond a side of the box.
+
+Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
+
+\throws Invalid_input if some region of box - A cannot reach the exit, or the margin is negative.
+\throws std::length_error if the grid would have more than `options.max_components` cells.
+\throws std::logic_error if the plan does not verify (a bug: please report it).
+*/
+template <class K>
+Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                               const Upper_bound_options<K>& options = Upper_bound_options<K>())
+{
+  if(options.grouping == Grouping::none) return internal::plan_with(pair, options, false);
+  if(options.grouping == Grouping::peel) return internal::plan_with(pair, options, true);
+  Upper_bound_2<K> none = internal::plan_with(pair, options, false), peel = internal::plan_with(pair, options, true);
+  const double both = none.seconds.total + peel.seconds.total;
+  Upper_bound_2<K>& best = peel.pieces() <= none.pieces() ? peel : none;
+  best.pieces_without_grouping = none.pieces();
+  best.seconds.total = both;
+  return std::move(best);
 }
 
 } // namespace Disassembly_planning_2

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_PEELING_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_PEELING_2_H
+
+#include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Disassembly_planning_2/verify_plan_2.h>
+
+#include <CGAL/Iso_rectangle_2.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <iterator>
+#include <list>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The shadow of A along the direction d (issue 7, "directional peeling"): the points x from which
+the segment x + t d, 0 <= t <= L, meets A, i.e. A swept along -d by L (the Minkowski sum of A
+and the segment from 0 to -L d), as a polygon set. With L d at least the box side in x or y,
+a point of the box outside the shadow leaves the box along d without touching the interior of
+A. Exact: the union of A and of the quadrilaterals swept by its edges.
+*/
+template <class K>
+CGAL::Polygon_set_2<K> shadow_2(const CGAL::Polygon_2<K>& a, const typename K::Vector_2& along)
+{
+  typedef typename K::Point_2 Point;
+  std::vector<CGAL::Polygon_2<K>> parts;
+  CGAL::Polygon_2<K> aa = a;
+  if(aa.orientation() == CGAL::CLOCKWISE) aa.reverse_orientation();
+  parts.push_back(aa);
+  for(std::size_t i = 0; i < aa.size(); ++i) {
+    const Point& p = aa.vertex(static_cast<int>(i));
+    const Point& q = aa.vertex(static_cast<int>((i + 1) % aa.size()));
+    if(CGAL::orientation(p, q, q - along) == CGAL::COLLINEAR) continue; // parallel to d: no area
+    CGAL::Polygon_2<K> quad;
+    for(const Point& v : {p, q, q - along, p - along}) quad.push_back(v);
+    if(quad.orientation() == CGAL::CLOCKWISE) quad.reverse_orientation();
+    parts.push_back(quad);
+  }
+  CGAL::Polygon_set_2<K> s;
+  s.join(parts.begin(), parts.end());
+  return s;
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+One peel: the regions of the remaining material whose points all leave along `direction` at
+once (their segments to beyond the box miss the interior of A, and every point on such a
+segment is in the peel too), each region a connected polygon with holes, in an order where no
+region's sweep meets a region after it. Regions whose sweeps block each other in a cycle form
+one `group` and move together; every region counts as a piece.
+*/
+template <class K>
+struct Peel_2
+{
+  typename K::Vector_2 direction;                          ///< as given
+  typename K::Vector_2 translation;                        ///< L d: beyond the box from anywhere in it
+  std::vector<CGAL::Polygon_with_holes_2<K>> regions;      ///< the connected regions, in moving order
+  std::vector<std::size_t> group;                          ///< per region: its move (regions of one group move together)
+  typename K::FT area = 0;                                 ///< of all the regions
+};
+
+namespace internal {
+
+// exact area of a polygon with holes (outer counter-clockwise, holes clockwise or not)
+template <class K>
+typename K::FT area_of(const CGAL::Polygon_with_holes_2<K>& p)
+{
+  typename K::FT s = CGAL::abs(p.outer_boundary().area());
+  for(auto h = p.holes_begin(); h != p.holes_end(); ++h) s -= CGAL::abs(h->area());
+  return s;
+}
+
+// triangles of a polygon with holes, counter-clockwise (the convex parts of a plan's piece)
+template <class K>
+std::vector<CGAL::Polygon_2<K>> triangles_of(const CGAL::Polygon_with_holes_2<K>& p)
+{
+  std::vector<std::vector<typename K::Point_2>> rings{{p.outer_boundary().vertices_begin(), p.outer_boundary().vertices_end()}};
+  for(auto h = p.holes_begin(); h != p.holes_end(); ++h) rings.push_back({h->vertices_begin(), h->vertices_end()});
+  std::vector<CGAL::Polygon_2<K>> out;
+  for(const auto& t : odd_depth_triangles<K>(rings)) {
+    CGAL::Polygon_2<K> tri(t.begin(), t.end());
+    if(tri.orientation() == CGAL::CLOCKWISE) tri.reverse_orientation();
+    if(tri.orientation() == CGAL::COUNTERCLOCKWISE) out.push_back(std::move(tri));
+  }
+  return out;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The peel of `remaining` along `direction` (see `Peel_2`): `remaining` minus `shadow`, the
+shadow of A along `translation` (`shadow_2()`, with `translation` = L d long enough to leave
+the box from anywhere in it), cut into its connected regions and ordered.
+*/
+template <class K>
+Peel_2<K> peel_2(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_set_2<K>& shadow,
+                 const typename K::Vector_2& direction, const typename K::Vector_2& translation)
+{
+  Peel_2<K> peel;
+  peel.direction = direction;
+  peel.translation = translation;
+  CGAL::Polygon_set_2<K> free = remaining;
+  free.difference(shadow);
+  std::vector<CGAL::Polygon_with_holes_2<K>> regions;
+  free.polygons_with_holes(std::back_inserter(regions));
+  if(regions.empty()) return peel;
+  // convex parts of each region, and which region's sweep meets which (a before b when b's
+  // sweep meets a)
+  const std::size_t n = regions.size();
+  std::vector<std::vector<internal::Convex<K>>> parts(n);
+  std::vector<std::vector<internal::Convex<K>>> sweeps(n);
+  for(std::size_t r = 0; r < n; ++r)
+    for(const auto& t : internal::triangles_of(regions[r])) {
+      parts[r].push_back(internal::Convex<K>(t.vertices_begin(), t.vertices_end()));
+      sweeps[r].push_back(internal::swept_hull<K>(parts[r].back(), translation));
+    }
+  std::vector<std::vector<std::size_t>> before(n); // before[b]: the regions that must move before b
+  std::vector<CGAL::Bbox_2> region_box(n), sweep_box(n);
+  for(std::size_t r = 0; r < n; ++r) {
+    region_box[r] = sweep_box[r] = regions[r].outer_boundary().bbox();
+    for(const auto& s : sweeps[r]) sweep_box[r] += internal::bbox_of<K>(s);
+  }
+  for(std::size_t b = 0; b < n; ++b)
+    for(std::size_t a = 0; a < n; ++a) {
+      if(a == b || !CGAL::do_overlap(sweep_box[b], region_box[a])) continue;
+      bool meets = false;
+      for(std::size_t i = 0; i < sweeps[b].size() && !meets; ++i)
+        for(std::size_t j = 0; j < parts[a].size() && !meets; ++j)
+          meets = !internal::interiors_disjoint<K>(sweeps[b][i], parts[a][j]);
+      if(meets) before[b].push_back(a);
+    }
+  // Kahn's order; what is left in cycles (and waits on them) moves as one group
+  std::vector<std::size_t> waiting(n, 0), order;
+  std::vector<std::vector<std::size_t>> after(n);
+  for(std::size_t b = 0; b < n; ++b) {
+    waiting[b] = before[b].size();
+    for(std::size_t a : before[b]) after[a].push_back(b);
+  }
+  std::list<std::size_t> ready;
+  for(std::size_t r = 0; r < n; ++r)
+    if(waiting[r] == 0) ready.push_back(r);
+  std::vector<bool> placed(n, false);
+  while(!ready.empty()) {
+    const std::size_t r = ready.front();
+    ready.pop_front();
+    placed[r] = true;
+    order.push_back(r);
+    for(std::size_t b : after[r])
+      if(--waiting[b] == 0) ready.push_back(b);
+  }
+  std::size_t groups = order.size();
+  for(std::size_t r = 0; r < n; ++r) {
+    peel.area += internal::area_of(regions[r]);
+  }
+  for(std::size_t r : order) {
+    peel.regions.push_back(regions[r]);
+    peel.group.push_back(peel.group.size());
+  }
+  for(std::size_t r = 0; r < n; ++r)
+    if(!placed[r]) {
+      peel.regions.push_back(regions[r]);
+      peel.group.push_back(groups);
+    }
+  return peel;
+}
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_PEELING_2_H
