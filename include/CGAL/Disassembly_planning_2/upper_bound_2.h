@@ -72,12 +72,13 @@ inline const char* to_string(Grouping g)
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 The directions tried by the peeling when none are given: the four cardinal ones, the four
-diagonal ones and the eight (2, 1)-like ones between them, then for every edge of A its two
-senses and its two normals; each direction once (parallel vectors of the same sense are the
-same direction, compared exactly).
+diagonal ones and the eight (2, 1)-like ones between them, then for the edges of A their two
+senses and their two normals (at most `max_from_edges` of these, taken evenly along A: the
+cost of peeling grows with the number of directions); each direction once (parallel vectors of
+the same sense are the same direction, compared exactly).
 */
 template <class K>
-std::vector<typename K::Vector_2> default_peel_directions(const CGAL::Polygon_2<K>& a)
+std::vector<typename K::Vector_2> default_peel_directions(const CGAL::Polygon_2<K>& a, std::size_t max_from_edges = 64)
 {
   typedef typename K::Vector_2 Vector;
   const int d[16][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 2}, {-1, 1}, {-2, 1},
@@ -90,10 +91,14 @@ std::vector<typename K::Vector_2> default_peel_directions(const CGAL::Polygon_2<
     ds.push_back(v);
   };
   for(const auto& v : d) add(Vector(v[0], v[1]));
+  std::vector<Vector> from_edges;
   for(std::size_t i = 0; i < a.size(); ++i) {
     const Vector e = a.vertex(static_cast<int>((i + 1) % a.size())) - a.vertex(static_cast<int>(i));
-    for(const Vector& v : {e, -e, Vector(-e.y(), e.x()), Vector(e.y(), -e.x())}) add(v);
+    for(const Vector& v : {e, -e, Vector(-e.y(), e.x()), Vector(e.y(), -e.x())}) from_edges.push_back(v);
   }
+  // at most `max_from_edges` of them, evenly along A
+  const std::size_t step = (from_edges.size() + max_from_edges - 1) / (std::max)(std::size_t(1), max_from_edges);
+  for(std::size_t k = 0; k < from_edges.size(); k += (std::max)(std::size_t(1), step)) add(from_edges[k]);
   return ds;
 }
 
@@ -494,11 +499,19 @@ void grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon
   out.seconds.plan = since(t);
 }
 
-// The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; what
-// is left of B, as polygons with holes
+// After k peels: the plan's sizes and what is left of B, as polygons with holes
 template <class K>
-std::vector<CGAL::Polygon_with_holes_2<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
-                                                      const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out)
+struct Peel_step
+{
+  std::size_t pieces = 0, moves = 0, regions = 0;
+  std::vector<CGAL::Polygon_with_holes_2<K>> left;
+};
+
+// The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; the
+// state after each of them (and before the first)
+template <class K>
+std::vector<Peel_step<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                                    const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out)
 {
   typedef typename K::FT FT;
   typedef typename K::Vector_2 Vector;
@@ -514,6 +527,7 @@ std::vector<CGAL::Polygon_with_holes_2<K>> peel_plan(const Separation_lower_boun
     shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
   }
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
+  std::vector<Peel_step<K>> steps{{0, 0, 0, {pair.divisible()}}};
   while(!remaining.is_empty()) {
     std::size_t best = ds.size();
     Peel_2<K> chosen;
@@ -545,10 +559,11 @@ std::vector<CGAL::Polygon_with_holes_2<K>> peel_plan(const Separation_lower_boun
     out.peels.push_back(chosen.direction);
     out.peel_region_counts.push_back(chosen.regions.size());
     remaining.intersection(shadows[best]);
+    Peel_step<K> step{out.plan.pieces.size(), out.plan.moves.size(), out.peel_regions, {}};
+    remaining.polygons_with_holes(std::back_inserter(step.left));
+    steps.push_back(std::move(step));
   }
-  std::vector<CGAL::Polygon_with_holes_2<K>> left;
-  remaining.polygons_with_holes(std::back_inserter(left));
-  return left;
+  return steps;
 }
 
 // the plan of `options` (no grouping or peeling), verified if asked
@@ -561,14 +576,42 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
   out.plan.atomic = pair.atomic();
   out.plan.divisible = pair.divisible();
   out.plan.box = planning_box_2(pair, options.margin);
-  std::vector<CGAL::Polygon_with_holes_2<K>> left{pair.divisible()};
-  if(peel) {
+  if(!peel) {
+    grid_plan(pair.atomic(), {pair.divisible()}, options, out);
+  } else {
     const auto t = Clock::now();
-    left = peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out);
+    const std::vector<Peel_step<K>> steps =
+      peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out);
     out.seconds.peeling = std::chrono::duration<double>(Clock::now() - t).count();
+    // the grid plan for what is left; where slivers left by the peels make its grid finer than
+    // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
+    // ones undone), down to none
+    std::size_t budget = options.max_components;
+    {
+      Upper_bound_2<K> whole;
+      whole.plan.box = out.plan.box;
+      grid_plan(pair.atomic(), {pair.divisible()}, options, whole);
+      budget = (std::min)(budget, 4 * whole.components() + 1000); // room for the estimate by polygon boxes
+    }
+    Upper_bound_options<K> limited = options;
+    limited.max_components = budget;
+    const Upper_bound_2<K> peeled = out;
+    for(std::size_t k = steps.size(); k-- > 0;) {
+      out = peeled;
+      out.plan.pieces.resize(steps[k].pieces);
+      out.plan.moves.resize(steps[k].moves);
+      out.peels.resize(k);
+      out.peel_region_counts.resize(k);
+      out.peel_regions = steps[k].regions;
+      out.first_component = out.plan.pieces.size();
+      try {
+        if(!steps[k].left.empty()) grid_plan(pair.atomic(), steps[k].left, k == 0 ? options : limited, out);
+        break;
+      } catch(const std::length_error&) {
+        if(k == 0) throw;
+      }
+    }
   }
-  out.first_component = out.plan.pieces.size();
-  if(!left.empty()) grid_plan(pair.atomic(), left, options, out);
   if(options.verify) {
     const auto t = Clock::now();
     out.verification = verify_plan_2(out.plan);
@@ -610,6 +653,16 @@ made rigorous). Exact throughout:
    square of side w_P inside its transit square, then across it, and finally into the exit
    square beyond a side of the box.
 
+With `options.grouping` `peel` (or `best`, which makes both plans and keeps the one with fewer
+pieces), directional peeling comes first (issue 7): for a direction d, every point of the
+remaining material whose segment along d to beyond the box misses the interior of A leaves at
+once (any point on that segment has the same property, so nothing left behind is hit): the
+remaining material minus the shadow of A (`shadow_2()`, `peel_2()`), one piece per connected
+region, moved one after another in an order where none blocks a later one (regions blocking each
+other in a cycle move together). The direction peeling the most area per region is taken,
+greedily, until no direction peels anything; the grid plan above takes what is left. Every
+region counts as a piece (`pieces()`), whether or not it shares a plan entry.
+
 Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
 
 \throws Invalid_input if some region of box - A cannot reach the exit, or the margin is negative.
@@ -623,6 +676,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   if(options.grouping == Grouping::none) return internal::plan_with(pair, options, false);
   if(options.grouping == Grouping::peel) return internal::plan_with(pair, options, true);
   Upper_bound_2<K> none = internal::plan_with(pair, options, false), peel = internal::plan_with(pair, options, true);
+  // (the peeled plan falls back to no peel at all where the grid gets too fine: it exists whenever `none` does)
   const double both = none.seconds.total + peel.seconds.total;
   Upper_bound_2<K>& best = peel.pieces() <= none.pieces() ? peel : none;
   best.pieces_without_grouping = none.pieces();
