@@ -96,11 +96,7 @@ int plan(int argc, char** argv)
     DP::Upper_bound_options<K> none;
     none.grouping = DP::Grouping::none;
     const auto r = DP::upper_bound_2(pair, none);
-    FT narrowest = r.polygon_width.front(), widest = narrowest;
-    for(const FT& w : r.polygon_width) {
-      narrowest = (CGAL::min)(narrowest, w);
-      widest = (CGAL::max)(widest, w);
-    }
+    const auto [narrowest, widest] = r.width_range();
     std::size_t full = 0;
     for(const auto& c : r.decomposition.cells) full += c.full;
     const double side = CGAL::to_double(r.plan.box.xmax() - r.plan.box.xmin());

@@ -420,11 +420,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
   std::cerr << "divsep: planning the disassembly of " << input << " ...\n";
   const DP::Upper_bound_2<K> r = DP::upper_bound_2(pair, o);
-  FT narrowest = r.polygon_width.empty() ? FT(0) : r.polygon_width.front(), widest = narrowest;
-  for(const FT& w : r.polygon_width) {
-    narrowest = (CGAL::min)(narrowest, w);
-    widest = (CGAL::max)(widest, w);
-  }
+  const auto [narrowest, widest] = r.width_range();
   std::size_t full = 0;
   for(const auto& c : r.decomposition.cells) full += c.full ? 1 : 0;
   auto w_text = [](const FT& w) { return SLB::to_exact_string(w) + " (~" + std::to_string(CGAL::to_double(w)) + ")"; };

@@ -131,9 +131,9 @@ struct Grid_cell_2
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-The upper bound of `upper_bound_2()`, with everything that led to it: the decomposition, the
-transit squares, the grid, the components and the plan, whose pieces are the components
-(the paper's Algorithm 1, one piece per component), and the verifier's verdict.
+The upper bound of `upper_bound_2()`, with everything that led to it: the peels (if any), the
+decomposition, the transit squares, the grids and the components of the grid plan, the plan
+(the peels' entries first, then one entry per component), and the verifier's verdict.
 */
 template <class K>
 struct Upper_bound_2
@@ -158,6 +158,13 @@ struct Upper_bound_2
   Plan_verification verification;              ///< of `plan` (not run when the options say so)
   struct Seconds { double peeling = 0, decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
 
+  /// the smallest and the largest of the polygons' grid widths (0, 0 without polygons)
+  std::pair<typename K::FT, typename K::FT> width_range() const
+  {
+    if(polygon_width.empty()) return {0, 0};
+    const auto mm = std::minmax_element(polygon_width.begin(), polygon_width.end());
+    return {*mm.first, *mm.second};
+  }
   /// the grid components (pieces of the plan from `first_component` on)
   std::size_t components() const { return component_cell.size(); }
   /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
