@@ -86,6 +86,19 @@ int decomposition(int argc, char** argv)
   return 0;
 }
 
+// The paper's Table II for its shapes (our mammoth is the one with 64 edges): components of
+// Algorithm 1, decomposition + planning seconds, pieces of Algorithm 2; "-" for other shapes.
+struct Paper_row { const char *components, *seconds, *pieces; };
+
+Paper_row paper_row(const std::string& name, std::size_t edges)
+{
+  if(name == "cavity") return {"144", "0.862 + 0.822", "6"};
+  if(name == "spiral") return {"462", "0.786 + 1.500", "26"};
+  if(name == "dumbbell") return {"269", "0.529 + 0.496", "8"};
+  if(name == "mammoth" && edges == 64) return {"9954", "16.816 + 149.192", "61"};
+  return {"-", "-", "-"};
+}
+
 // The planner (upper_bound_2, with its verification) on each instance: one row each, with the
 // paper's Table II where it has the shape (components; decomposition + planning seconds).
 int plan(int argc, char** argv)
@@ -102,12 +115,8 @@ int plan(int argc, char** argv)
     const double side = CGAL::to_double(r.plan.box.xmax() - r.plan.box.xmin());
     const auto& s = r.seconds;
     const double planning = s.transit_squares + s.grid + s.components + s.plan;
-    std::string paper = "";
-    if(name == "cavity") paper = "144 | 0.862 + 0.822";
-    else if(name == "spiral") paper = "462 | 0.786 + 1.500";
-    else if(name == "dumbbell") paper = "269 | 0.529 + 0.496";
-    else if(name == "mammoth" && pair.atomic().size() == 64) paper = "9954 | 16.816 + 149.192";
-    else paper = "- | -";
+    const Paper_row row = paper_row(name, pair.atomic().size());
+    const std::string paper = std::string(row.components) + " | " + row.seconds;
     rusage u;
     getrusage(RUSAGE_SELF, &u);
     std::printf("| %s | %zu (%zu full) | %.3g - %.3g | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %s | %s | %.0f |\n", name.c_str(),
@@ -135,11 +144,7 @@ int grouping(int argc, char** argv)
     const auto lb = SLB::compute_lower_bound_2(pair);
     if(!SLB::check_lower_bound_2(lb).empty()) return 3;
     const std::size_t best = (std::min)(none.pieces(), peel.pieces());
-    std::string paper = "-";
-    if(name == "cavity") paper = "6";
-    else if(name == "spiral") paper = "26";
-    else if(name == "dumbbell") paper = "8";
-    else if(name == "mammoth" && pair.atomic().size() == 64) paper = "61";
+    const std::string paper = paper_row(name, pair.atomic().size()).pieces;
     std::printf("| %s | %zu | %zu (%zu in %zu peels + %zu) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %s |\n", name.c_str(), none.pieces(), peel.pieces(),
                 peel.peel_regions, peel.peels.size(), peel.components(), best, paper.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)",
                 static_cast<double>(best) / static_cast<double>(lb.lower_bound), none.seconds.total, peel.seconds.total,

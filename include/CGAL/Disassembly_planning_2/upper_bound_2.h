@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <deque>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -573,9 +574,11 @@ std::vector<Peel_step<K>> peel_plan(const Separation_lower_bound_2::Interlocked_
   return steps;
 }
 
-// the plan of `options` (no grouping or peeling), verified if asked
+// the plan without grouping, or with peeling (not verified yet); `whole_components`: the
+// components of the grid plan of the whole of B when the caller has made it already
 template <class K>
-Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options, bool peel)
+Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options, bool peel,
+                           std::optional<std::size_t> whole_components = std::nullopt)
 {
   typedef std::chrono::steady_clock Clock;
   const auto start = Clock::now();
@@ -593,13 +596,13 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
     // ones undone), down to none
-    std::size_t budget = options.max_components;
-    {
+    if(!whole_components) {
       Upper_bound_2<K> whole;
       whole.plan.box = out.plan.box;
       grid_plan(pair.atomic(), {pair.divisible()}, options, whole);
-      budget = (std::min)(budget, 4 * whole.components() + 1000); // room for the estimate by polygon boxes
+      whole_components = whole.components();
     }
+    const std::size_t budget = (std::min)(options.max_components, 4 * *whole_components + 1000); // room for the estimate by polygon boxes
     Upper_bound_options<K> limited = options;
     limited.max_components = budget;
     const Upper_bound_2<K> peeled = out;
@@ -619,14 +622,23 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       }
     }
   }
+  out.grouping = peel ? Grouping::peel : Grouping::none;
+  out.seconds.total = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+// the plan kept, verified if asked (the verification's seconds added to the total)
+template <class K>
+Upper_bound_2<K> verified(Upper_bound_2<K> out, const Upper_bound_options<K>& options)
+{
   if(options.verify) {
+    typedef std::chrono::steady_clock Clock;
     const auto t = Clock::now();
     out.verification = verify_plan_2(out.plan);
     out.seconds.verification = std::chrono::duration<double>(Clock::now() - t).count();
+    out.seconds.total += out.seconds.verification;
     if(!out.verification.valid) throw std::logic_error("internal error: the plan does not verify: " + out.verification.problem);
   }
-  out.grouping = peel ? Grouping::peel : Grouping::none;
-  out.seconds.total = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
 }
 
@@ -680,15 +692,17 @@ template <class K>
 Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
                                const Upper_bound_options<K>& options = Upper_bound_options<K>())
 {
-  if(options.grouping == Grouping::none) return internal::plan_with(pair, options, false);
-  if(options.grouping == Grouping::peel) return internal::plan_with(pair, options, true);
-  Upper_bound_2<K> none = internal::plan_with(pair, options, false), peel = internal::plan_with(pair, options, true);
-  // (the peeled plan falls back to no peel at all where the grid gets too fine: it exists whenever `none` does)
+  if(options.grouping == Grouping::none) return internal::verified(internal::plan_with(pair, options, false), options);
+  if(options.grouping == Grouping::peel) return internal::verified(internal::plan_with(pair, options, true), options);
+  // both (the peeled plan falls back to no peel at all where the grid gets too fine: it exists
+  // whenever `none` does, whose components are its budget); only the one kept is verified
+  Upper_bound_2<K> none = internal::plan_with(pair, options, false);
+  Upper_bound_2<K> peel = internal::plan_with(pair, options, true, std::optional<std::size_t>(none.components()));
   const double both = none.seconds.total + peel.seconds.total;
   Upper_bound_2<K>& best = peel.pieces() <= none.pieces() ? peel : none;
   best.pieces_without_grouping = none.pieces();
   best.seconds.total = both;
-  return std::move(best);
+  return internal::verified(std::move(best), options);
 }
 
 } // namespace Disassembly_planning_2
