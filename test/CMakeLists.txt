@@ -144,11 +144,15 @@ divsep_cli_test(verify_planned 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_
 set_tests_properties(cli_verify_planned PROPERTIES DEPENDS cli_upper_bound_cavity)
 divsep_cli_test(verify_planned_other 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=is.not.for -- verify ${DIVSEP_DATA_DIR}/spiral.wkt ${OUT}/ub.json)
 set_tests_properties(cli_verify_planned_other PROPERTIES DEPENDS cli_upper_bound_cavity)
-divsep_cli_test(upper_bound_bad_grouping 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=grouping -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --grouping paper)
-divsep_cli_test(upper_bound_peel 0 "-DSTDOUT_MATCH=peeling: [0-9]+ pieces in [0-9]+ peels.*grouping: peel.upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
+divsep_cli_test(upper_bound_bad_grouping 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=grouping -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --grouping greedy)
+divsep_cli_test(upper_bound_peel 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-9]+ .in [0-9]+ peels.*grouping: peel .pieces: none [0-9]+ peel [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
   "-DEXPECT_FILES=${OUT}/peel.json" -- upper-bound ${DIVSEP_DATA_DIR}/dumbbell.wkt --grouping peel --json ${OUT}/peel.json)
 divsep_cli_test(verify_peeled 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/dumbbell.wkt ${OUT}/peel.json)
 set_tests_properties(cli_verify_peeled PROPERTIES DEPENDS cli_upper_bound_peel)
+divsep_cli_test(upper_bound_paper 0 "-DSTDOUT_MATCH=pieces per stage: grouped cells [0-9]+ .[0-9]+ cells in [0-9]+ rounds: .*grouping: paper .pieces: none [0-9]+ paper [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
+  "-DEXPECT_FILES=${OUT}/paper.json" -- upper-bound ${DIVSEP_DATA_DIR}/spiral.wkt --grouping paper --json ${OUT}/paper.json)
+divsep_cli_test(verify_paper 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/spiral.wkt ${OUT}/paper.json)
+set_tests_properties(cli_verify_paper PROPERTIES DEPENDS cli_upper_bound_paper)
 divsep_cli_test(upper_bound_leaves 0 "-DSTDOUT_MATCH=verified: yes" -- upper-bound ${OUT}/leaves7.wkt --no-merge --box-margin 0.1)
 set_tests_properties(cli_upper_bound_leaves PROPERTIES DEPENDS cli_generate_leaves_file)
 

@@ -386,9 +386,12 @@ int command_upper_bound(const std::vector<std::string>& args)
     "An upper bound on the number of pieces of B, with its certificate: a complete translational\n"
     "disassembly plan (paper Section III, Algorithm 1, exactly): box - A cut into convex polygons,\n"
     "their transit squares, a grid per polygon (its width the smallest transit square on its way\n"
-    "out), components = grid cells x full polygons, emptied breadth first from the exit. With\n"
-    "peeling, the material that can leave along a direction without meeting A leaves first, one\n"
-    "piece per connected region, greedily over a set of directions; the grid plan takes the rest.\n"
+    "out), components = grid cells x full polygons, emptied breadth first from the exit.\n"
+    "Grouping: paper (Algorithm 2: cells of the paper's single grid move in 4-connected groups,\n"
+    "out along a cardinal direction or into cells cleared before and on as what cleared them);\n"
+    "peel (the material that can leave along a direction without meeting A leaves first, one\n"
+    "piece per connected region, greedily over a set of directions; then grouped cells for the\n"
+    "rest if that makes fewer pieces); the grid plan takes what is left.\n"
     "The plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
@@ -396,7 +399,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("svg", po::value<std::string>(), "write a figure of the pieces (paper Fig. 10)")
     ("decomposition-svg", po::value<std::string>(), "write a figure of the convex polygons and transit squares (Fig. 7-8)")
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
-    ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | peel (directional peeling, then the grid for the rest) | best (both; fewer pieces)")
+    ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | best (all; fewest pieces)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
   add_instance_options(opts);
@@ -413,9 +416,10 @@ int command_upper_bound(const std::vector<std::string>& args)
   o.merge = vm.count("no-merge") == 0;
   const std::string grouping = vm["grouping"].as<std::string>();
   if(grouping == "none") o.grouping = DP::Grouping::none;
+  else if(grouping == "paper") o.grouping = DP::Grouping::paper;
   else if(grouping == "peel") o.grouping = DP::Grouping::peel;
   else if(grouping == "best") o.grouping = DP::Grouping::best;
-  else throw Usage_error("--grouping must be none, peel or best, not '" + grouping + "'");
+  else throw Usage_error("--grouping must be none, paper, peel or best, not '" + grouping + "'");
   const std::string input = vm["input"].as<std::string>();
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
   std::cerr << "divsep: planning the disassembly of " << input << " ...\n";
@@ -428,21 +432,39 @@ int command_upper_bound(const std::vector<std::string>& args)
   std::cout << "instance: " << input << "\n"
             << "convex polygons: " << r.decomposition.cells.size() << " (" << full << " full, from " << r.decomposition.triangles
             << " triangles), transit squares: " << r.transit_squares.size() << " (both ways, and to the exit)\n"
-            << "grid widths: " << w_text(narrowest) << " to " << w_text(widest) << " (one grid per polygon; the paper's single grid: "
-            << w_text(r.grid.width) << ")\n"
-            << "components: " << r.components() << " (" << r.components_in_squares << " inside transit squares)\n";
+            << "grid widths: " << w_text(narrowest) << " to " << w_text(widest)
+            << (r.cell_width != 0 ? " (the paper's single grid, shared with the grouped cells)\n" : " (one grid per polygon; the paper's single grid: " + w_text(r.grid.width) + ")\n");
+  std::cout << "pieces per stage:";
   if(r.grouping == DP::Grouping::peel) {
-    std::cout << "peeling: " << r.peel_regions << " pieces in " << r.peels.size() << " peels (directions";
+    std::cout << " peeling " << r.peel_regions << " (in " << r.peels.size() << " peels, directions";
     for(std::size_t k = 0; k < r.peels.size(); ++k)
       std::cout << " " << point_text(CGAL::ORIGIN + r.peels[k]) << " x" << r.peel_region_counts[k];
-    std::cout << "), then " << r.components() << " grid components for the rest\n";
+    std::cout << "),";
   }
+  if(r.cell_width != 0) {
+    std::cout << " grouped cells " << r.grid_groups << " (" << r.grid_cells << " cells in " << r.grid_rounds.size() << " rounds: ";
+    const char* names[4] = {"+x", "+y", "-x", "-y"};
+    for(std::size_t k = 0; k < r.grid_rounds.size(); ++k) {
+      const auto& g = r.grid_rounds[k];
+      std::cout << (k ? ", " : "") << g.regions << " " << names[g.direction];
+      if(g.steps == 0) std::cout << " out";
+      else std::cout << " " << g.steps << " then follow";
+    }
+    std::cout << "),";
+  }
+  std::cout << " grid components " << r.components();
+  if(r.cell_width == 0) std::cout << " (" << r.components_in_squares << " inside transit squares)";
+  std::cout << "\n";
   std::cout << "grouping: " << DP::to_string(r.grouping);
-  if(o.grouping == DP::Grouping::best) std::cout << " (the better of none: " << r.pieces_without_grouping << " pieces, and peel)";
+  if(!r.tried.empty()) {
+    std::cout << " (pieces:";
+    for(const auto& t : r.tried) std::cout << " " << DP::to_string(t.first) << " " << t.second;
+    std::cout << ")";
+  }
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.seconds << " s)\n"
-            << "seconds: peeling " << s.peeling << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
+            << "seconds: peeling " << s.peeling << ", grouping " << s.grouping << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
             << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
   const std::string name = std::filesystem::path(input).stem().string();
   if(vm.count("json")) {

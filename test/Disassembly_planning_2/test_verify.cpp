@@ -494,15 +494,41 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   INFO("verifier: " << v.problem);
   REQUIRE(v.valid);
   CHECK(DP::is_plan_for(ub.plan, pair));
-  // the plan: the peel entries, then one entry per grid component
+  // the plan: the peel entries, the grouped cells' entries, then one entry per grid component
   REQUIRE(ub.first_component + ub.components() == ub.plan.pieces.size());
-  CHECK(ub.first_component <= ub.peel_regions);
+  CHECK(ub.first_component <= ub.peel_regions + ub.grid_groups);
   std::size_t regions = 0;
   for(std::size_t c : ub.peel_region_counts) regions += c;
   CHECK(regions == ub.peel_regions);
   CHECK(ub.peels.size() == ub.peel_region_counts.size());
-  CHECK(ub.pieces() == ub.peel_regions + ub.components());
-  if(ub.grouping == DP::Grouping::peel) CHECK(ub.first_component >= ub.peels.size());
+  std::size_t groups = 0, group_regions = 0, cells = 0;
+  for(const auto& r : ub.grid_rounds) {
+    CHECK(r.groups >= 1);
+    CHECK(r.regions >= r.groups); // every group holds material
+    CHECK(r.cells >= r.groups);
+    groups += r.groups;
+    group_regions += r.regions;
+    cells += r.cells;
+  }
+  CHECK(group_regions == ub.grid_groups);
+  CHECK(cells == ub.grid_cells);
+  CHECK(ub.first_component >= ub.peels.size() + (ub.grid_rounds.empty() ? 0 : 1));
+  CHECK(ub.pieces() == ub.peel_regions + ub.grid_groups + ub.components());
+  if(ub.cell_width != 0) {
+    // grouped cells: the paper's single grid everywhere
+    CHECK(ub.cell_width == ub.grid.width);
+    for(const FT& w : ub.polygon_width) CHECK(w == ub.grid.width);
+  } else {
+    CHECK(ub.grid_rounds.empty());
+  }
+  if(ub.grouping == DP::Grouping::paper) CHECK(ub.peels.empty());
+  if(g == DP::Grouping::best) {
+    // the fewest pieces of the plans made (the plan without grouping first)
+    REQUIRE(!ub.tried.empty());
+    CHECK(ub.tried.front().first == DP::Grouping::none);
+    CHECK(ub.tried.front().second == ub.pieces_without_grouping);
+    for(const auto& t : ub.tried) CHECK(ub.pieces() <= t.second);
+  }
   return ub;
 }
 
@@ -542,14 +568,18 @@ TEST_CASE("peeling: verified plans on the bundled shapes, the leaves, odd B, ran
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
     const auto peel = checked_grouped(pair);
     CHECK(peel.peel_regions >= 1);
-    // best: the fewer pieces of the two
+    const auto paper = checked_grouped(pair, DP::Grouping::paper);
+    CHECK(paper.cell_width != 0);
+    // best: the fewest pieces of the three
     const auto best = checked_grouped(pair, DP::Grouping::best);
-    CHECK(best.pieces() == (std::min)(peel.pieces(), best.pieces_without_grouping));
+    CHECK(best.pieces() == (std::min)({peel.pieces(), paper.pieces(), best.pieces_without_grouping}));
   }
   for(int n = 3; n <= 8; ++n) {
     INFO("leaves " << n);
     // Theorem 3: no valid plan has fewer than n pieces; the regions are counted one by one
-    CHECK(checked_grouped(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n))).pieces() >= static_cast<std::size_t>(n));
+    const SLB::Interlocked_pair_2<K> leaves(SLB::generate_leaves_2<K>(n));
+    CHECK(checked_grouped(leaves).pieces() >= static_cast<std::size_t>(n));
+    CHECK(checked_grouped(leaves, DP::Grouping::paper).pieces() >= static_cast<std::size_t>(n));
   }
   checked_grouped(SLB::Interlocked_pair_2<K>(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0))));
   CGAL::Polygon_with_holes_2<K> frame(rect(0, 0, 6, 4));
@@ -559,10 +589,184 @@ TEST_CASE("peeling: verified plans on the bundled shapes, the leaves, odd B, ran
   frame.add_hole(hole);
   frame.add_hole(second);
   checked_grouped(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame));
+  checked_grouped(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame), DP::Grouping::paper);
   std::mt19937 rng(7);
   for(int k = 0; k < 20; ++k) {
     const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k % 9) : divsep_test::random_histogram(rng, 3 + k % 5);
     INFO(wkt);
-    if(const auto pair = divsep_test::random_pair<K>(wkt)) checked_grouped(*pair);
+    if(const auto pair = divsep_test::random_pair<K>(wkt)) {
+      checked_grouped(*pair);
+      checked_grouped(*pair, DP::Grouping::paper);
+    }
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Grouped grid cells (the paper's Algorithm 2): the cells' classification against Boolean
+// operations, hand-computed rounds on an aligned grid, a pocket that needs a path of two
+// translations, and bad arguments.
+
+namespace {
+
+// A and B with B given (so the box is B's bounding square): B = the square minus A
+SLB::Interlocked_pair_2<K> in_square(const CGAL::Polygon_2<K>& a, FT x0, FT y0, FT x1, FT y1)
+{
+  CGAL::Polygon_with_holes_2<K> b(rect(x0, y0, x1, y1));
+  CGAL::Polygon_2<K> hole = a;
+  if(hole.orientation() == CGAL::COUNTERCLOCKWISE) hole.reverse_orientation();
+  b.add_hole(hole);
+  return SLB::Interlocked_pair_2<K>(a, b);
+}
+
+DP::Plan_2<K> empty_plan(const SLB::Interlocked_pair_2<K>& pair)
+{
+  DP::Plan_2<K> plan;
+  plan.atomic = pair.atomic();
+  plan.divisible = pair.divisible();
+  plan.box = DP::planning_box_2(pair);
+  return plan;
+}
+
+} // namespace
+
+TEST_CASE("grouped cells: the cells' classification equals the one by Boolean operations", "[upper][grid]")
+{
+  std::mt19937 rng(11);
+  int tested = 0;
+  for(int k = 0; k < 12; ++k) {
+    const std::string wkt = k % 2 ? divsep_test::random_star(rng, 5 + k) : divsep_test::random_histogram(rng, 3 + k % 4);
+    INFO(wkt);
+    const auto pair = divsep_test::random_pair<K>(wkt);
+    if(!pair) continue;
+    ++tested;
+    const CGAL::Iso_rectangle_2<K> box = DP::planning_box_2(*pair);
+    const FT w = (box.xmax() - box.xmin()) / FT(7 + k % 5) + FT(1) / FT(1000 + k); // cells beyond the box too
+    const auto g = DP::cell_grid_2(pair->atomic(), {pair->divisible()}, box, w, 10000);
+    REQUIRE(g.n * g.n == static_cast<long>(g.size()));
+    REQUIRE(FT(static_cast<double>(g.n)) * w >= box.xmax() - box.xmin());
+    CGAL::Polygon_set_2<K> a_set(pair->atomic()), b_set(pair->divisible());
+    for(long j = 0; j < g.n; ++j)
+      for(long i = 0; i < g.n; ++i) {
+        const auto cell = rect(g.x0 + FT(static_cast<double>(i)) * w, g.y0 + FT(static_cast<double>(j)) * w, g.x0 + FT(static_cast<double>(i + 1)) * w,
+                               g.y0 + FT(static_cast<double>(j + 1)) * w);
+        auto area_in = [&](const CGAL::Polygon_set_2<K>& s) {
+          CGAL::Polygon_set_2<K> x = s;
+          x.intersection(cell);
+          std::vector<CGAL::Polygon_with_holes_2<K>> ps;
+          x.polygons_with_holes(std::back_inserter(ps));
+          FT area = 0;
+          for(const auto& p : ps) area += DP::internal::area_of(p);
+          return area;
+        };
+        const FT in_b = area_in(b_set);
+        const unsigned char kind = in_b == 0 ? DP::Cell_grid_2<K>::empty : (in_b == w * w ? DP::Cell_grid_2<K>::whole : DP::Cell_grid_2<K>::partial);
+        CHECK(int(g.kind[g.index(i, j)]) == int(kind));
+        CHECK(int(g.a_free[g.index(i, j)]) == int(area_in(a_set) == 0 ? 1 : 0));
+      }
+  }
+  CHECK(tested >= 8);
+}
+
+TEST_CASE("grouped cells: the rounds on an aligned grid, computed by hand", "[upper][grid]")
+{
+  // The U of the peeling test in the square [-1, 7]^2, cells of width 1: no partial cells; A
+  // covers 14 cells. Out along +y: everything but the 6 cells under the base (columns 0..5 of
+  // row -1), one 4-connected group of 64 - 14 - 6 = 44 cells; -y: 22 cells, +x and -x 29 each,
+  // one group each: the paper's rule (fewest groups, then most cells) takes +y. Then the 6 cells
+  // under the base leave along +x (the first direction of the tie, all 6 in one group).
+  const CGAL::Polygon_2<K> u = polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(5, 5), Point(5, 1), Point(1, 1), Point(1, 5), Point(0, 5)});
+  const auto pair = in_square(u, -1, -1, 7, 7);
+  DP::Plan_2<K> plan = empty_plan(pair);
+  REQUIRE(plan.box == CGAL::Iso_rectangle_2<K>(Point(-1, -1), Point(7, 7)));
+  const auto gg = DP::grid_grouping_2(u, {pair.divisible()}, FT(1), DP::Grid_grouping_rule::paper, plan);
+  REQUIRE(gg.grid.n == 8);
+  std::size_t in_a = 0, whole = 0;
+  for(std::size_t c = 0; c < gg.grid.size(); ++c) {
+    in_a += gg.grid.a_free[c] ? 0 : 1;
+    whole += gg.grid.kind[c] == DP::Cell_grid_2<K>::whole ? 1 : 0;
+  }
+  CHECK(in_a == 14);
+  CHECK(whole == 50);
+  REQUIRE(gg.rounds.size() == 2);
+  CHECK(gg.rounds[0].direction == 1);
+  CHECK(gg.rounds[0].steps == 0);
+  CHECK(gg.rounds[0].groups == 1);
+  CHECK(gg.rounds[0].regions == 1);
+  CHECK(gg.rounds[0].cells == 44);
+  CHECK(gg.rounds[1].direction == 0);
+  CHECK(gg.rounds[1].cells == 6);
+  CHECK(gg.regions() == 2);
+  CHECK(gg.moved_cells.size() == 50);
+  // all of B moved: the plan is complete
+  const auto v = DP::verify_plan_2(plan);
+  INFO(v.problem);
+  CHECK(v.valid);
+  CHECK(plan.pieces.size() == 2);
+  // with most material per piece: the same first round (44 cells in one group is the best)
+  DP::Plan_2<K> other = empty_plan(pair);
+  const auto most = DP::grid_grouping_2(u, {pair.divisible()}, FT(1), DP::Grid_grouping_rule::most_per_piece, other);
+  REQUIRE(!most.rounds.empty());
+  CHECK(most.rounds[0].cells == 44);
+  CHECK(DP::verify_plan_2(other).valid);
+}
+
+TEST_CASE("grouped cells: a pocket that no straight motion empties", "[upper][grid]")
+{
+  // A: the square [0, 10]^2 with an L-shaped tunnel: down from the top (x in [4, 6], y in
+  // [4, 10]), then right (x in [6, 9], y in [4, 6]). No ray from p = (17/2, 11/2) in the pocket
+  // misses A (one leaving through x = 6 rises at least 5/2 while crossing 5/2, so it meets the
+  // pocket's ceiling first), so the material there needs two translations at least.
+  const CGAL::Polygon_2<K> a = polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(6, 10), Point(6, 6), Point(9, 6), Point(9, 4), Point(4, 4),
+                                        Point(4, 10), Point(0, 10)});
+  const Point p(FT(17) / 2, FT(11) / 2);
+  for(const auto& d : DP::default_peel_directions(a))
+    CHECK(DP::shadow_2(a, d * (FT(40) / (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y())))).oriented_side(p) == CGAL::ON_POSITIVE_SIDE);
+  // aligned cells of width 1 (A covers 100 - 12 - 6 of them): everything moves, the pocket by a
+  // path into the cleared shaft
+  const auto pair = in_square(a, -1, -1, 11, 11);
+  DP::Plan_2<K> plan = empty_plan(pair);
+  const auto gg = DP::grid_grouping_2(a, {pair.divisible()}, FT(1), DP::Grid_grouping_rule::paper, plan);
+  std::size_t in_a = 0;
+  for(std::size_t c = 0; c < gg.grid.size(); ++c) in_a += gg.grid.a_free[c] ? 0 : 1;
+  CHECK(in_a == 100 - 12 - 6);
+  CHECK(gg.moved_cells.size() == 144 - in_a);
+  bool follows = false;
+  for(const auto& r : gg.rounds) follows = follows || r.steps > 0;
+  CHECK(follows);
+  const auto v = DP::verify_plan_2(plan);
+  INFO(v.problem);
+  REQUIRE(v.valid);
+  // the piece with p: at least two moves, not all parallel
+  std::size_t with_p = 0;
+  for(const auto& piece : plan.pieces) {
+    bool has = false;
+    for(const auto& part : piece.parts) has = has || part.bounded_side(p) != CGAL::ON_UNBOUNDED_SIDE;
+    if(!has) continue;
+    ++with_p;
+    std::vector<Vector> moves;
+    for(const auto& m : plan.moves)
+      if(m.piece == piece.id) moves.push_back(m.translation);
+    bool turns = false;
+    for(std::size_t k = 1; k < moves.size(); ++k) turns = turns || CGAL::determinant(moves[0], moves[k]) != 0;
+    CHECK(turns);
+  }
+  CHECK(with_p >= 1);
+  // and through the planner: the paper's grouping and the peeling's leave that pocket by paths
+  for(DP::Grouping g : {DP::Grouping::paper, DP::Grouping::peel}) checked_grouped(SLB::Interlocked_pair_2<K>(a), g);
+}
+
+TEST_CASE("grouped cells: bad arguments", "[upper][grid]")
+{
+  const CGAL::Polygon_2<K> u = polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(5, 5), Point(5, 1), Point(1, 1), Point(1, 5), Point(0, 5)});
+  const auto pair = in_square(u, -1, -1, 7, 7);
+  DP::Plan_2<K> plan = empty_plan(pair);
+  CHECK_THROWS_AS(DP::cell_grid_2(u, {pair.divisible()}, plan.box, FT(0), 100), std::invalid_argument);
+  CHECK_THROWS_AS(DP::cell_grid_2(u, {pair.divisible()}, plan.box, FT(-1), 100), std::invalid_argument);
+  CHECK_THROWS_AS(DP::cell_grid_2(u, {pair.divisible()}, plan.box, FT(1) / 100, 1000), std::length_error);
+  CHECK_THROWS_AS(DP::grid_grouping_2(u, {pair.divisible()}, FT(1) / 100, DP::Grid_grouping_rule::paper, plan, {}, 1000), std::length_error);
+  CHECK(plan.pieces.empty());
+  // no material: nothing moves
+  const auto none = DP::grid_grouping_2<K>(u, {}, FT(1), DP::Grid_grouping_rule::paper, plan);
+  CHECK(none.rounds.empty());
+  CHECK(plan.pieces.empty());
 }

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <iterator>
 #include <list>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -70,6 +71,34 @@ struct Peel_2
 };
 
 namespace internal {
+
+// Kahn's order of n items, `before[b]` listing the items that must move before b: the items
+// in a valid order, and those left over (in a cycle, or waiting on one), in index order
+inline std::pair<std::vector<std::size_t>, std::vector<std::size_t>> moving_order(const std::vector<std::vector<std::size_t>>& before)
+{
+  const std::size_t n = before.size();
+  std::vector<std::size_t> waiting(n, 0), order, left;
+  std::vector<std::vector<std::size_t>> after(n);
+  for(std::size_t b = 0; b < n; ++b) {
+    waiting[b] = before[b].size();
+    for(std::size_t a : before[b]) after[a].push_back(b);
+  }
+  std::list<std::size_t> ready;
+  for(std::size_t r = 0; r < n; ++r)
+    if(waiting[r] == 0) ready.push_back(r);
+  std::vector<bool> placed(n, false);
+  while(!ready.empty()) {
+    const std::size_t r = ready.front();
+    ready.pop_front();
+    placed[r] = true;
+    order.push_back(r);
+    for(std::size_t b : after[r])
+      if(--waiting[b] == 0) ready.push_back(b);
+  }
+  for(std::size_t r = 0; r < n; ++r)
+    if(!placed[r]) left.push_back(r);
+  return {order, left};
+}
 
 // exact area of a polygon with holes (outer counter-clockwise, holes clockwise or not)
 template <class K>
@@ -140,38 +169,17 @@ Peel_2<K> peel_2(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_se
           meets = !internal::interiors_disjoint<K>(sweeps[b][i], parts[a][j]);
       if(meets) before[b].push_back(a);
     }
-  // Kahn's order; what is left in cycles (and waits on them) moves as one group
-  std::vector<std::size_t> waiting(n, 0), order;
-  std::vector<std::vector<std::size_t>> after(n);
-  for(std::size_t b = 0; b < n; ++b) {
-    waiting[b] = before[b].size();
-    for(std::size_t a : before[b]) after[a].push_back(b);
-  }
-  std::list<std::size_t> ready;
-  for(std::size_t r = 0; r < n; ++r)
-    if(waiting[r] == 0) ready.push_back(r);
-  std::vector<bool> placed(n, false);
-  while(!ready.empty()) {
-    const std::size_t r = ready.front();
-    ready.pop_front();
-    placed[r] = true;
-    order.push_back(r);
-    for(std::size_t b : after[r])
-      if(--waiting[b] == 0) ready.push_back(b);
-  }
-  std::size_t groups = order.size();
-  for(std::size_t r = 0; r < n; ++r) {
-    peel.area += internal::area_of(regions[r]);
-  }
-  for(std::size_t r : order) {
+  const auto order = internal::moving_order(before);
+  for(std::size_t r = 0; r < n; ++r) peel.area += internal::area_of(regions[r]);
+  for(std::size_t r : order.first) {
     peel.regions.push_back(regions[r]);
     peel.group.push_back(peel.group.size());
   }
-  for(std::size_t r = 0; r < n; ++r)
-    if(!placed[r]) {
-      peel.regions.push_back(regions[r]);
-      peel.group.push_back(groups);
-    }
+  const std::size_t groups = order.first.size();
+  for(std::size_t r : order.second) {
+    peel.regions.push_back(regions[r]);
+    peel.group.push_back(groups);
+  }
   return peel;
 }
 

@@ -5,6 +5,8 @@
 #define CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_2_H
 
 #include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 #include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/Transit_square_2.h>
@@ -21,7 +23,9 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -56,15 +60,18 @@ CGAL::Iso_rectangle_2<K> planning_box_2(const Separation_lower_bound_2::Interloc
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 How components are grouped into fewer pieces: `none` (the paper's Algorithm 1: one piece per
-grid component), `peel` (directional peeling first, Algorithm 1 for what is left), `best` (both,
-the plan with fewer pieces).
+grid component), `paper` (the paper's Algorithm 2: grouped whole cells of the paper's grid,
+`grid_grouping_2()` with `Grid_grouping_rule::paper`, Algorithm 1 for what is left), `peel`
+(directional peeling first, then grouped grid cells with multi-step paths for what is left, then
+Algorithm 1), `best` (all three, the plan with the fewest pieces).
 */
-enum class Grouping { none, peel, best };
+enum class Grouping { none, paper, peel, best };
 
 inline const char* to_string(Grouping g)
 {
   switch(g) {
     case Grouping::none: return "none";
+    case Grouping::paper: return "paper";
     case Grouping::peel: return "peel";
     default: return "best";
   }
@@ -149,15 +156,20 @@ struct Upper_bound_2
   std::vector<std::size_t> polygon_order;      ///< the polygons, breadth first from the exit (the order they are emptied)
   std::vector<std::size_t> component_polygon;  ///< per component (plan piece `first_component` + k): the convex polygon it was cut from
   std::vector<Grid_cell_2> component_cell;     ///< per component: its grid cell
-  std::size_t components_in_squares = 0;       ///< components inside their polygon's transit square (moved first)
-  Grouping grouping = Grouping::none;          ///< how the plan was made (`none` or `peel`)
+  std::size_t components_in_squares = 0;       ///< components inside their polygon's transit square (moved first; 0 with grouped cells)
+  Grouping grouping = Grouping::none;          ///< how the plan was made (`none`, `paper` or `peel`)
   std::vector<typename K::Vector_2> peels;     ///< the directions of the peels, in order
   std::vector<std::size_t> peel_region_counts; ///< per peel: its connected regions (pieces)
   std::size_t peel_regions = 0;                ///< pieces made by peeling (connected regions)
+  typename K::FT cell_width = 0;               ///< the width of the grouped grid cells (0: no grid grouping)
+  std::vector<Grid_round_2> grid_rounds;       ///< the rounds of `grid_grouping_2()` kept
+  std::size_t grid_groups = 0;                 ///< pieces made of grouped grid cells
+  std::size_t grid_cells = 0;                  ///< grid cells they consist of
   std::size_t first_component = 0;             ///< the plan's pieces from here on are the grid components
-  std::size_t pieces_without_grouping = 0;     ///< with `Grouping::best`: the pieces of the plan without grouping
+  std::size_t pieces_without_grouping = 0;     ///< with grouping: the pieces of the plan without grouping
+  std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first)
   Plan_verification verification;              ///< of `plan` (not run when the options say so)
-  struct Seconds { double peeling = 0, decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
+  struct Seconds { double peeling = 0, grouping = 0, decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
 
   /// the smallest and the largest of the polygons' grid widths (0, 0 without polygons)
   std::pair<typename K::FT, typename K::FT> width_range() const
@@ -169,83 +181,10 @@ struct Upper_bound_2
   /// the grid components (pieces of the plan from `first_component` on)
   std::size_t components() const { return component_cell.size(); }
   /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
-  std::size_t pieces() const { return peel_regions + components(); }
+  std::size_t pieces() const { return peel_regions + grid_groups + components(); }
   std::size_t moves() const { return plan.moves.size(); }
 };
 
-namespace internal {
-
-// the largest integer <= x, exactly
-template <class FT>
-long floor_to_long(const FT& x)
-{
-  const double d = std::floor(CGAL::to_double(x));
-  if(!(std::fabs(d) < 1e15)) throw std::length_error("a grid index does not fit");
-  long g = static_cast<long>(d);
-  while(FT(static_cast<double>(g)) > x) --g;
-  while(FT(static_cast<double>(g + 1)) <= x) ++g;
-  return g;
-}
-
-// a convex counter-clockwise ring without repeated or collinear vertices (empty if no area left)
-template <class K>
-std::vector<typename K::Point_2> cleaned(std::vector<typename K::Point_2> r)
-{
-  bool changed = true;
-  while(changed && r.size() >= 3) {
-    changed = false;
-    for(std::size_t k = 0; k < r.size() && r.size() >= 3; ++k) {
-      const auto& p = r[(k + r.size() - 1) % r.size()];
-      const auto& q = r[(k + 1) % r.size()];
-      if(r[k] == q || CGAL::orientation(p, r[k], q) == CGAL::COLLINEAR) {
-        r.erase(r.begin() + static_cast<std::ptrdiff_t>(k));
-        changed = true;
-        --k;
-      }
-    }
-  }
-  if(r.size() < 3) r.clear();
-  return r;
-}
-
-// the part of a convex ring in the closed half-plane left of a -> b (Sutherland-Hodgman), exact
-template <class K>
-std::vector<typename K::Point_2> clip_left(const std::vector<typename K::Point_2>& r, const typename K::Point_2& a,
-                                           const typename K::Point_2& b)
-{
-  typedef typename K::FT FT;
-  std::vector<typename K::Point_2> out;
-  const typename K::Vector_2 d = b - a;
-  for(std::size_t k = 0; k < r.size(); ++k) {
-    const auto& p = r[k];
-    const auto& q = r[(k + 1) % r.size()];
-    const CGAL::Orientation op = CGAL::orientation(a, b, p), oq = CGAL::orientation(a, b, q);
-    if(op != CGAL::RIGHT_TURN) out.push_back(p);
-    if((op == CGAL::LEFT_TURN && oq == CGAL::RIGHT_TURN) || (op == CGAL::RIGHT_TURN && oq == CGAL::LEFT_TURN)) {
-      const FT dp = CGAL::determinant(d, p - a), dq = CGAL::determinant(d, q - a);
-      out.push_back(p + (q - p) * (dp / (dp - dq)));
-    }
-  }
-  return out;
-}
-
-template <class K>
-bool inside_convex(const std::vector<typename K::Point_2>& ccw, const typename K::Point_2& p)
-{
-  for(std::size_t k = 0; k < ccw.size(); ++k)
-    if(CGAL::orientation(ccw[k], ccw[(k + 1) % ccw.size()], p) == CGAL::RIGHT_TURN) return false;
-  return true;
-}
-
-template <class K>
-bool all_inside_convex(const std::vector<typename K::Point_2>& ccw, const std::vector<typename K::Point_2>& ps)
-{
-  for(const auto& p : ps)
-    if(!inside_convex<K>(ccw, p)) return false;
-  return true;
-}
-
-} // namespace internal
 
 namespace internal {
 
@@ -254,7 +193,7 @@ namespace internal {
 // components of `out` and appends the pieces and moves to `out.plan`.
 template <class K>
 void grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
-               const Upper_bound_options<K>& options, Upper_bound_2<K>& out)
+               const Upper_bound_options<K>& options, Upper_bound_2<K>& out, bool single_grid = false)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
@@ -328,7 +267,15 @@ void grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon
     const Square& up = ts[out.parent_square[p]];
     bottleneck[p] = up.axis_aligned_side;
     if(up.to != exit) bottleneck[p] = (CGAL::min)(bottleneck[p], bottleneck[up.to]);
-    const Point o = inscribed_corner(up.mirror, up.axis_aligned_side);
+    Point o = inscribed_corner(up.mirror, up.axis_aligned_side);
+    if(single_grid) {
+      // the paper's single grid (width w, lines through the box's corner): the grid cell at or
+      // right above o lies in the inscribed square (its side is at least 2 w)
+      bottleneck[p] = grid->width;
+      const FT& w = grid->width;
+      o = Point(box.xmin() - FT(static_cast<double>(internal::floor_to_long((box.xmin() - o.x()) / w))) * w,
+                box.ymin() - FT(static_cast<double>(internal::floor_to_long((box.ymin() - o.y()) / w))) * w);
+    }
     frames[p].w = out.polygon_width[p] = bottleneck[p];
     frames[p].ox = o.x();
     frames[p].oy = o.y();
@@ -507,19 +454,27 @@ void grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon
   out.seconds.plan = since(t);
 }
 
-// After k peels: the plan's sizes and what is left of B, as polygons with holes
+// After a stage (a peel, a round of grouped grid cells): the plan's sizes, the grouping so far,
+// and what is left of B (computed when asked)
 template <class K>
-struct Peel_step
+struct Stage_state
 {
-  std::size_t pieces = 0, moves = 0, regions = 0;
-  std::vector<CGAL::Polygon_with_holes_2<K>> left;
+  std::size_t pieces = 0, moves = 0, peels = 0, peel_regions = 0;
+  std::function<std::vector<CGAL::Polygon_with_holes_2<K>>()> left;
 };
+
+template <class K>
+std::function<std::vector<CGAL::Polygon_with_holes_2<K>>()> constant_left(std::vector<CGAL::Polygon_with_holes_2<K>> left)
+{
+  return [left]() { return left; };
+}
 
 // The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; the
 // state after each of them (and before the first)
 template <class K>
-std::vector<Peel_step<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
-                                    const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out)
+std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                                      const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out,
+                                      std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>* cleared = nullptr)
 {
   typedef typename K::FT FT;
   typedef typename K::Vector_2 Vector;
@@ -535,7 +490,7 @@ std::vector<Peel_step<K>> peel_plan(const Separation_lower_bound_2::Interlocked_
     shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
   }
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
-  std::vector<Peel_step<K>> steps{{0, 0, 0, {pair.divisible()}}};
+  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, constant_left<K>({pair.divisible()})}};
   while(!remaining.is_empty()) {
     std::size_t best = ds.size();
     Peel_2<K> chosen;
@@ -564,66 +519,141 @@ std::vector<Peel_step<K>> peel_plan(const Separation_lower_bound_2::Interlocked_
       r = e;
     }
     out.peel_regions += chosen.regions.size();
+    if(cleared) cleared->push_back({chosen.regions, chosen.translation});
     out.peels.push_back(chosen.direction);
     out.peel_region_counts.push_back(chosen.regions.size());
     remaining.intersection(shadows[best]);
-    Peel_step<K> step{out.plan.pieces.size(), out.plan.moves.size(), out.peel_regions, {}};
-    remaining.polygons_with_holes(std::back_inserter(step.left));
-    steps.push_back(std::move(step));
+    std::vector<CGAL::Polygon_with_holes_2<K>> left;
+    remaining.polygons_with_holes(std::back_inserter(left));
+    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, constant_left<K>(std::move(left))});
   }
   return steps;
 }
 
-// the plan without grouping, or with peeling (not verified yet); `whole_components`: the
-// components of the grid plan of the whole of B when the caller has made it already
+// Grouped cells (`grid_grouping_2()`) on the single grid of the grid plan of `material`, whose
+// components not inside a moved cell follow as in that plan (less material present can only
+// free their ways), appended to `out` (its peels, if any, already in): the paper's Algorithm 2
+// with its fallback to Algorithm 1
 template <class K>
-Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options, bool peel,
-                           std::optional<std::size_t> whole_components = std::nullopt)
+void grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
+                       const std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>& cleared,
+                       Grid_grouping_rule rule, const Upper_bound_options<K>& options, Upper_bound_2<K>& out)
 {
   typedef std::chrono::steady_clock Clock;
+  Upper_bound_2<K> alg1;
+  alg1.plan.box = out.plan.box;
+  grid_plan(atomic, material, options, alg1, true);
+  const auto t = Clock::now();
+  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, alg1.grid.width, rule, out.plan, cleared);
+  out.seconds.grouping = std::chrono::duration<double>(Clock::now() - t).count();
+  out.cell_width = gg.grid.w;
+  out.grid_rounds = gg.rounds;
+  out.grid_groups = gg.regions();
+  out.grid_cells = gg.moved_cells.size();
+  std::vector<unsigned char> moved(gg.grid.size(), 0);
+  for(std::size_t c : gg.moved_cells) moved[c] = 1;
+  // the components left, with their moves (each piece's moves are consecutive in the plan)
+  out.first_component = out.plan.pieces.size();
+  std::vector<std::size_t> new_id(alg1.plan.pieces.size(), static_cast<std::size_t>(-1));
+  for(std::size_t c = 0; c < alg1.components(); ++c) {
+    const std::size_t p = alg1.component_polygon[c];
+    const auto& o = alg1.polygon_origin[p];
+    const long i = alg1.component_cell[c].i + internal::floor_to_long((o.x() - gg.grid.x0) / gg.grid.w);
+    const long j = alg1.component_cell[c].j + internal::floor_to_long((o.y() - gg.grid.y0) / gg.grid.w);
+    if(i >= 0 && j >= 0 && i < gg.grid.n && j < gg.grid.n && moved[gg.grid.index(i, j)]) continue;
+    new_id[c] = out.plan.pieces.size();
+    out.plan.pieces.push_back({new_id[c], alg1.plan.pieces[c].parts});
+    out.component_polygon.push_back(p);
+    out.component_cell.push_back(alg1.component_cell[c]);
+  }
+  for(const auto& m : alg1.plan.moves)
+    if(new_id[m.piece] != static_cast<std::size_t>(-1)) out.plan.moves.push_back({new_id[m.piece], m.translation});
+  out.decomposition = std::move(alg1.decomposition);
+  out.transit_squares = std::move(alg1.transit_squares);
+  out.grid = alg1.grid;
+  out.parent_square = std::move(alg1.parent_square);
+  out.polygon_width = std::move(alg1.polygon_width);
+  out.polygon_origin = std::move(alg1.polygon_origin);
+  out.polygon_order = std::move(alg1.polygon_order);
+  const auto& s = alg1.seconds;
+  out.seconds.decomposition = s.decomposition;
+  out.seconds.transit_squares = s.transit_squares;
+  out.seconds.grid = s.grid;
+  out.seconds.components = s.components;
+  out.seconds.plan = s.plan;
+}
+
+// the plan without grouping (`none` null), or grouped (`paper`, `peel`; `none`: the plan
+// without grouping, whose components are the budget of the grid plans after peeling); not
+// verified yet
+template <class K>
+Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options, Grouping mode,
+                           const Upper_bound_2<K>* none = nullptr)
+{
+  typedef std::chrono::steady_clock Clock;
+  typedef CGAL::Polygon_with_holes_2<K> PWH;
   const auto start = Clock::now();
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   Upper_bound_2<K> out;
   out.plan.atomic = pair.atomic();
   out.plan.divisible = pair.divisible();
   out.plan.box = planning_box_2(pair, options.margin);
-  if(!peel) {
+  if(mode == Grouping::none || none == nullptr) {
     grid_plan(pair.atomic(), {pair.divisible()}, options, out);
+    mode = Grouping::none;
+  } else if(mode == Grouping::paper) {
+    grouped_grid_plan<K>(pair.atomic(), {pair.divisible()}, {}, Grid_grouping_rule::paper, options, out);
   } else {
     const auto t = Clock::now();
-    const std::vector<Peel_step<K>> steps =
-      peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out);
-    out.seconds.peeling = std::chrono::duration<double>(Clock::now() - t).count();
+    std::vector<std::pair<std::vector<PWH>, typename K::Vector_2>> cleared;
+    const std::vector<Stage_state<K>> states =
+      peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out, &cleared);
+    out.seconds.peeling = since(t);
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
     // ones undone), down to none
-    if(!whole_components) {
-      Upper_bound_2<K> whole;
-      whole.plan.box = out.plan.box;
-      grid_plan(pair.atomic(), {pair.divisible()}, options, whole);
-      whole_components = whole.components();
-    }
-    const std::size_t budget = (std::min)(options.max_components, 4 * *whole_components + 1000); // room for the estimate by polygon boxes
+    const std::size_t budget = (std::min)(options.max_components, 4 * none->components() + 1000); // room for the estimate by polygon boxes
     Upper_bound_options<K> limited = options;
     limited.max_components = budget;
     const Upper_bound_2<K> peeled = out;
-    for(std::size_t k = steps.size(); k-- > 0;) {
+    for(std::size_t k = states.size(); k-- > 0;) {
+      const Stage_state<K>& st = states[k];
       out = peeled;
-      out.plan.pieces.resize(steps[k].pieces);
-      out.plan.moves.resize(steps[k].moves);
-      out.peels.resize(k);
-      out.peel_region_counts.resize(k);
-      out.peel_regions = steps[k].regions;
+      out.plan.pieces.resize(st.pieces);
+      out.plan.moves.resize(st.moves);
+      out.peels.resize(st.peels);
+      out.peel_region_counts.resize(st.peels);
+      out.peel_regions = st.peel_regions;
       out.first_component = out.plan.pieces.size();
       try {
-        if(!steps[k].left.empty()) grid_plan(pair.atomic(), steps[k].left, k == 0 ? options : limited, out);
+        const std::vector<PWH> left = st.left();
+        if(!left.empty()) grid_plan(pair.atomic(), left, k == 0 ? options : limited, out);
         break;
       } catch(const std::length_error&) {
         if(k == 0) throw;
       }
     }
+    // after all the peels: grouped cells with multi-step paths (into the cleared space, then
+    // on as what cleared it), on the single grid of what is left; kept if fewer pieces
+    if(out.peels.size() == peeled.peels.size()) {
+      const std::vector<PWH> left = states.back().left();
+      if(!left.empty() && out.components() > 1) {
+        Upper_bound_2<K> grouped = peeled;
+        grouped.first_component = grouped.plan.pieces.size();
+        try {
+          grouped_grid_plan<K>(pair.atomic(), left, cleared, Grid_grouping_rule::most_per_piece, limited, grouped);
+          if(grouped.pieces() < out.pieces()) {
+            grouped.seconds.peeling = out.seconds.peeling;
+            out = std::move(grouped);
+          }
+        } catch(const std::length_error&) {
+          // the single grid too fine: not grouped
+        }
+      }
+    }
   }
-  out.grouping = peel ? Grouping::peel : Grouping::none;
-  out.seconds.total = std::chrono::duration<double>(Clock::now() - start).count();
+  out.grouping = mode;
+  out.seconds.total = since(start);
   return out;
 }
 
@@ -672,14 +702,23 @@ made rigorous). Exact throughout:
    square of side w_P inside its transit square, then across it, and finally into the exit
    square beyond a side of the box.
 
-With `options.grouping` `peel` (or `best`, which makes both plans and keeps the one with fewer
-pieces), directional peeling comes first (issue 7): for a direction d, every point of the
+With `options.grouping` `paper`, the grid is the paper's single grid (width w, through the
+box's corner; each polygon's target cell a cell of it inside its transit square) and its
+cells are grouped first (`grid_grouping_2()` with `Grid_grouping_rule::paper`, the paper's
+Algorithm 2): cells move in 4-connected groups, straight out of the box or into cells cleared
+before and on with the moves of what cleared them; the components of the cells that never moved
+then follow the grid plan (with less material present, their ways stay free).
+
+With `peel`, directional peeling comes first (issue 7): for a direction d, every point of the
 remaining material whose segment along d to beyond the box misses the interior of A leaves at
 once (any point on that segment has the same property, so nothing left behind is hit): the
 remaining material minus the shadow of A (`shadow_2()`, `peel_2()`), one piece per connected
 region, moved one after another in an order where none blocks a later one (regions blocking each
 other in a cycle move together). The direction peeling the most area per region is taken,
-greedily, until no direction peels anything; the grid plan above takes what is left. Every
+greedily, until no direction peels anything. What is left gets the grid plan above, or, if that
+makes fewer pieces, grouped cells on its single grid (`Grid_grouping_rule::most_per_piece`, the
+peels' regions a landing place too) and the grid plan for the rest. `best` makes the plans
+without grouping, `paper` and `peel`, and keeps the one with the fewest pieces. Every connected
 region counts as a piece (`pieces()`), whether or not it shares a plan entry.
 
 Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
@@ -692,17 +731,39 @@ template <class K>
 Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
                                const Upper_bound_options<K>& options = Upper_bound_options<K>())
 {
-  if(options.grouping == Grouping::none) return internal::verified(internal::plan_with(pair, options, false), options);
-  if(options.grouping == Grouping::peel) return internal::verified(internal::plan_with(pair, options, true), options);
-  // both (the peeled plan falls back to no peel at all where the grid gets too fine: it exists
-  // whenever `none` does, whose components are its budget); only the one kept is verified
-  Upper_bound_2<K> none = internal::plan_with(pair, options, false);
-  Upper_bound_2<K> peel = internal::plan_with(pair, options, true, std::optional<std::size_t>(none.components()));
-  const double both = none.seconds.total + peel.seconds.total;
-  Upper_bound_2<K>& best = peel.pieces() <= none.pieces() ? peel : none;
-  best.pieces_without_grouping = none.pieces();
-  best.seconds.total = both;
-  return internal::verified(std::move(best), options);
+  // the plan without grouping first: its grid gives the grouped cells' width, its components
+  // the grouped plans' budget (they fall back to no grouping at all where the grid gets too
+  // fine, so they exist whenever it does); only the plan kept is verified
+  Upper_bound_2<K> none = internal::plan_with(pair, options, Grouping::none);
+  if(options.grouping == Grouping::none) return internal::verified(std::move(none), options);
+  std::vector<Upper_bound_2<K>> plans;
+  std::vector<std::pair<Grouping, std::size_t>> tried{{Grouping::none, none.pieces()}};
+  for(Grouping g : {Grouping::paper, Grouping::peel})
+    if(options.grouping == g || options.grouping == Grouping::best) {
+      try {
+        plans.push_back(internal::plan_with(pair, options, g, &none));
+        tried.push_back({g, plans.back().pieces()});
+      } catch(const std::length_error&) {
+        if(options.grouping != Grouping::best) throw; // the paper's single grid too fine
+      }
+    }
+  if(plans.empty()) {
+    none.tried = tried;
+    none.pieces_without_grouping = none.pieces();
+    return internal::verified(std::move(none), options);
+  }
+  double seconds = none.seconds.total;
+  std::size_t best = 0;
+  for(std::size_t k = 0; k < plans.size(); ++k) {
+    seconds += plans[k].seconds.total;
+    if(plans[k].pieces() < plans[best].pieces()) best = k;
+  }
+  const std::size_t without = none.pieces();
+  Upper_bound_2<K> kept = plans[best].pieces() <= without || options.grouping != Grouping::best ? std::move(plans[best]) : std::move(none);
+  kept.pieces_without_grouping = without;
+  kept.tried = std::move(tried);
+  kept.seconds.total = seconds;
+  return internal::verified(std::move(kept), options);
 }
 
 } // namespace Disassembly_planning_2
