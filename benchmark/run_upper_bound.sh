@@ -37,26 +37,32 @@ out=benchmark/RESULTS-upper-bound.md
     build/bin/upper_bound_benchmark plan "$f" # one process each: the peak memory is the shape's own
   done
   echo
-  echo "## Fewer pieces: directional peeling (issue 7)"
+  echo "## Fewer pieces: grouped grid cells (the paper's Algorithm 2) and directional peeling (issue 7)"
   echo
-  echo "\`build/bin/upper_bound_benchmark grouping FILE\`: pieces without grouping (the grid plan above), with peeling"
-  echo "(connected regions that leave along one direction at once, greedily over the 16 cardinal, diagonal and (2, 1)"
-  echo "directions and A's edge directions and normals, then the grid plan for what is left: regions in peels + grid"
-  echo "components), the better of the two, the paper's Algorithm 2 (Table II), our exact lower bound (package 1,"
-  echo "strong model, K = 3), upper / lower, seconds of each plan including its exact verification, both verified."
+  echo "\`build/bin/upper_bound_benchmark grouping FILE\`: pieces without grouping (the grid plan above); with the paper's"
+  echo "Algorithm 2 (\`--grouping paper\`: cells of the paper's single grid moved in 4-connected groups, out along a cardinal"
+  echo "direction or into cleared cells and on as what cleared them; pieces = grouped pieces in rounds + grid components of"
+  echo "the cells never moved); with peeling (\`--grouping peel\`: connected regions that leave along one direction at once,"
+  echo "greedily over the 16 cardinal, diagonal and (2, 1) directions and up to 64 of A's edge directions and normals, then"
+  echo "grouped cells with multi-step paths if that makes fewer pieces, then the grid plan: regions in peels + grouped"
+  echo "pieces + grid components); the best; the paper's Table II; our exact lower bound (package 1, strong model, K = 3);"
+  echo "best / lower; seconds of each plan including its exact verification; all verified."
   echo
-  echo "| shape | none | peel | best | paper (Alg. 2) | lower bound | best / lower | none s | peel s | verified |"
-  echo "|---|---|---|---|---|---|---|---|---|---|"
+  echo "| shape | none | paper | peel | best | paper's Table II | lower bound | best / lower | none s | paper s | peel s | verified |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
   for f in examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt build/leaves{3,4,5,6,7,8}.wkt; do
     build/bin/upper_bound_benchmark grouping "$f"
   done
   echo
   build/bin/divsep upper-bound examples/data/mammoth.wkt --grouping none --svg doc/figures/mammoth-pieces.svg > /dev/null 2>&1
   build/bin/divsep upper-bound examples/data/mammoth.wkt --grouping peel --svg doc/figures/mammoth-peeled.svg > /dev/null 2>&1
+  build/bin/divsep upper-bound examples/data/mammoth.wkt --grouping paper --svg doc/figures/mammoth-grouped.svg > /dev/null 2>&1
+  build/bin/divsep upper-bound examples/data/spiral.wkt --grouping paper --svg doc/figures/spiral-grouped.svg --animate doc/figures/spiral-grouped-plan.svg > /dev/null 2>&1
   build/bin/divsep upper-bound examples/data/cavity.wkt --grouping none --svg doc/figures/cavity-pieces.svg --animate doc/figures/cavity-plan.svg > /dev/null 2>&1
   build/bin/divsep upper-bound examples/data/spiral.wkt --grouping peel --animate doc/figures/spiral-peeled-plan.svg > /dev/null 2>&1
-  echo "figures: doc/figures/mammoth-pieces.svg, doc/figures/mammoth-peeled.svg, doc/figures/cavity-pieces.svg,"
-  echo "doc/figures/cavity-plan.svg and doc/figures/spiral-peeled-plan.svg (animations)"
+  echo "figures: doc/figures/mammoth-pieces.svg, doc/figures/mammoth-peeled.svg, doc/figures/mammoth-grouped.svg,"
+  echo "doc/figures/spiral-grouped.svg, doc/figures/cavity-pieces.svg, doc/figures/cavity-plan.svg,"
+  echo "doc/figures/spiral-peeled-plan.svg and doc/figures/spiral-grouped-plan.svg (animations)"
   echo
   echo "## The exact plan verifier on large synthetic plans"
   echo

@@ -128,9 +128,10 @@ int plan(int argc, char** argv)
   return 0;
 }
 
-// Grouping: pieces without grouping, with peeling (regions + grid components for the rest),
-// the best of the two, our exact lower bound (package 1, default options) and the ratio; the
-// paper's Algorithm 2 pieces (Table II) where it has the shape.
+// Grouping: pieces without grouping, with the paper's Algorithm 2 (grouped cells of the single
+// grid + grid components for the rest), with peeling (regions + grouped cells + grid components),
+// the best, our exact lower bound (package 1, default options) and the ratio; the paper's
+// Algorithm 2 pieces (Table II) where it has the shape. Every plan verified (upper_bound_2 does).
 int grouping(int argc, char** argv)
 {
   for(int f = 2; f < argc; ++f) {
@@ -139,16 +140,31 @@ int grouping(int argc, char** argv)
     DP::Upper_bound_options<K> o;
     o.grouping = DP::Grouping::none;
     const auto none = DP::upper_bound_2(pair, o);
+    o.grouping = DP::Grouping::paper;
+    std::string paper_text = "too fine";
+    std::size_t best = none.pieces();
+    double paper_s = 0;
+    bool valid = none.verification.valid;
+    try {
+      const auto paper = DP::upper_bound_2(pair, o);
+      paper_text = std::to_string(paper.pieces()) + " (" + std::to_string(paper.grid_groups) + " in " + std::to_string(paper.grid_rounds.size()) +
+                   " rounds + " + std::to_string(paper.components()) + ")";
+      best = (std::min)(best, paper.pieces());
+      paper_s = paper.seconds.total;
+      valid = valid && paper.verification.valid;
+    } catch(const std::length_error&) {
+    }
     o.grouping = DP::Grouping::peel;
     const auto peel = DP::upper_bound_2(pair, o);
+    best = (std::min)(best, peel.pieces());
+    valid = valid && peel.verification.valid;
     const auto lb = SLB::compute_lower_bound_2(pair);
     if(!SLB::check_lower_bound_2(lb).empty()) return 3;
-    const std::size_t best = (std::min)(none.pieces(), peel.pieces());
-    const std::string paper = paper_row(name, pair.atomic().size()).pieces;
-    std::printf("| %s | %zu | %zu (%zu in %zu peels + %zu) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %s |\n", name.c_str(), none.pieces(), peel.pieces(),
-                peel.peel_regions, peel.peels.size(), peel.components(), best, paper.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)",
-                static_cast<double>(best) / static_cast<double>(lb.lower_bound), none.seconds.total, peel.seconds.total,
-                none.verification.valid && peel.verification.valid ? "yes" : "NO");
+    const std::string table = paper_row(name, pair.atomic().size()).pieces;
+    std::printf("| %s | %zu | %s | %zu (%zu in %zu peels + %zu grouped + %zu) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %.3f | %s |\n", name.c_str(),
+                none.pieces(), paper_text.c_str(), peel.pieces(), peel.peel_regions, peel.peels.size(), peel.grid_groups, peel.components(), best,
+                table.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)", static_cast<double>(best) / static_cast<double>(lb.lower_bound),
+                none.seconds.total, paper_s, peel.seconds.total, valid ? "yes" : "NO");
     std::fflush(stdout);
   }
   return 0;

@@ -464,7 +464,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.seconds << " s)\n"
-            << "seconds: peeling " << s.peeling << ", grouping " << s.grouping << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
+            << "seconds: peeling " << s.peeling << ", grouping " << s.grouping << ", merging " << s.merging << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
             << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
   const std::string name = std::filesystem::path(input).stem().string();
   if(vm.count("json")) {

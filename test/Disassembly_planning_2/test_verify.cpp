@@ -512,8 +512,19 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   }
   CHECK(group_regions == ub.grid_groups);
   CHECK(cells == ub.grid_cells);
-  CHECK(ub.first_component >= ub.peels.size() + (ub.grid_rounds.empty() ? 0 : 1));
-  CHECK(ub.pieces() == ub.peel_regions + ub.grid_groups + ub.components());
+  if(ub.merges == 0) CHECK(ub.first_component >= ub.peels.size() + (ub.grid_rounds.empty() ? 0 : 1));
+  CHECK(ub.plan.pieces.size() <= ub.pieces()); // a plan entry holds one region or more
+  CHECK(ub.pieces() == ub.peel_regions + ub.grid_groups + ub.components() - ub.merged_regions);
+  if(ub.plan.pieces.size() <= 400) {
+    // the count, directly: the connected regions of every plan entry's parts
+    std::size_t direct = 0;
+    for(const auto& piece : ub.plan.pieces) {
+      CGAL::Polygon_set_2<K> u;
+      u.join(piece.parts.begin(), piece.parts.end());
+      direct += u.number_of_polygons_with_holes();
+    }
+    CHECK(direct == ub.pieces());
+  }
   if(ub.cell_width != 0) {
     // grouped cells: the paper's single grid everywhere
     CHECK(ub.cell_width == ub.grid.width);
@@ -769,4 +780,81 @@ TEST_CASE("grouped cells: bad arguments", "[upper][grid]")
   const auto none = DP::grid_grouping_2<K>(u, {}, FT(1), DP::Grid_grouping_rule::paper, plan);
   CHECK(none.rounds.empty());
   CHECK(plan.pieces.empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Merging pieces: hand examples (a merge that must happen, one that must not), and merging
+// never breaks a plan of the planner.
+
+TEST_CASE("merging: adjacent pieces with a common way merge, blocked ones do not", "[upper][merge]")
+{
+  // A: the unit square [1, 2] x [0, 1] on B = [0, 3] x [-1, 0], in the box [-1, 4] x [-2, 3].
+  // Pieces: left [0, 1] x [-1, 0], middle [1, 2] x [-1, 0] and right [2, 3] x [-1, 0], each
+  // leaving downwards by (0, -5), in this order: all three merge into the first.
+  const CGAL::Polygon_2<K> a = rect(1, 0, 2, 1);
+  Plan plan;
+  plan.atomic = a;
+  plan.divisible = CGAL::Polygon_with_holes_2<K>(rect(0, -1, 3, 0));
+  plan.box = CGAL::Iso_rectangle_2<K>(Point(-1, -2), Point(4, 3));
+  for(int k = 0; k < 3; ++k) {
+    plan.pieces.push_back({static_cast<std::size_t>(k), {rect(k, -1, k + 1, 0)}});
+    plan.moves.push_back({static_cast<std::size_t>(k), Vector(0, -5)});
+  }
+  REQUIRE(DP::verify_plan_2(plan).valid);
+  Plan merged = plan;
+  const auto made_of = DP::merge_pieces_2(merged);
+  CHECK(merged.pieces.size() == 1);
+  REQUIRE(made_of.size() == 1);
+  CHECK(made_of[0] == std::vector<std::size_t>{0, 1, 2});
+  CHECK(merged.moves.size() == 1);
+  CHECK(DP::verify_plan_2(merged).valid);
+  // upwards instead: the middle piece would hit A, so it cannot follow the left one; the right
+  // one does not touch the left one (only through the middle)
+  Plan up = plan;
+  for(auto& m : up.moves) m.translation = Vector(0, 5);
+  up.moves[1].translation = Vector(0, -5); // the middle one goes down
+  REQUIRE(DP::verify_plan_2(up).valid);
+  Plan up_merged = up;
+  const auto up_made_of = DP::merge_pieces_2(up_merged);
+  CHECK(up_merged.pieces.size() == 2); // right follows middle (down, free), left stays alone
+  CHECK(DP::verify_plan_2(up_merged).valid);
+  // a plan whose moves are not grouped by piece in the pieces' order: left alone
+  Plan interleaved = plan;
+  interleaved.moves = {{0, Vector(0, -2)}, {1, Vector(0, -5)}, {0, Vector(0, -3)}, {2, Vector(0, -5)}};
+  REQUIRE(DP::verify_plan_2(interleaved).valid);
+  CHECK(DP::merge_pieces_2(interleaved).size() == 3);
+  CHECK(interleaved.pieces.size() == 3);
+}
+
+TEST_CASE("merging: never breaks a plan of the planner", "[upper][merge]")
+{
+  auto check_merged = [](const SLB::Interlocked_pair_2<K>& pair) {
+    DP::Upper_bound_options<K> o;
+    o.grouping = DP::Grouping::none;
+    o.verify = false;
+    auto ub = DP::upper_bound_2(pair, o);
+    Plan merged = ub.plan;
+    const auto made_of = DP::merge_pieces_2(merged);
+    CHECK(merged.pieces.size() == made_of.size());
+    CHECK(merged.pieces.size() <= ub.plan.pieces.size());
+    std::size_t covered = 0;
+    for(const auto& m : made_of) covered += m.size();
+    CHECK(covered == ub.plan.pieces.size());
+    const auto v = DP::verify_plan_2(merged);
+    INFO(v.problem);
+    CHECK(v.valid);
+    return merged.pieces.size() < ub.plan.pieces.size();
+  };
+  int fewer = 0;
+  for(const char* name : {"cavity", "dumbbell", "four_notch"}) {
+    INFO(name);
+    fewer += check_merged(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt")) ? 1 : 0;
+  }
+  CHECK(fewer >= 1);
+  std::mt19937 rng(13);
+  for(int k = 0; k < 12; ++k) {
+    const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k % 7) : divsep_test::random_histogram(rng, 3 + k % 4);
+    INFO(wkt);
+    if(const auto pair = divsep_test::random_pair<K>(wkt)) check_merged(*pair);
+  }
 }

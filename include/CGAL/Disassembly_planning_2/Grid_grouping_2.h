@@ -22,6 +22,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -69,9 +70,11 @@ each ring to the cell's row, then to the cell: the signed area of the clipped ri
 of the intersection, even for non-convex rings).
 \throws std::length_error if there would be more than `max_cells` cells.
 */
+namespace internal {
+
 template <class K>
-Cell_grid_2<K> cell_grid_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
-                           const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells)
+Cell_grid_2<K> cell_grid_exact(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
+                               const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
@@ -84,7 +87,7 @@ Cell_grid_2<K> cell_grid_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::
   const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
   const double nd = std::ceil(CGAL::to_double(side / w)) + 1;
   if(!(nd * nd <= static_cast<double>(max_cells))) throw std::length_error("the cell grid would have more than " + std::to_string(max_cells) + " cells");
-  long n = (std::max)(1L, -internal::floor_to_long(-(side / w))); // ceil
+  long n = (std::max)(1L, -internal::floor_to_long<FT>(-(side / w))); // ceil
   g.n = n;
   std::vector<FT> xs, ys;
   for(long i = 0; i <= n; ++i) {
@@ -109,11 +112,11 @@ Cell_grid_2<K> cell_grid_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::
   // the cells whose closed square meets an edge
   std::vector<unsigned char> touched(cells, 0);
   auto lower = [&](const FT& v, const FT& o, const std::vector<FT>& lines) { // the first cell whose closed span contains v
-    long k = internal::floor_to_long((v - o) / w);
+    long k = internal::floor_to_long<FT>((v - o) / w);
     if(k >= 0 && k <= n && lines[static_cast<std::size_t>(k)] == v) --k;
     return (std::max)(0L, k);
   };
-  auto upper = [&](const FT& v, const FT& o) { return (std::min)(n - 1, internal::floor_to_long((v - o) / w)); };
+  auto upper = [&](const FT& v, const FT& o) { return (std::min)(n - 1, internal::floor_to_long<FT>((v - o) / w)); };
   for(const auto& t : rings)
     for(std::size_t e = 0; e < t.ring.size(); ++e) {
       const Point& p = t.ring[e];
@@ -208,6 +211,43 @@ Cell_grid_2<K> cell_grid_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::
   return g;
 }
 
+// a polygon with holes in the exact rational kernel
+template <class K>
+CGAL::Polygon_with_holes_2<Verification_kernel> converted(const CGAL::Polygon_with_holes_2<K>& p)
+{
+  CGAL::Polygon_with_holes_2<Verification_kernel> out(converted(p.outer_boundary()));
+  for(auto h = p.holes_begin(); h != p.holes_end(); ++h) out.add_hole(converted(*h));
+  return out;
+}
+
+} // namespace internal
+
+template <class K>
+Cell_grid_2<K> cell_grid_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
+                           const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells)
+{
+  typedef internal::Verification_kernel EK;
+  if constexpr(std::is_same<K, EK>::value) {
+    return internal::cell_grid_exact(a, material, box, w, max_cells);
+  } else {
+    // in eager exact rationals: many of the comparisons are equalities (grid lines through
+    // vertices, whole cells), which a lazy kernel can only decide exactly, one at a time
+    CGAL::Cartesian_converter<K, EK> c;
+    std::vector<CGAL::Polygon_with_holes_2<EK>> m;
+    for(const auto& p : material) m.push_back(internal::converted(p));
+    if(!(w > 0)) throw std::invalid_argument("cell_grid_2: the width must be positive");
+    const auto e = internal::cell_grid_exact<EK>(internal::converted(a), m, CGAL::Iso_rectangle_2<EK>(c(box.min()), c(box.max())), c(w), max_cells);
+    Cell_grid_2<K> g;
+    g.x0 = box.xmin();
+    g.y0 = box.ymin();
+    g.w = w;
+    g.n = e.n;
+    g.kind = e.kind;
+    g.a_free = e.a_free;
+    return g;
+  }
+}
+
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 How `grid_grouping_2()` chooses among the candidate motions of a round: `paper` as the paper's
@@ -262,21 +302,36 @@ CGAL::Polygon_2<K> rectangle_2(const typename K::FT& x0, const typename K::FT& y
   return r;
 }
 
-// the cells among `cells` as rectangles, one per run of a row
+// the cells among `cells` as rectangles: the runs of each row, runs of the same columns in
+// consecutive rows joined
 template <class K>
 std::vector<CGAL::Polygon_2<K>> row_runs(const Cell_grid_2<K>& g, std::vector<std::size_t> cells)
 {
   typedef typename K::FT FT;
   std::sort(cells.begin(), cells.end()); // row by row, left to right
-  std::vector<CGAL::Polygon_2<K>> out;
   const std::size_t n = static_cast<std::size_t>(g.n);
+  struct Rect { std::size_t i0, i1, j0, j1; }; // columns [i0, i1), rows [j0, j1)
+  std::vector<Rect> done;
+  std::map<std::pair<std::size_t, std::size_t>, Rect> open; // by columns
   for(std::size_t s = 0; s < cells.size();) {
     std::size_t e = s + 1;
     while(e < cells.size() && cells[e] == cells[e - 1] + 1 && cells[e] / n == cells[s] / n) ++e;
-    const FT i0(static_cast<double>(cells[s] % n)), i1(static_cast<double>(cells[e - 1] % n + 1)), j(static_cast<double>(cells[s] / n));
-    out.push_back(rectangle_2<K>(g.x0 + i0 * g.w, g.y0 + j * g.w, g.x0 + i1 * g.w, g.y0 + (j + FT(1)) * g.w));
+    const std::size_t j = cells[s] / n, i0 = cells[s] % n, i1 = cells[e - 1] % n + 1;
+    auto it = open.find({i0, i1});
+    if(it != open.end() && it->second.j1 == j) it->second.j1 = j + 1;
+    else {
+      if(it != open.end()) {
+        done.push_back(it->second);
+        open.erase(it);
+      }
+      open.emplace(std::make_pair(i0, i1), Rect{i0, i1, j, j + 1});
+    }
     s = e;
   }
+  for(const auto& o : open) done.push_back(o.second);
+  std::vector<CGAL::Polygon_2<K>> out;
+  auto at = [&](std::size_t k) { return FT(static_cast<double>(k)); };
+  for(const Rect& r : done) out.push_back(rectangle_2<K>(g.x0 + at(r.i0) * g.w, g.y0 + at(r.j0) * g.w, g.x0 + at(r.i1) * g.w, g.y0 + at(r.j1) * g.w));
   return out;
 }
 
@@ -301,19 +356,20 @@ wait for a later round). `Grid_grouping_rule` says which motion a round takes; r
 while anything moves. The moves are appended to `plan` (one entry per group; parts: the rows of
 its whole cells, the triangles of the material of its other cells); the material left is for
 the grid plan of Algorithm 1. A group's material counts as as many pieces as it has connected
-regions.
+regions. `parts_by_cell`, if given, holds per cell convex parts whose union is the cell's
+material (as the components of the grid plan on the same grid are); else they are computed.
 \throws std::length_error if the grid would have more than `max_cells` cells.
 */
 template <class K>
 Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
                                    const typename K::FT& w, Grid_grouping_rule rule, Plan_2<K>& plan,
                                    const std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>& cleared = {},
-                                   std::size_t max_cells = 4000000)
+                                   std::size_t max_cells = 4000000,
+                                   const std::vector<std::vector<CGAL::Polygon_2<K>>>* parts_by_cell = nullptr)
 {
   typedef typename K::FT FT;
   typedef typename K::Vector_2 Vector;
   typedef Cell_grid_2<K> G;
-  typedef internal::Convex<K> Convex;
   Grid_grouping_2<K> out;
   out.grid = cell_grid_2(a, material, plan.box, w, max_cells);
   const G& g = out.grid;
@@ -326,12 +382,18 @@ Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vecto
   // the material still present, by cells
   std::vector<unsigned char> present(cells, 0);
   for(std::size_t c = 0; c < cells; ++c) present[c] = g.kind[c] != G::empty;
-  // the convex parts of the material of the cells that are not whole
+  // the convex parts of the material of the cells that are not whole (given, or by Boolean
+  // operations)
   CGAL::Polygon_set_2<K> all_material;
-  all_material.join(material.begin(), material.end());
+  if(!parts_by_cell) all_material.join(material.begin(), material.end());
+  else if(parts_by_cell->size() != cells) throw std::invalid_argument("grid_grouping_2: parts_by_cell must have one entry per cell");
   std::vector<std::vector<CGAL::Polygon_2<K>>> parts(cells);
   for(std::size_t c = 0; c < cells; ++c) {
     if(g.kind[c] != G::partial) continue;
+    if(parts_by_cell) {
+      parts[c] = (*parts_by_cell)[c];
+      continue;
+    }
     const FT i(static_cast<double>(c % static_cast<std::size_t>(n))), j(static_cast<double>(c / static_cast<std::size_t>(n)));
     CGAL::Polygon_set_2<K> s = all_material;
     s.intersection(internal::rectangle_2<K>(g.x0 + i * g.w, g.y0 + j * g.w, g.x0 + (i + FT(1)) * g.w, g.y0 + (j + FT(1)) * g.w));
@@ -344,16 +406,24 @@ Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vecto
   // without meeting A (monotone in the distance: binary search); n + 1: out of the box
   std::vector<std::array<long, 4>> reach(cells, std::array<long, 4>{0, 0, 0, 0});
   {
-    internal::Boxed<K> a_triangles;
-    for(auto& tri : internal::odd_depth_triangles<K>({{a.vertices_begin(), a.vertices_end()}})) a_triangles.add(std::move(tri));
+    typedef internal::Verification_kernel EK; // eager exact rationals: the sweeps' hulls have many collinear points
+    CGAL::Cartesian_converter<K, EK> to_exact;
+    const typename EK::FT ew = to_exact(g.w);
+    internal::Boxed<EK> a_triangles;
+    const CGAL::Polygon_2<EK> ea = internal::converted(a);
+    for(auto& tri : internal::odd_depth_triangles<EK>({internal::Convex<EK>(ea.vertices_begin(), ea.vertices_end())})) a_triangles.add(std::move(tri));
     for(std::size_t c = 0; c < cells; ++c) {
       if(g.a_free[c] || g.kind[c] == G::empty) continue;
-      std::vector<Convex> ps;
-      for(const auto& p : parts[c]) ps.push_back(Convex(p.vertices_begin(), p.vertices_end()));
+      std::vector<internal::Convex<EK>> ps;
+      for(const auto& p : parts[c]) {
+        const auto q = internal::converted(p);
+        ps.push_back(internal::Convex<EK>(q.vertices_begin(), q.vertices_end()));
+      }
       auto free = [&](int d, long k) {
-        const Vector v = unit(d, k);
+        const typename EK::FT s = typename EK::FT(static_cast<double>(k)) * ew;
+        const typename EK::Vector_2 v(typename EK::FT(di[d]) * s, typename EK::FT(dj[d]) * s);
         for(const auto& p : ps)
-          if(a_triangles.first_overlap(internal::swept_hull<K>(p, v)) != static_cast<std::size_t>(-1)) return false;
+          if(a_triangles.first_overlap(internal::swept_hull<EK>(p, v)) != static_cast<std::size_t>(-1)) return false;
         return true;
       };
       const long i = static_cast<long>(c % static_cast<std::size_t>(n)), j = static_cast<long>(c / static_cast<std::size_t>(n));

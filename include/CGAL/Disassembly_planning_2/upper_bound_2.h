@@ -123,6 +123,8 @@ struct Upper_bound_options
   bool merge = true;                   ///< merge the triangles into larger convex polygons (Hertel-Mehlhorn)
   bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
   std::size_t max_components = 400000;  ///< refuse a finer grid: about 7 KB each (camel: 20,908 components, 141 MiB peak)
+  std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)
+  std::size_t max_grid_cells = 250000; ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
 };
 
 /*!
@@ -167,9 +169,11 @@ struct Upper_bound_2
   std::size_t grid_cells = 0;                  ///< grid cells they consist of
   std::size_t first_component = 0;             ///< the plan's pieces from here on are the grid components
   std::size_t pieces_without_grouping = 0;     ///< with grouping: the pieces of the plan without grouping
-  std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first)
+  std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first), after merging
+  std::size_t merges = 0;                      ///< pieces merged into an earlier adjacent one (`merge_pieces_2()`)
+  std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
   Plan_verification verification;              ///< of `plan` (not run when the options say so)
-  struct Seconds { double peeling = 0, grouping = 0, decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
+  struct Seconds { double peeling = 0, grouping = 0, merging = 0, decomposition = 0, transit_squares = 0, grid = 0, components = 0, plan = 0, verification = 0, total = 0; } seconds;
 
   /// the smallest and the largest of the polygons' grid widths (0, 0 without polygons)
   std::pair<typename K::FT, typename K::FT> width_range() const
@@ -181,7 +185,7 @@ struct Upper_bound_2
   /// the grid components (pieces of the plan from `first_component` on)
   std::size_t components() const { return component_cell.size(); }
   /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
-  std::size_t pieces() const { return peel_regions + grid_groups + components(); }
+  std::size_t pieces() const { return peel_regions + grid_groups + components() - merged_regions; }
   std::size_t moves() const { return plan.moves.size(); }
 };
 
@@ -298,6 +302,11 @@ void grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon
       throw std::logic_error("internal error: a grid cell is not inside its transit square");
   };
   out.seconds.grid = since(t);
+  if(single_grid) {
+    const double cells = std::ceil(CGAL::to_double((CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin()) / grid->width));
+    if(cells * cells > static_cast<double>(options.max_grid_cells))
+      throw std::length_error("the single grid would have more than " + std::to_string(options.max_grid_cells) + " cells");
+  }
 
   // the components of every full polygon
   t = Clock::now();
@@ -540,11 +549,38 @@ void grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL:
                        Grid_grouping_rule rule, const Upper_bound_options<K>& options, Upper_bound_2<K>& out)
 {
   typedef std::chrono::steady_clock Clock;
+  typedef typename K::FT FT;
   Upper_bound_2<K> alg1;
   alg1.plan.box = out.plan.box;
-  grid_plan(atomic, material, options, alg1, true);
+  Upper_bound_options<K> limited = options; // more components than that: more cells than grouped
+  limited.max_components = (std::min)(options.max_components, 2 * options.max_grid_cells);
+  grid_plan(atomic, material, limited, alg1, true);
   const auto t = Clock::now();
-  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, alg1.grid.width, rule, out.plan, cleared);
+  // the cells' material in convex parts: the components in them
+  const FT& w = alg1.grid.width;
+  const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
+  const long n = (std::max)(1L, -internal::floor_to_long(-(((CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin())) / w)));
+  std::vector<std::pair<long, long>> offset; // per polygon: its grid's cells in the single grid
+  for(const auto& o : alg1.polygon_origin)
+    offset.push_back({internal::floor_to_long((o.x() - box.xmin()) / w), internal::floor_to_long((o.y() - box.ymin()) / w)});
+  auto cell_of = [&](std::size_t c) {
+    const auto& o = offset[alg1.component_polygon[c]];
+    return std::make_pair(alg1.component_cell[c].i + o.first, alg1.component_cell[c].j + o.second);
+  };
+  std::vector<std::vector<CGAL::Polygon_2<K>>> parts_by_cell;
+  if(static_cast<double>(n) * static_cast<double>(n) > static_cast<double>(options.max_grid_cells))
+    throw std::length_error("the single grid has more than " + std::to_string(options.max_grid_cells) + " cells");
+  {
+    parts_by_cell.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+    for(std::size_t c = 0; c < alg1.components(); ++c) {
+      const auto [i, j] = cell_of(c);
+      if(i < 0 || j < 0 || i >= n || j >= n) throw std::logic_error("internal error: a component outside the grid");
+      const auto& piece = alg1.plan.pieces[c].parts;
+      auto& into = parts_by_cell[static_cast<std::size_t>(i) + static_cast<std::size_t>(n) * static_cast<std::size_t>(j)];
+      into.insert(into.end(), piece.begin(), piece.end());
+    }
+  }
+  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, w, rule, out.plan, cleared, options.max_grid_cells, parts_by_cell.empty() ? nullptr : &parts_by_cell);
   out.seconds.grouping = std::chrono::duration<double>(Clock::now() - t).count();
   out.cell_width = gg.grid.w;
   out.grid_rounds = gg.rounds;
@@ -557,9 +593,7 @@ void grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL:
   std::vector<std::size_t> new_id(alg1.plan.pieces.size(), static_cast<std::size_t>(-1));
   for(std::size_t c = 0; c < alg1.components(); ++c) {
     const std::size_t p = alg1.component_polygon[c];
-    const auto& o = alg1.polygon_origin[p];
-    const long i = alg1.component_cell[c].i + internal::floor_to_long((o.x() - gg.grid.x0) / gg.grid.w);
-    const long j = alg1.component_cell[c].j + internal::floor_to_long((o.y() - gg.grid.y0) / gg.grid.w);
+    const auto [i, j] = cell_of(c);
     if(i >= 0 && j >= 0 && i < gg.grid.n && j < gg.grid.n && moved[gg.grid.index(i, j)]) continue;
     new_id[c] = out.plan.pieces.size();
     out.plan.pieces.push_back({new_id[c], alg1.plan.pieces[c].parts});
@@ -657,6 +691,213 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
   return out;
 }
 
+// do two convex polygons have edges overlapping in a segment of positive length? Exact.
+template <class K>
+bool share_a_segment(const Convex<K>& a, const Convex<K>& b)
+{
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    const auto& p = a[i];
+    const auto& q = a[(i + 1) % a.size()];
+    const auto lo = (CGAL::min)(p, q), hi = (CGAL::max)(p, q); // lexicographic: the order along the line
+    for(std::size_t j = 0; j < b.size(); ++j) {
+      const auto& r = b[j];
+      const auto& s = b[(j + 1) % b.size()];
+      if(CGAL::orientation(p, q, r) != CGAL::COLLINEAR || CGAL::orientation(p, q, s) != CGAL::COLLINEAR) continue;
+      if((CGAL::max)(lo, (CGAL::min)(r, s)) < (CGAL::min)(hi, (CGAL::max)(r, s))) return true;
+    }
+  }
+  return false;
+}
+
+// the connected regions of a piece's parts
+template <class K>
+std::size_t regions_of(const std::vector<CGAL::Polygon_2<K>>& parts)
+{
+  CGAL::Polygon_set_2<K> u;
+  u.join(parts.begin(), parts.end());
+  return u.number_of_polygons_with_holes();
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+Merges pieces of `plan` (issue 7, "merging"): a piece Q is merged into an earlier piece P it
+touches along a boundary of positive length (their union has fewer connected regions than the
+two) when Q can make P's moves with P, at P's time: the sweeps of Q's parts along P's moves miss
+A and every piece still present then (the later ones, at their places). That is what the
+verifier checks for the merged piece; the other pieces only lose an obstacle (Q leaves earlier).
+Greedy, in plan order. Requires each piece's moves to be consecutive in the plan, in the order
+of the pieces (as the planners make them); otherwise nothing is merged. Returns, per piece of
+the merged plan, the pieces of the input it is made of (the first one giving its moves).
+*/
+template <class K>
+std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan)
+{
+  typedef internal::Verification_kernel EK; // the sweeps in eager exact rationals
+  typedef typename EK::Vector_2 Vector;
+  typedef internal::Convex<EK> Convex;
+  CGAL::Cartesian_converter<K, EK> to_exact;
+  const std::size_t n = plan.pieces.size();
+  std::vector<std::vector<std::size_t>> made_of(n);
+  for(std::size_t k = 0; k < n; ++k) made_of[k] = {k};
+  // each piece's moves, consecutive and in the pieces' order
+  std::vector<std::vector<Vector>> moves(n);
+  std::vector<std::size_t> index(n, n);
+  for(std::size_t k = 0; k < n; ++k)
+    if(plan.pieces[k].id < n) index[plan.pieces[k].id] = k; else return made_of;
+  std::size_t last = 0;
+  for(const auto& m : plan.moves) {
+    if(m.piece >= n || index[m.piece] == n || index[m.piece] < last) return made_of;
+    last = index[m.piece];
+    moves[last].push_back(to_exact(m.translation));
+  }
+  std::vector<std::vector<Convex>> parts(n);
+  std::vector<std::vector<CGAL::Bbox_2>> boxes(n);
+  std::vector<CGAL::Bbox_2> piece_box(n);
+  for(std::size_t k = 0; k < n; ++k) {
+    for(const auto& p : plan.pieces[k].parts) {
+      const CGAL::Polygon_2<EK> e = internal::converted(p);
+      parts[k].push_back(Convex(e.vertices_begin(), e.vertices_end()));
+      boxes[k].push_back(internal::bbox_of<EK>(parts[k].back()));
+      piece_box[k] += boxes[k].back();
+    }
+  }
+  internal::Boxed<EK> a_triangles;
+  const CGAL::Polygon_2<EK> ea = internal::converted(plan.atomic);
+  for(auto& t : internal::odd_depth_triangles<EK>({Convex(ea.vertices_begin(), ea.vertices_end())})) a_triangles.add(std::move(t));
+  std::vector<std::size_t> regions(n);
+  for(std::size_t k = 0; k < n; ++k) regions[k] = internal::regions_of(plan.pieces[k].parts);
+  std::vector<bool> gone(n, false);
+  std::vector<Vector> total(n, CGAL::NULL_VECTOR);
+  for(std::size_t k = 0; k < n; ++k)
+    for(const Vector& v : moves[k]) total[k] = total[k] + v;
+  // may q make p's moves at p's time (and end beyond a side of the box with p)?
+  auto can_follow = [&](std::size_t p, std::size_t q) {
+    Vector offset = CGAL::NULL_VECTOR;
+    for(const Vector& v : moves[p]) {
+      for(const Convex& part : parts[q]) {
+        Convex at = part;
+        for(auto& x : at) x = x + offset;
+        const Convex sweep = internal::swept_hull<EK>(at, v);
+        if(a_triangles.first_overlap(sweep) != static_cast<std::size_t>(-1)) return false;
+        const CGAL::Bbox_2 b = internal::bbox_of<EK>(sweep);
+        for(std::size_t r = p + 1; r < n; ++r) {
+          if(r == q || gone[r] || !CGAL::do_overlap(b, piece_box[r])) continue;
+          for(std::size_t j = 0; j < parts[r].size(); ++j)
+            if(CGAL::do_overlap(b, boxes[r][j]) && !internal::interiors_disjoint<EK>(sweep, parts[r][j])) return false;
+        }
+      }
+      offset = offset + v;
+    }
+    // and it ends beyond the side of the box p ends beyond
+    const CGAL::Iso_rectangle_2<EK> box(to_exact(plan.box.min()), to_exact(plan.box.max()));
+    bool sides[4] = {true, true, true, true}; // x <= xmin, x >= xmax, y <= ymin, y >= ymax
+    for(std::size_t k : {p, q})
+      for(const Convex& part : parts[k])
+        for(const auto& x : part) {
+          const auto y = x + (k == q ? offset : CGAL::NULL_VECTOR) + (k == p ? total[p] : CGAL::NULL_VECTOR);
+          sides[0] = sides[0] && y.x() <= box.xmin();
+          sides[1] = sides[1] && y.x() >= box.xmax();
+          sides[2] = sides[2] && y.y() <= box.ymin();
+          sides[3] = sides[3] && y.y() >= box.ymax();
+        }
+    return sides[0] || sides[1] || sides[2] || sides[3];
+  };
+  // do p and q touch along a segment of positive length (two of their convex parts share one)?
+  auto touch = [&](std::size_t p, std::size_t q) {
+    for(std::size_t i = 0; i < parts[p].size(); ++i)
+      for(std::size_t j = 0; j < parts[q].size(); ++j)
+        if(CGAL::do_overlap(boxes[p][i], boxes[q][j]) && internal::share_a_segment<EK>(parts[p][i], parts[q][j])) return true;
+    return false;
+  };
+  for(std::size_t p = 0; p < n; ++p) {
+    if(gone[p]) continue;
+    for(bool grew = true; grew;) {
+      grew = false;
+      for(std::size_t q = p + 1; q < n; ++q) {
+        if(gone[q] || !CGAL::do_overlap(piece_box[p], piece_box[q])) continue;
+        if(!touch(p, q) || !can_follow(p, q)) continue;
+        std::vector<CGAL::Polygon_2<K>> both = plan.pieces[p].parts;
+        both.insert(both.end(), plan.pieces[q].parts.begin(), plan.pieces[q].parts.end());
+        const std::size_t together = internal::regions_of(both);
+        plan.pieces[p].parts = std::move(both);
+        for(std::size_t j = 0; j < parts[q].size(); ++j) {
+          parts[p].push_back(parts[q][j]);
+          boxes[p].push_back(boxes[q][j]);
+        }
+        piece_box[p] += piece_box[q];
+        regions[p] = together;
+        made_of[p].insert(made_of[p].end(), made_of[q].begin(), made_of[q].end());
+        gone[q] = true;
+        grew = true;
+      }
+    }
+  }
+  // the merged plan
+  std::vector<Piece_2<K>> pieces;
+  std::vector<std::vector<std::size_t>> out_made_of;
+  std::vector<std::size_t> new_id(n, n);
+  for(std::size_t k = 0; k < n; ++k) {
+    if(gone[k]) continue;
+    new_id[k] = pieces.size();
+    pieces.push_back({pieces.size(), std::move(plan.pieces[k].parts)});
+    out_made_of.push_back(made_of[k]);
+  }
+  std::vector<Move_2<K>> kept;
+  for(const auto& m : plan.moves)
+    if(!gone[index[m.piece]]) kept.push_back({new_id[index[m.piece]], m.translation});
+  plan.pieces = std::move(pieces);
+  plan.moves = std::move(kept);
+  return out_made_of;
+}
+
+namespace internal {
+
+// merging on a plan of the planner (if small enough), its counts kept exact: the merged grid
+// components leave the component lists, the regions fewer beyond them go to `merged_regions`
+template <class K>
+void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options)
+{
+  if(out.plan.pieces.size() > options.max_merge_pieces || out.plan.pieces.size() < 2) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::size_t> before(out.plan.pieces.size());
+  for(std::size_t k = 0; k < before.size(); ++k) before[k] = regions_of(out.plan.pieces[k].parts);
+  const auto made_of = merge_pieces_2(out.plan);
+  std::vector<bool> merged_away(before.size(), false);
+  for(std::size_t k = 0; k < made_of.size(); ++k) {
+    if(made_of[k].size() < 2) continue;
+    std::size_t sum = 0;
+    for(std::size_t x : made_of[k]) {
+      sum += before[x];
+      if(x != made_of[k].front()) merged_away[x] = true;
+    }
+    const std::size_t now = regions_of(out.plan.pieces[k].parts);
+    out.merges += made_of[k].size() - 1;
+    out.merged_regions += sum - now;
+  }
+  // grid components merged into an earlier piece: out of the component lists (their one region
+  // each counted there already)
+  std::vector<std::size_t> polygon, keep_first;
+  std::vector<Grid_cell_2> cell;
+  std::size_t first = out.first_component;
+  for(std::size_t k = 0; k < out.first_component; ++k)
+    if(merged_away[k]) --first;
+  for(std::size_t c = 0; c < out.component_cell.size(); ++c) {
+    if(merged_away[out.first_component + c]) {
+      out.merged_regions -= 1;
+      continue;
+    }
+    polygon.push_back(out.component_polygon[c]);
+    cell.push_back(out.component_cell[c]);
+  }
+  out.component_polygon = std::move(polygon);
+  out.component_cell = std::move(cell);
+  out.first_component = first;
+  out.seconds.merging = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds.total += out.seconds.merging;
+}
+
 // the plan kept, verified if asked (the verification's seconds added to the total)
 template <class K>
 Upper_bound_2<K> verified(Upper_bound_2<K> out, const Upper_bound_options<K>& options)
@@ -742,11 +983,14 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     if(options.grouping == g || options.grouping == Grouping::best) {
       try {
         plans.push_back(internal::plan_with(pair, options, g, &none));
+        internal::merged(plans.back(), options);
         tried.push_back({g, plans.back().pieces()});
       } catch(const std::length_error&) {
         if(options.grouping != Grouping::best) throw; // the paper's single grid too fine
       }
     }
+  internal::merged(none, options); // after the others took its components as their budget
+  tried.front().second = none.pieces();
   if(plans.empty()) {
     none.tried = tried;
     none.pieces_without_grouping = none.pieces();
