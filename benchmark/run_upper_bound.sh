@@ -45,8 +45,10 @@ out=benchmark/RESULTS-upper-bound.md
   echo "the cells never moved); with peeling (\`--grouping peel\`: connected regions that leave along one direction at once,"
   echo "greedily over the 16 cardinal, diagonal and (2, 1) directions and up to 64 of A's edge directions and normals, then"
   echo "grouped cells with multi-step paths if that makes fewer pieces, then the grid plan: regions in peels + grouped"
-  echo "pieces + grid components); the best; the paper's Table II; our exact lower bound (package 1, strong model, K = 3);"
-  echo "best / lower; seconds of each plan including its exact verification; all verified."
+  echo "pieces + grid components); both followed by merging (a piece merges into an earlier adjacent one that it can"
+  echo "follow; the counts before merging, then how many pieces merged away; pieces = connected regions after merging);"
+  echo "the best; the paper's Table II; our exact lower bound (package 1, strong model, K = 3); best / lower; seconds of"
+  echo "each plan including its exact verification (the grouped ones include the plan without grouping they start from); all verified."
   echo
   echo "| shape | none | paper | peel | best | paper's Table II | lower bound | best / lower | none s | paper s | peel s | verified |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|"

@@ -148,7 +148,7 @@ int grouping(int argc, char** argv)
     try {
       const auto paper = DP::upper_bound_2(pair, o);
       paper_text = std::to_string(paper.pieces()) + " (" + std::to_string(paper.grid_groups) + " in " + std::to_string(paper.grid_rounds.size()) +
-                   " rounds + " + std::to_string(paper.components()) + ")";
+                   " rounds + " + std::to_string(paper.components()) + "; " + std::to_string(paper.merges) + " merged)";
       best = (std::min)(best, paper.pieces());
       paper_s = paper.seconds.total;
       valid = valid && paper.verification.valid;
@@ -161,8 +161,8 @@ int grouping(int argc, char** argv)
     const auto lb = SLB::compute_lower_bound_2(pair);
     if(!SLB::check_lower_bound_2(lb).empty()) return 3;
     const std::string table = paper_row(name, pair.atomic().size()).pieces;
-    std::printf("| %s | %zu | %s | %zu (%zu in %zu peels + %zu grouped + %zu) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %.3f | %s |\n", name.c_str(),
-                none.pieces(), paper_text.c_str(), peel.pieces(), peel.peel_regions, peel.peels.size(), peel.grid_groups, peel.components(), best,
+    std::printf("| %s | %zu | %s | %zu (%zu in %zu peels + %zu grouped + %zu; %zu merged) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %.3f | %s |\n", name.c_str(),
+                none.pieces(), paper_text.c_str(), peel.pieces(), peel.peel_regions, peel.peels.size(), peel.grid_groups, peel.components(), peel.merges, best,
                 table.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)", static_cast<double>(best) / static_cast<double>(lb.lower_bound),
                 none.seconds.total, paper_s, peel.seconds.total, valid ? "yes" : "NO");
     std::fflush(stdout);

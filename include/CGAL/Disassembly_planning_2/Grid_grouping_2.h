@@ -358,6 +358,8 @@ its whole cells, the triangles of the material of its other cells); the material
 the grid plan of Algorithm 1. A group's material counts as as many pieces as it has connected
 regions. `parts_by_cell`, if given, holds per cell convex parts whose union is the cell's
 material (as the components of the grid plan on the same grid are); else they are computed.
+Of the motions into cleared cells, at most `max_candidates` per round are evaluated, those that
+could move the most cells (an upper bound counted first) first.
 \throws std::length_error if the grid would have more than `max_cells` cells.
 */
 template <class K>
@@ -365,7 +367,8 @@ Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vecto
                                    const typename K::FT& w, Grid_grouping_rule rule, Plan_2<K>& plan,
                                    const std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>& cleared = {},
                                    std::size_t max_cells = 4000000,
-                                   const std::vector<std::vector<CGAL::Polygon_2<K>>>* parts_by_cell = nullptr)
+                                   const std::vector<std::vector<CGAL::Polygon_2<K>>>* parts_by_cell = nullptr,
+                                   std::size_t max_candidates = static_cast<std::size_t>(-1))
 {
   typedef typename K::FT FT;
   typedef typename K::Vector_2 Vector;
@@ -616,8 +619,9 @@ Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vecto
         for(long s = 1; s <= n; ++s)
           if(count[static_cast<std::size_t>(s)] > 0) counts.push_back({count[static_cast<std::size_t>(s)], {d, s}});
       }
-      std::sort(counts.begin(), counts.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-      for(const auto& c : counts) {
+      std::stable_sort(counts.begin(), counts.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+      for(std::size_t e = 0; e < counts.size() && e < max_candidates; ++e) {
+        const auto& c = counts[e];
         // a motion moving at most c.first cells cannot have more cells per group than the best
         if(!best.cells.empty() && static_cast<double>(c.first) * static_cast<double>(best.groups.size()) <= static_cast<double>(best.cells.size())) break;
         Candidate x = evaluate(c.second.first, c.second.second);

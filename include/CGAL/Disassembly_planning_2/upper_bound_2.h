@@ -124,7 +124,8 @@ struct Upper_bound_options
   bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
   std::size_t max_components = 400000;  ///< refuse a finer grid: about 7 KB each (camel: 20,908 components, 141 MiB peak)
   std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)
-  std::size_t max_grid_cells = 250000; ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
+  std::size_t max_grid_cells = 250000;  ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
+  std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
 };
 
 /*!
@@ -580,7 +581,7 @@ void grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL:
       into.insert(into.end(), piece.begin(), piece.end());
     }
   }
-  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, w, rule, out.plan, cleared, options.max_grid_cells, parts_by_cell.empty() ? nullptr : &parts_by_cell);
+  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, w, rule, out.plan, cleared, options.max_grid_cells, parts_by_cell.empty() ? nullptr : &parts_by_cell, options.grid_candidates);
   out.seconds.grouping = std::chrono::duration<double>(Clock::now() - t).count();
   out.cell_width = gg.grid.w;
   out.grid_rounds = gg.rounds;
