@@ -36,7 +36,7 @@ set_tests_properties(example_algebraic_lower_bound_2 PROPERTIES
 # package 2 on the mammoth: a verified plan (the example exits 1 if the verifier rejects it)
 add_test(NAME example_upper_bound_2 COMMAND upper_bound_2)
 set_tests_properties(example_upper_bound_2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "[0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
+  PASS_REGULAR_EXPRESSION "[0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?\ngrouping (none|paper|peel) .[0-9]+ pieces without.\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
 
 # --- the package: install, then find_package(divsep) from a project of its own ---
 add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Goal: an upper bound on the mammoth (default) or the instance given: B cut into pieces with
-// a complete disassembly plan (the paper's Algorithm 1, exactly), checked by the verifier.
+// a complete disassembly plan (the paper's Algorithm 1, exactly, with the grouping that makes
+// the fewest pieces: its Algorithm 2, directional peeling, merging), checked by the verifier.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
 #include <CGAL/Separation_lower_bound_2.h>
@@ -21,6 +22,7 @@ int main(int argc, char** argv)
     const DP::Plan_verification check = DP::verify_plan_2(ub.plan); // the certificate alone, once more
     std::cout << file << ": " << ub.decomposition.cells.size() << " convex polygons, " << ub.transit_squares.size()
               << " transit squares, grid width " << SLB::to_exact_string(ub.grid.width) << "\n"
+              << "grouping " << DP::to_string(ub.grouping) << " (" << ub.pieces_without_grouping << " pieces without)\n"
               << "upper bound " << ub.pieces() << " pieces, " << ub.moves() << " moves, valid: " << (check.valid ? "yes" : "no")
               << " (" << check.seconds << " s)\n";
     return check.valid ? 0 : 1;
