@@ -72,6 +72,15 @@ of the intersection, even for non-convex rings).
 */
 namespace internal {
 
+// the cells of width w across the (square) box: at least its side
+template <class K>
+long cells_across(const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w)
+{
+  typedef typename K::FT FT;
+  const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+  return (std::max)(1L, -floor_to_long<FT>(-(side / w))); // ceil
+}
+
 template <class K>
 Cell_grid_2<K> cell_grid_exact(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
                                const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells)
@@ -87,7 +96,7 @@ Cell_grid_2<K> cell_grid_exact(const CGAL::Polygon_2<K>& a, const std::vector<CG
   const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
   const double nd = std::ceil(CGAL::to_double(side / w)) + 1;
   if(!(nd * nd <= static_cast<double>(max_cells))) throw std::length_error("the cell grid would have more than " + std::to_string(max_cells) + " cells");
-  long n = (std::max)(1L, -internal::floor_to_long<FT>(-(side / w))); // ceil
+  const long n = internal::cells_across(box, w);
   g.n = n;
   std::vector<FT> xs, ys;
   for(long i = 0; i <= n; ++i) {
@@ -305,7 +314,7 @@ CGAL::Polygon_2<K> rectangle_2(const typename K::FT& x0, const typename K::FT& y
 // the cells among `cells` as rectangles: the runs of each row, runs of the same columns in
 // consecutive rows joined
 template <class K>
-std::vector<CGAL::Polygon_2<K>> row_runs(const Cell_grid_2<K>& g, std::vector<std::size_t> cells)
+std::vector<CGAL::Polygon_2<K>> cell_rectangles(const Cell_grid_2<K>& g, std::vector<std::size_t> cells)
 {
   typedef typename K::FT FT;
   std::sort(cells.begin(), cells.end()); // row by row, left to right
@@ -644,7 +653,7 @@ Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vecto
           if(g.kind[c] == G::whole) whole.push_back(c);
           else other.insert(other.end(), parts[c].begin(), parts[c].end());
         }
-        std::vector<CGAL::Polygon_2<K>> rows = internal::row_runs(g, whole);
+        std::vector<CGAL::Polygon_2<K>> rows = internal::cell_rectangles(g, whole);
         // connected regions: a group of whole cells is one; otherwise count them exactly
         if(other.empty()) round.regions += 1;
         else {

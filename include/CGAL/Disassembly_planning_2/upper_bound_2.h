@@ -23,7 +23,6 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -464,20 +463,13 @@ void grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon
   out.seconds.plan = since(t);
 }
 
-// After a stage (a peel, a round of grouped grid cells): the plan's sizes, the grouping so far,
-// and what is left of B (computed when asked)
+// After a peel: the plan's sizes, the peels so far, and what is left of B
 template <class K>
 struct Stage_state
 {
   std::size_t pieces = 0, moves = 0, peels = 0, peel_regions = 0;
-  std::function<std::vector<CGAL::Polygon_with_holes_2<K>>()> left;
+  std::vector<CGAL::Polygon_with_holes_2<K>> left;
 };
-
-template <class K>
-std::function<std::vector<CGAL::Polygon_with_holes_2<K>>()> constant_left(std::vector<CGAL::Polygon_with_holes_2<K>> left)
-{
-  return [left]() { return left; };
-}
 
 // The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; the
 // state after each of them (and before the first)
@@ -500,7 +492,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
   }
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
-  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, constant_left<K>({pair.divisible()})}};
+  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, {pair.divisible()}}};
   while(!remaining.is_empty()) {
     std::size_t best = ds.size();
     Peel_2<K> chosen;
@@ -535,7 +527,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     remaining.intersection(shadows[best]);
     std::vector<CGAL::Polygon_with_holes_2<K>> left;
     remaining.polygons_with_holes(std::back_inserter(left));
-    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, constant_left<K>(std::move(left))});
+    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, std::move(left)});
   }
   return steps;
 }
@@ -560,7 +552,7 @@ void grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL:
   // the cells' material in convex parts: the components in them
   const FT& w = alg1.grid.width;
   const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
-  const long n = (std::max)(1L, -internal::floor_to_long(-(((CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin())) / w)));
+  const long n = internal::cells_across(box, w);
   std::vector<std::pair<long, long>> offset; // per polygon: its grid's cells in the single grid
   for(const auto& o : alg1.polygon_origin)
     offset.push_back({internal::floor_to_long((o.x() - box.xmin()) / w), internal::floor_to_long((o.y() - box.ymin()) / w)});
@@ -661,8 +653,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       out.peel_regions = st.peel_regions;
       out.first_component = out.plan.pieces.size();
       try {
-        const std::vector<PWH> left = st.left();
-        if(!left.empty()) grid_plan(pair.atomic(), left, k == 0 ? options : limited, out);
+        if(!st.left.empty()) grid_plan(pair.atomic(), st.left, k == 0 ? options : limited, out);
         break;
       } catch(const std::length_error&) {
         if(k == 0) throw;
@@ -671,7 +662,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     // after all the peels: grouped cells with multi-step paths (into the cleared space, then
     // on as what cleared it), on the single grid of what is left; kept if fewer pieces
     if(out.peels.size() == peeled.peels.size()) {
-      const std::vector<PWH> left = states.back().left();
+      const std::vector<PWH>& left = states.back().left;
       if(!left.empty() && out.components() > 1) {
         Upper_bound_2<K> grouped = peeled;
         grouped.first_component = grouped.plan.pieces.size();
@@ -730,10 +721,11 @@ A and every piece still present then (the later ones, at their places). That is 
 verifier checks for the merged piece; the other pieces only lose an obstacle (Q leaves earlier).
 Greedy, in plan order. Requires each piece's moves to be consecutive in the plan, in the order
 of the pieces (as the planners make them); otherwise nothing is merged. Returns, per piece of
-the merged plan, the pieces of the input it is made of (the first one giving its moves).
+the merged plan, the pieces of the input it is made of (the first one giving its moves); adds
+to `regions_fewer`, if given, how many connected regions of material the merges joined.
 */
 template <class K>
-std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan)
+std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr)
 {
   typedef internal::Verification_kernel EK; // the sweeps in eager exact rationals
   typedef typename EK::Vector_2 Vector;
@@ -822,6 +814,7 @@ std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan)
         std::vector<CGAL::Polygon_2<K>> both = plan.pieces[p].parts;
         both.insert(both.end(), plan.pieces[q].parts.begin(), plan.pieces[q].parts.end());
         const std::size_t together = internal::regions_of(both);
+        if(regions_fewer) *regions_fewer += regions[p] + regions[q] - together;
         plan.pieces[p].parts = std::move(both);
         for(std::size_t j = 0; j < parts[q].size(); ++j) {
           parts[p].push_back(parts[q][j]);
@@ -862,24 +855,18 @@ void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options)
 {
   if(out.plan.pieces.size() > options.max_merge_pieces || out.plan.pieces.size() < 2) return;
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::size_t> before(out.plan.pieces.size());
-  for(std::size_t k = 0; k < before.size(); ++k) before[k] = regions_of(out.plan.pieces[k].parts);
-  const auto made_of = merge_pieces_2(out.plan);
-  std::vector<bool> merged_away(before.size(), false);
-  for(std::size_t k = 0; k < made_of.size(); ++k) {
-    if(made_of[k].size() < 2) continue;
-    std::size_t sum = 0;
-    for(std::size_t x : made_of[k]) {
-      sum += before[x];
-      if(x != made_of[k].front()) merged_away[x] = true;
+  std::vector<bool> merged_away(out.plan.pieces.size(), false);
+  std::size_t fewer = 0;
+  const auto made_of = merge_pieces_2(out.plan, &fewer);
+  for(const auto& m : made_of)
+    for(std::size_t k = 1; k < m.size(); ++k) {
+      merged_away[m[k]] = true;
+      ++out.merges;
     }
-    const std::size_t now = regions_of(out.plan.pieces[k].parts);
-    out.merges += made_of[k].size() - 1;
-    out.merged_regions += sum - now;
-  }
+  out.merged_regions += fewer;
   // grid components merged into an earlier piece: out of the component lists (their one region
   // each counted there already)
-  std::vector<std::size_t> polygon, keep_first;
+  std::vector<std::size_t> polygon;
   std::vector<Grid_cell_2> cell;
   std::size_t first = out.first_component;
   for(std::size_t k = 0; k < out.first_component; ++k)
