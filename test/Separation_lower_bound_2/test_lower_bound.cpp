@@ -13,7 +13,9 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <set>
@@ -50,6 +52,15 @@ void check_walk_against_pairwise(const Pair& pair, SLB::Vertex_model model, std:
   for(std::size_t i = 0; i < by_lines.sets.size(); ++i)
     for(std::size_t c = 0; c < contacts.size(); ++c)
       REQUIRE(by_lines.sets[i][c] == SLB::is_feasible(contacts[c], by_lines.motions[i]));
+  // the keyed candidates (motions constructed for the maximal sets only, as compute_lower_bound_2 does)
+  typedef SLB::Normal_line_walk_2<K>::Candidate Candidate;
+  const auto keyed = SLB::maximal_family_of<K, Candidate>(
+    contacts.size(), [&](auto f) { lines.for_each_keyed_candidate(f); }, [&](const Candidate& c) { return lines.motion(c); });
+  CHECK(as_id_sets(keyed.sets) == as_id_sets(walk.sets));
+  CHECK(keyed.candidates == by_lines.candidates);
+  CHECK(keyed.distinct == by_lines.distinct);
+  for(std::size_t i = 0; i < keyed.sets.size(); ++i)
+    for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(keyed.sets[i][c] == SLB::is_feasible(contacts[c], keyed.motions[i]));
   // every set is exactly the feasible set of its motion
   for(std::size_t i = 0; i < walk.sets.size(); ++i)
     for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(walk.sets[i][c] == SLB::is_feasible(contacts[c], walk.motions[i]));
@@ -229,6 +240,55 @@ TEST_CASE("set cover: the exact solver matches exhaustive search; bounds are val
         CHECK(r.lp_bound <= opt);
       }
     }
+    if(SC::has_lp_solver()) { // no quick search: the LP first, then the search bounded by its dual at every node
+      SC::Options o;
+      o.quick_search_seconds = 0;
+      const SC::Result r = SC::solve(n, sets, o);
+      CHECK(r.optimal);
+      CHECK(r.cover.size() == opt);
+      CHECK(SC::is_cover(n, sets, r.cover));
+      if(r.has_lp) CHECK(SC::is_dual_feasible(sets, r.dual));
+    }
+  }
+}
+
+TEST_CASE("set cover: the LP by row generation has the value of the LP over every set", "[set-cover][lp]")
+{
+  if(!SC::has_lp_solver()) return;
+  std::mt19937 rng(5);
+  for(int trial = 0; trial < 12; ++trial) {
+    const std::size_t n = 20 + 10 * (trial % 4), m = 150 + 100 * (trial % 3);
+    std::uniform_int_distribution<std::size_t> element(0, n - 1), size(2, 9);
+    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+    for(auto& s : sets)
+      for(std::size_t j = size(rng); j > 0; --j) s[element(rng)] = true;
+    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true;
+    INFO("trial " << trial);
+#ifdef CGAL_USE_GLPK
+    std::vector<std::size_t> all(m);
+    std::iota(all.begin(), all.end(), std::size_t(0));
+    std::vector<double> y;
+    REQUIRE(SC::internal::packing_lp(n, sets, all, y));
+    double full = 0;
+    for(double v : y) full += v;
+    SC::internal::Integer_dual d;
+    REQUIRE(SC::internal::certified_lp_dual(n, sets, d));
+    const auto exact = d.exact();
+    CHECK(SC::is_dual_feasible(sets, exact));
+    const double generated = CGAL::to_double(std::accumulate(exact.begin(), exact.end(), CGAL::Exact_rational(0)));
+    CHECK(generated <= full + 1e-9);
+    CHECK(generated >= full * (1 - 1e-9) - 1e-9);
+    // the dual bound of a subset is the weight on it, rounded up
+    SLB::Bitset half(n);
+    for(std::size_t i = 0; i < n; i += 2) half[i] = true;
+    CGAL::Exact_rational w(0);
+    for(std::size_t i = 0; i < n; i += 2) w += exact[i];
+    CHECK(d.bound(half) == SC::ceil_of(w));
+    // a deadline already passed: one round, still exactly feasible
+    SC::internal::Integer_dual early;
+    REQUIRE(SC::internal::certified_lp_dual(n, sets, early, std::chrono::steady_clock::now()));
+    CHECK(SC::is_dual_feasible(sets, early.exact()));
+#endif
   }
 }
 

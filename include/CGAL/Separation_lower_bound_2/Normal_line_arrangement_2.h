@@ -11,11 +11,17 @@
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_linear_traits_2.h>
 #include <CGAL/Arrangement_2.h>
+#include <CGAL/Interval_nt.h>
+
+#include <boost/functional/hash.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <iterator>
 #include <map>
+#include <numeric>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -348,38 +354,104 @@ public:
   /// Vertices reported by the last `for_each_candidate()`.
   std::size_t number_of_vertices() const { return m_vertices; }
 
+  /*!
+  A candidate motion in a few bytes: the rotation with sense `sign` about the crossing of the
+  normal lines of constraints `line` and `other`, or (`other == no_line`) the motion `line` of the
+  extra candidates (translations; rotations about a point of every line when no two lines cross).
+  `motion()` constructs it exactly.
+  */
+  struct Candidate
+  {
+    static constexpr std::uint32_t no_line = 0xffffffffu;
+    std::uint32_t line = 0, other = no_line;
+    signed char sign = 1;
+    /// 0 and 1: counter-clockwise and clockwise rotations about a vertex, 2: the extra candidates.
+    int slot() const { return other == no_line ? 2 : (sign > 0 ? 0 : 1); }
+  };
+
+  /// The exact motion of a candidate of the last `for_each_keyed_candidate()`.
+  Motion_2<K> motion(const Candidate& c) const
+  {
+    if(c.other == Candidate::no_line) return m_extra[c.line];
+    typedef typename K::FT FT;
+    const auto& b = m_exact[c.line];
+    const ET s = crossing_parameter(c.line, c.other);
+    return Motion_2<K>::rotation(typename K::Point_2(FT(b[0] + s * b[2]), FT(b[1] + s * b[3])), c.sign);
+  }
+
+  /// Calls `f(const Motion_2<K>&, const Bitset&)` for every candidate motion and its feasible set.
   template <class F>
   void for_each_candidate(F f)
   {
-    // the crossings are computed and sorted in the exact number type itself (for Epeck, the
-    // rationals behind the lazy numbers): ties between concurrent lines are the rule here, and
-    // lazy numbers would fall back to exact evaluation for each of them anyway
-    typedef typename K::FT FT;
-    typedef internal::Exact_value_t<FT> ET;
+    for_each_keyed_candidate([&](const Candidate& c, const Bitset& b) { f(motion(c), b); });
+  }
+
+  /*!
+  Calls `f(const Candidate&, const Bitset&)` for every candidate motion and its feasible set: the
+  same candidates as `for_each_candidate()`, the motions not constructed (`motion()` does that for
+  the few that are kept, `maximal_family_of()`).
+
+  The crossings along a line are sorted by interval enclosures of their parameters (computed in
+  double precision with directed rounding from the exact coordinates); the exact parameters are
+  computed and compared only inside runs of overlapping intervals, where concurrent lines (equal
+  parameters) are found. So the order and the vertices are exact, at nearly the cost of a sort of
+  doubles.
+  */
+  template <class F>
+  void for_each_keyed_candidate(F f)
+  {
+    typedef CGAL::Interval_nt<false> I;
     const std::size_t nc = m_constraints.size();
     m_vertices = 0;
-    std::vector<std::array<ET, 4>> e(nc); // exact p.x, p.y, n.x, n.y
-    for(std::size_t k = 0; k < nc; ++k) {
-      const auto& x = m_constraints[k];
-      e[k] = {internal::exact_value(x.point.x()), internal::exact_value(x.point.y()),
-              internal::exact_value(x.normal.x()), internal::exact_value(x.normal.y())};
+    m_extra.clear();
+    if(m_exact.size() != nc) {
+      m_exact.resize(nc);
+      m_interval.resize(nc);
+      for(std::size_t k = 0; k < nc; ++k) {
+        const auto& x = m_constraints[k];
+        m_exact[k] = {internal::exact_value(x.point.x()), internal::exact_value(x.point.y()),
+                      internal::exact_value(x.normal.x()), internal::exact_value(x.normal.y())};
+        for(int c = 0; c < 4; ++c) m_interval[k][c] = I(CGAL::to_interval(m_exact[k][c]));
+      }
     }
     std::vector<signed char> sign(nc, 0), side(nc, 0);
     std::vector<std::size_t> group(nc, 0);
+    std::vector<double> lo(nc), hi(nc);
     std::vector<ET> t(nc);
-    ET den;
-    std::vector<std::size_t> crossing, starts;
+    std::vector<char> has_exact(nc, 0);
+    std::vector<std::size_t> crossing, unsure, starts;
     internal::Feasibility_state<K> state(m_contacts, m_first);
     bool any_vertex = false;
+    auto exact_t = [&](std::size_t k, std::size_t j) -> const ET& {
+      if(!has_exact[j]) { t[j] = crossing_parameter(k, j); has_exact[j] = 1; }
+      return t[j];
+    };
     for(std::size_t k = 0; k < nc; ++k) {
       if(m_rep[k] != k) continue; // walk every geometric line once
       const auto& base = m_constraints[k];
-      const ET &bx = e[k][0], &by = e[k][1], &dx = e[k][2], &dy = e[k][3];
       crossing.clear();
-      for(std::size_t j = 0; j < nc; ++j) {
-        if(m_rep[j] == k) { sign[j] = 0; side[j] = 0; continue; } // the line itself
-        const ET &px = e[j][0], &py = e[j][1], &nx = e[j][2], &ny = e[j][3];
-        den = dx * ny - dy * nx; // cross(d, n_j)
+      unsure.clear();
+      {
+        CGAL::Protect_FPU_rounding<true> upward; // Interval_nt<false> needs it
+        const I &bx = m_interval[k][0], &by = m_interval[k][1], &dx = m_interval[k][2], &dy = m_interval[k][3];
+        for(std::size_t j = 0; j < nc; ++j) {
+          has_exact[j] = 0;
+          if(m_rep[j] == k) { sign[j] = 0; side[j] = 0; continue; } // the line itself
+          const I &px = m_interval[j][0], &py = m_interval[j][1], &nx = m_interval[j][2], &ny = m_interval[j][3];
+          const I den = dx * ny - dy * nx; // cross(d, n_j)
+          if(!(den.inf() > 0 || den.sup() < 0)) { unsure.push_back(j); continue; }
+          // the line of j crosses at base.point + t d; the orientation of base.point + s d with
+          // respect to line j is sign(cross(n_j, base.point - p_j) + s cross(n_j, d)): it is 0 at
+          // s = t, and has the sign of cross(n_j, d) = -den beyond it
+          const I tj = ((px - bx) * ny - (py - by) * nx) / den;
+          lo[j] = tj.inf();
+          hi[j] = tj.sup();
+          side[j] = den.inf() > 0 ? -1 : 1;
+          crossing.push_back(j);
+        }
+      }
+      for(std::size_t j : unsure) { // the sign of the denominator decided exactly
+        const ET den = m_exact[k][2] * m_exact[j][3] - m_exact[k][3] * m_exact[j][2];
         const CGAL::Sign ds = CGAL::sign(den);
         if(ds == CGAL::ZERO) { // parallel: a constant sign along the line
           const auto& x = m_constraints[j];
@@ -387,20 +459,32 @@ public:
           side[j] = 0;
           continue;
         }
-        // the line of j crosses at base.point + t d; the orientation of base.point + s d with
-        // respect to line j is sign(cross(n_j, base.point - p_j) + s cross(n_j, d)): it is 0 at
-        // s = t, and has the sign of cross(n_j, d) = -den beyond it
-        t[j] = ((px - bx) * ny - (py - by) * nx) / den;
+        const std::pair<double, double> iv = CGAL::to_interval(exact_t(k, j));
+        lo[j] = iv.first;
+        hi[j] = iv.second;
         side[j] = static_cast<signed char>(-static_cast<int>(ds));
         crossing.push_back(j);
       }
       if(crossing.empty()) continue;
       any_vertex = true;
-      std::sort(crossing.begin(), crossing.end(), [&](std::size_t a, std::size_t b) { return t[a] < t[b]; });
-      // groups of equal parameters are the vertices along the line
-      starts.assign(1, 0);
-      for(std::size_t i = 1; i < crossing.size(); ++i)
-        if(t[crossing[i - 1]] < t[crossing[i]]) starts.push_back(i);
+      // sorted by lower ends; a run whose intervals overlap (one chain) is sorted exactly, and an
+      // interval that starts beyond every earlier upper end lies beyond all of them
+      std::sort(crossing.begin(), crossing.end(), [&](std::size_t a, std::size_t b) { return lo[a] < lo[b]; });
+      starts.clear();
+      for(std::size_t i = 0; i < crossing.size();) {
+        std::size_t end = i + 1;
+        double reach = hi[crossing[i]];
+        while(end < crossing.size() && lo[crossing[end]] <= reach) reach = (std::max)(reach, hi[crossing[end++]]);
+        if(end - i > 1) {
+          for(std::size_t q = i; q < end; ++q) exact_t(k, crossing[q]);
+          std::sort(crossing.begin() + i, crossing.begin() + end, [&](std::size_t a, std::size_t b) { return t[a] < t[b]; });
+          for(std::size_t q = i; q < end; ++q)
+            if(q == i || t[crossing[q - 1]] < t[crossing[q]]) starts.push_back(q);
+        } else {
+          starts.push_back(i);
+        }
+        i = end;
+      }
       starts.push_back(crossing.size());
       for(std::size_t g = 0; g + 1 < starts.size(); ++g)
         for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) group[crossing[i]] = g;
@@ -418,24 +502,45 @@ public:
         for(std::size_t i = starts[g]; i < starts[g + 1] && first_line; ++i) first_line = m_rep[crossing[i]] > k;
         if(!first_line) continue;
         ++m_vertices;
-        const ET& s = t[crossing[starts[g]]];
-        const typename K::Point_2 c{FT(bx + s * dx), FT(by + s * dy)};
-        f(Motion_2<K>::rotation(c, 1), state.ccw());
-        f(Motion_2<K>::rotation(c, -1), state.cw());
+        Candidate c;
+        c.line = static_cast<std::uint32_t>(k);
+        c.other = static_cast<std::uint32_t>(crossing[starts[g]]);
+        c.sign = 1;
+        f(static_cast<const Candidate&>(c), state.ccw());
+        c.sign = -1;
+        f(static_cast<const Candidate&>(c), state.cw());
       }
     }
+    auto extra = [&](const Motion_2<K>& m, const Bitset& b) {
+      Candidate c;
+      c.line = static_cast<std::uint32_t>(m_extra.size());
+      m_extra.push_back(m);
+      f(static_cast<const Candidate&>(c), b);
+    };
     if(!any_vertex) // no two lines cross: a point of every line, both senses
       for(std::size_t k = 0; k < nc; ++k)
-        if(m_rep[k] == k) internal::for_each_rotation_about(m_contacts, m_constraints[k].point, f);
-    internal::for_each_translation_candidate(m_contacts, f);
+        if(m_rep[k] == k) internal::for_each_rotation_about(m_contacts, m_constraints[k].point, extra);
+    internal::for_each_translation_candidate(m_contacts, extra);
   }
 
 private:
+  typedef internal::Exact_value_t<typename K::FT> ET; // for Epeck: the rationals behind the lazy numbers
+
+  // The parameter t of the crossing of line j with line k, at point_k + t normal_k, exactly.
+  ET crossing_parameter(std::size_t k, std::size_t j) const
+  {
+    const auto &b = m_exact[k], &x = m_exact[j];
+    return ((x[0] - b[0]) * x[3] - (x[1] - b[1]) * x[2]) / (b[2] * x[3] - b[3] * x[2]);
+  }
+
   const std::vector<Contact_point_2<K>>& m_contacts;
   std::vector<Normal_constraint_2<K>> m_constraints;
   std::vector<std::size_t> m_first;
   std::vector<std::size_t> m_rep;
   std::size_t m_lines = 0, m_vertices = 0;
+  std::vector<std::array<ET, 4>> m_exact;                   // exact p.x, p.y, n.x, n.y of every constraint
+  std::vector<std::array<CGAL::Interval_nt<false>, 4>> m_interval; // their enclosures
+  std::vector<Motion_2<K>> m_extra;                         // the extra candidates of the last walk
 };
 
 /*!
@@ -480,51 +585,95 @@ struct Maximal_family_2
   std::vector<Bitset> sets;              ///< the maximal sets, largest first
 };
 
-/// Collects the candidates of `enumerate(f)` into their maximal family.
-template <class K, class Enumerate>
-Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enumerate)
+namespace internal {
+
+template <class K>
+int candidate_slot(const Motion_2<K>& m) { return m.is_rotation() ? (m.sign > 0 ? 0 : 1) : 2; }
+template <class C>
+auto candidate_slot(const C& c) -> decltype(c.slot()) { return c.slot(); }
+
+} // namespace internal
+
+/*!
+Collects the candidates of `enumerate(f)`, which calls `f(const Stored&, const Bitset&)` for
+every candidate, into their maximal family; `motion(stored)` gives the `Motion_2<K>` of the kept
+ones only (so an engine may pass a few-byte key, `Normal_line_walk_2::Candidate`, and construct
+the motions of the maximal sets alone). `Stored` also tells which kind of candidate it is:
+`stored.slot()` or, for `Motion_2<K>`, its kind and sense.
+
+The distinct sets are stored in one flat array of words; a set is dropped when a kept set (largest
+first) contains it: only the kept sets through its rarest element are tried.
+*/
+template <class K, class Stored, class Enumerate, class Make_motion>
+Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate enumerate, Make_motion motion)
 {
   Maximal_family_2<K> out;
-  std::vector<Motion_2<K>> motions;
-  std::vector<Bitset> sets;
-  // the distinct sets are stored once, in `sets`; the index holds their positions
-  auto hash = [&](std::size_t i) { return Bitset_hash()(sets[i]); };
-  auto equal = [&](std::size_t i, std::size_t j) { return sets[i] == sets[j]; };
+  const std::size_t W = (number_of_contacts + 63) / 64; // words per set (Bitset blocks)
+  std::vector<std::uint64_t> pool;                       // the distinct sets, W words each
+  std::vector<Stored> stored;
+  auto words = [&](std::size_t i) { return pool.data() + i * W; };
+  auto hash = [&](std::size_t i) { return boost::hash_range(words(i), words(i) + W); };
+  auto equal = [&](std::size_t i, std::size_t j) { return std::equal(words(i), words(i) + W, words(j)); };
   std::unordered_set<std::size_t, decltype(hash), decltype(equal)> index(1024, hash, equal);
   Bitset last[3]; // the previous set of each kind of motion: neighbours along a line often agree
-  enumerate([&](const Motion_2<K>& m, const Bitset& b) {
+  enumerate([&](const Stored& m, const Bitset& b) {
     ++out.candidates;
     if(b.none()) return;
-    Bitset& prev = last[m.is_rotation() ? (m.sign > 0 ? 0 : 1) : 2];
+    Bitset& prev = last[internal::candidate_slot(m)];
     if(prev == b) return; // already in the index
     prev = b;
-    sets.push_back(b);
-    if(index.insert(sets.size() - 1).second) motions.push_back(m);
-    else sets.pop_back();
+    const std::size_t id = stored.size();
+    boost::to_block_range(b, std::back_inserter(pool));
+    if(index.insert(id).second) stored.push_back(m);
+    else pool.resize(id * W);
   });
-  out.distinct = sets.size();
-  std::vector<std::size_t> order(sets.size());
+  index.clear();
+  const std::size_t count = stored.size();
+  out.distinct = count;
+  std::vector<std::size_t> size(count, 0);
+  for(std::size_t i = 0; i < count; ++i)
+    for(std::size_t w = 0; w < W; ++w) size[i] += static_cast<std::size_t>(__builtin_popcountll(words(i)[w]));
+  std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  std::vector<std::size_t> size(sets.size());
-  for(std::size_t i = 0; i < sets.size(); ++i) size[i] = sets[i].count();
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
   // a superset of S contains every element of S: test only the kept sets through S's rarest element
   std::vector<std::vector<std::size_t>> kept_with(number_of_contacts);
+  std::vector<std::size_t> kept;
   for(std::size_t i : order) {
-    const Bitset& s = sets[i];
-    std::size_t rare = s.find_first();
-    for(std::size_t e = s.find_first(); e != Bitset::npos; e = s.find_next(e))
-      if(kept_with[e].size() < kept_with[rare].size()) rare = e;
+    const std::uint64_t* s = words(i);
+    std::size_t rare = number_of_contacts;
+    for(std::size_t w = 0; w < W; ++w)
+      for(std::uint64_t x = s[w]; x != 0; x &= x - 1) {
+        const std::size_t e = w * 64 + static_cast<std::size_t>(__builtin_ctzll(x));
+        if(rare == number_of_contacts || kept_with[e].size() < kept_with[rare].size()) rare = e;
+      }
     bool dominated = false;
-    for(std::size_t j : kept_with[rare])
-      if(s.is_subset_of(out.sets[j])) { dominated = true; break; }
+    for(std::size_t j : kept_with[rare]) {
+      const std::uint64_t* t = words(j);
+      std::size_t w = 0;
+      while(w < W && (s[w] & ~t[w]) == 0) ++w;
+      if(w == W) { dominated = true; break; }
+    }
     if(dominated) continue;
-    const std::size_t id = out.sets.size();
-    out.sets.push_back(s);
-    out.motions.push_back(motions[i]);
-    for(std::size_t e = s.find_first(); e != Bitset::npos; e = s.find_next(e)) kept_with[e].push_back(id);
+    kept.push_back(i);
+    for(std::size_t w = 0; w < W; ++w)
+      for(std::uint64_t x = s[w]; x != 0; x &= x - 1) kept_with[w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))].push_back(i);
+  }
+  for(std::size_t i : kept) {
+    Bitset b(words(i), words(i) + W);
+    b.resize(number_of_contacts);
+    out.sets.push_back(std::move(b));
+    out.motions.push_back(motion(stored[i]));
   }
   return out;
+}
+
+/// Collects the candidates of `enumerate(f)`, which calls `f(const Motion_2<K>&, const Bitset&)`,
+/// into their maximal family (`maximal_family_of()` with the motions themselves stored).
+template <class K, class Enumerate>
+Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enumerate)
+{
+  return maximal_family_of<K, Motion_2<K>>(number_of_contacts, enumerate, [](const Motion_2<K>& m) { return m; });
 }
 
 } // namespace Separation_lower_bound_2

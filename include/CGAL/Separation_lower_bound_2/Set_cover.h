@@ -65,7 +65,7 @@ struct Options
   bool always_lp = false;
   /// With `Solver::exact`: seconds of search before the LP bound is brought in (then the search
   /// resumes with it for the rest of the time limit).
-  double quick_search_seconds = 1.0;
+  double quick_search_seconds = 0.25;
   /// The LP is not attempted on families larger than this (GLPK's time grows quickly with it);
   /// the independent-elements bound and greedy / H(d) remain.
   std::size_t lp_max_sets = 50000;
@@ -212,44 +212,116 @@ inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bi
 
 namespace internal {
 
+// A dual of the cover LP scaled to exact integers: y_i = num[i] / den, with sum_{i in S} num[i] <= den
+// for every set S (checked exactly in integers), so every cover has at least sum(num) / den sets, and
+// at least ceil(sum_{i in U} num[i] / den) sets to cover a subset U.
+struct Integer_dual
+{
+  std::vector<std::int64_t> num;
+  std::int64_t den = 1;
+
+  bool empty() const { return num.empty(); }
+  // sum of num over the elements of u
+  std::int64_t weight(const Bitset& u) const
+  {
+    std::int64_t t = 0;
+    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) t += num[i];
+    return t;
+  }
+  // ceil(weight(u) / den)
+  std::size_t bound(const Bitset& u) const { return static_cast<std::size_t>((weight(u) + den - 1) / den); }
+  std::vector<CGAL::Exact_rational> exact() const
+  {
+    auto big = [](std::int64_t x) -> CGAL::Exact_rational { // exact for any int64 >= 0: two parts below 2^53
+      return CGAL::Exact_rational(static_cast<double>(x >> 26)) * CGAL::Exact_rational(static_cast<double>(1 << 26)) +
+             CGAL::Exact_rational(static_cast<double>(x & ((std::int64_t(1) << 26) - 1)));
+    };
+    const CGAL::Exact_rational d = big(den);
+    std::vector<CGAL::Exact_rational> y(num.size(), CGAL::Exact_rational(0));
+    for(std::size_t i = 0; i < num.size(); ++i)
+      if(num[i] > 0) y[i] = big(num[i]) / d;
+    return y;
+  }
+};
+
+// Any y >= 0 (floating point) made exactly feasible: num_i = floor(min(y_i, 1) * 2^40), den = max(2^40,
+// the largest sum of num over a set). The sums fit in 64 bits for up to 2^23 elements.
+inline Integer_dual scaled_dual(const std::vector<double>& y, const std::vector<Bitset>& sets)
+{
+  Integer_dual d;
+  const std::int64_t unit = std::int64_t(1) << 40;
+  d.num.assign(y.size(), 0);
+  for(std::size_t i = 0; i < y.size(); ++i)
+    if(y[i] > 0) d.num[i] = static_cast<std::int64_t>(std::floor(std::ldexp((std::min)(y[i], 1.0), 40)));
+  d.den = unit;
+  for(const Bitset& s : sets) {
+    std::int64_t t = 0;
+    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) t += d.num[i];
+    d.den = (std::max)(d.den, t);
+  }
+  return d;
+}
+
 #ifdef CGAL_USE_GLPK
-// Solves the fractional packing LP max sum y, sum_{i in S} y_i <= 1, y >= 0 (the dual of the
-// cover LP) in floating point with GLPK, then makes it exactly feasible by scaling.
-inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, std::vector<CGAL::Exact_rational>& y)
+// The fractional packing LP max sum y, sum_{i in S} y_i <= 1 (S in rows), 0 <= y <= 1, in floating point.
+inline bool packing_lp(std::size_t n, const std::vector<Bitset>& sets, const std::vector<std::size_t>& rows, std::vector<double>& y)
 {
   typedef CGAL::GLPK_mixed_integer_program_traits<double> LP;
   LP lp;
   std::vector<typename LP::Variable*> vars;
   for(std::size_t i = 0; i < n; ++i) vars.push_back(lp.create_variable(LP::Variable::CONTINUOUS, 0, 1));
-  for(const Bitset& s : sets) {
+  for(std::size_t r : rows) {
     typename LP::Linear_constraint* c = lp.create_constraint(-LP::Variable::infinity(), 1);
-    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) c->add_coefficient(vars[i], 1.0);
+    for(std::size_t i = sets[r].find_first(); i != Bitset::npos; i = sets[r].find_next(i)) c->add_coefficient(vars[i], 1.0);
   }
   typename LP::Linear_objective* obj = lp.create_objective(LP::Linear_objective::MAXIMIZE);
   for(std::size_t i = 0; i < n; ++i) obj->add_coefficient(vars[i], 1.0);
   if(!lp.solve()) return false;
-  // y_i = floor(v_i * 2^40) / D in exact integers: the sum over a set fits in 64 bits for up to
-  // 2^23 elements; D = max(2^40, largest sum over a set) makes y exactly feasible.
-  const std::int64_t unit = std::int64_t(1) << 40;
-  std::vector<std::int64_t> num(n, 0);
-  for(std::size_t i = 0; i < n; ++i) {
-    const double v = vars[i]->solution_value();
-    if(v > 0) num[i] = static_cast<std::int64_t>(std::floor(std::ldexp((std::min)(v, 1.0), 40)));
+  y.resize(n);
+  for(std::size_t i = 0; i < n; ++i) y[i] = vars[i]->solution_value();
+  return true;
+}
+
+// The packing LP (the dual of the cover LP) by row generation: solved with GLPK on a few of the
+// sets' constraints (for every element, a largest set holding it), then again with the most violated
+// constraints added, until none is violated; the solution is then made exactly feasible for every
+// set (scaled_dual). A GLPK run over all the constraints at once is far slower (87 s against 1.6 s
+// for 27,833 sets on 647 elements, benchmark/RESULTS-lower-bound.md). When the deadline passes
+// between two rounds, the last solution is scaled to feasibility: still a proven bound, maybe weaker.
+inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, Integer_dual& dual,
+                              std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max())
+{
+  std::vector<std::size_t> rows;
+  std::vector<char> in_rows(sets.size(), 0);
+  {
+    std::vector<std::size_t> largest(n, sets.size()), size_of(n, 0);
+    for(std::size_t s = 0; s < sets.size(); ++s) {
+      const std::size_t c = sets[s].count();
+      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i))
+        if(c > size_of[i]) { size_of[i] = c; largest[i] = s; }
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      if(largest[i] < sets.size() && !in_rows[largest[i]]) { in_rows[largest[i]] = 1; rows.push_back(largest[i]); }
   }
-  std::int64_t worst = unit;
-  for(const Bitset& s : sets) {
-    std::int64_t t = 0;
-    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) t += num[i];
-    worst = (std::max)(worst, t);
+  std::vector<double> y;
+  const std::size_t batch = (std::max)(n, std::size_t(100));
+  for(;;) {
+    if(!packing_lp(n, sets, rows, y)) return false;
+    std::vector<std::pair<double, std::size_t>> violated;
+    for(std::size_t s = 0; s < sets.size(); ++s) {
+      if(in_rows[s]) continue;
+      double t = 0;
+      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i)) t += y[i];
+      if(t > 1 + 1e-9) violated.push_back({t, s});
+    }
+    if(violated.empty() || std::chrono::steady_clock::now() > deadline) break;
+    if(violated.size() > batch) {
+      std::nth_element(violated.begin(), violated.begin() + batch, violated.end(), std::greater<std::pair<double, std::size_t>>());
+      violated.resize(batch);
+    }
+    for(const auto& v : violated) { in_rows[v.second] = 1; rows.push_back(v.second); }
   }
-  auto exact = [](std::int64_t x) -> CGAL::Exact_rational { // exact for any int64 >= 0: two parts below 2^53
-    return CGAL::Exact_rational(static_cast<double>(x >> 26)) * CGAL::Exact_rational(static_cast<double>(1 << 26)) +
-           CGAL::Exact_rational(static_cast<double>(x & ((std::int64_t(1) << 26) - 1)));
-  };
-  const CGAL::Exact_rational den = exact(worst);
-  y.assign(n, CGAL::Exact_rational(0));
-  for(std::size_t i = 0; i < n; ++i)
-    if(num[i] > 0) y[i] = exact(num[i]) / den;
+  dual = scaled_dual(y, sets);
   return true;
 }
 #endif
@@ -259,8 +331,8 @@ class Branch_and_bound
 {
 public:
   Branch_and_bound(std::size_t n, const std::vector<Bitset>& sets, std::vector<std::size_t> incumbent,
-                   std::size_t root_lower_bound, double seconds)
-    : m_n(n), m_sets(sets), m_best(std::move(incumbent)), m_root_lb(root_lower_bound),
+                   std::size_t root_lower_bound, double seconds, const Integer_dual* dual = nullptr)
+    : m_n(n), m_sets(sets), m_best(std::move(incumbent)), m_root_lb(root_lower_bound), m_dual(dual),
       m_deadline(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                    std::chrono::duration<double>(seconds)))
   {
@@ -292,9 +364,16 @@ public:
   bool timed_out() const { return m_timed_out; }
 
 private:
-  // A lower bound on the sets needed to cover `u`: elements no two of which share a set
-  // (tried rarest first, where independent elements are likeliest).
+  // A lower bound on the sets needed to cover `u`: the LP dual's weight on `u` (when there is one)
+  // or elements no two of which share a set (tried rarest first, where independent elements are
+  // likeliest), whichever is larger.
   std::size_t bound(const Bitset& u) const
+  {
+    const std::size_t by_dual = m_dual ? m_dual->bound(u) : 0;
+    return (std::max)(by_dual, independent(u));
+  }
+
+  std::size_t independent(const Bitset& u) const
   {
     Bitset blocked(m_n);
     std::size_t count = 0;
@@ -336,16 +415,33 @@ private:
     // the first ones, without sets dominated there
     std::vector<std::pair<std::size_t, Bitset>> cands;
     for(std::size_t s : m_containing[pick]) cands.push_back({s, m_sets[s] & uncovered});
-    std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.second.count() > b.second.count(); });
+    // (with a dual: most dual weight on `uncovered` first, the sets an optimal LP solution uses; then
+    // most elements; a superset on `uncovered` comes before its subsets either way)
+    std::vector<std::pair<std::int64_t, std::size_t>> key(cands.size());
+    for(std::size_t c = 0; c < cands.size(); ++c) key[c] = {m_dual ? m_dual->weight(cands[c].second) : 0, cands[c].second.count()};
+    std::vector<std::size_t> order(cands.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] > key[b]; });
+    {
+      std::vector<std::pair<std::size_t, Bitset>> sorted;
+      sorted.reserve(cands.size());
+      for(std::size_t c : order) sorted.push_back(std::move(cands[c]));
+      cands.swap(sorted);
+    }
+    // with a dual, a set leaving more weight uncovered than the budget after it allows is skipped
+    // (the child's own bound, without building the child)
+    const std::int64_t weight_left = m_dual ? m_dual->weight(uncovered) : 0;
     std::vector<std::pair<std::size_t, Bitset>> kept;
-    for(auto& c : cands) {
+    for(std::size_t c = 0; c < cands.size(); ++c) {
+      if(m_dual && weight_left - key[order[c]].first > static_cast<std::int64_t>(budget - 1) * m_dual->den) break;
+      auto& c_set = cands[c];
       bool dominated = false;
       for(std::size_t k = 0; k < kept.size() && k < 64; ++k)
-        if(c.second.is_subset_of(kept[k].second)) { dominated = true; break; }
+        if(c_set.second.is_subset_of(kept[k].second)) { dominated = true; break; }
       if(!dominated && kept.size() >= 64)
         for(std::size_t k = 64; k < kept.size(); ++k)
-          if(c.second == kept[k].second) { dominated = true; break; }
-      if(!dominated) kept.push_back(std::move(c));
+          if(c_set.second == kept[k].second) { dominated = true; break; }
+      if(!dominated) kept.push_back(std::move(c_set));
     }
     for(const auto& k : kept) {
       chosen.push_back(k.first);
@@ -363,6 +459,7 @@ private:
   std::vector<std::size_t> m_rarest_first;
   std::vector<std::size_t> m_best;
   std::size_t m_root_lb;
+  const Integer_dual* m_dual;
   std::chrono::steady_clock::time_point m_deadline;
   std::size_t m_nodes = 0;
   bool m_timed_out = false;
@@ -395,9 +492,14 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.solver = "greedy";
   r.independent = independent_elements(n, sets);
   r.lower_bound = (std::max)(r.lower_bound, r.independent.size());
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(options.time_limit_seconds));
+  internal::Integer_dual dual;
   auto run_lp = [&] {
 #ifdef CGAL_USE_GLPK
-    if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, r.dual)) {
+    if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, dual, deadline)) {
+      r.dual = dual.exact();
       r.has_lp = true;
       r.lp_bound = dual_bound(r.dual);
       r.lower_bound = (std::max)(r.lower_bound, r.lp_bound);
@@ -415,27 +517,24 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     return r;
   }
   if(options.solver == Solver::exact) {
+    auto seconds_left = [&] { return options.time_limit_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     // a short search first: most geometric covers are settled by it, without an LP
-    const auto start = std::chrono::steady_clock::now();
-    const double quick = r.has_lp ? options.time_limit_seconds : (std::min)(options.quick_search_seconds, options.time_limit_seconds);
-    internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick);
+    const double quick = r.has_lp ? seconds_left() : (std::min)(options.quick_search_seconds, seconds_left());
+    internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick, dual.empty() ? nullptr : &dual);
     bool finished = bnb.run();
     r.cover = bnb.best();
     r.nodes = bnb.nodes();
     r.solver = "branch-and-bound";
     if(!finished && !r.has_lp) {
-      // then the LP bound, and the search again with it at the root for the time left
+      // then the LP bound, and the search again with the dual bounding every node, for the time left
       run_lp();
       if(r.lower_bound >= r.cover.size()) {
         finished = true;
-      } else {
-        const double left = options.time_limit_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if(left > 0) {
-          internal::Branch_and_bound again(n, sets, r.cover, r.lower_bound, left);
-          finished = again.run();
-          r.cover = again.best();
-          r.nodes += again.nodes();
-        }
+      } else if(seconds_left() > 0) {
+        internal::Branch_and_bound again(n, sets, r.cover, r.lower_bound, seconds_left(), dual.empty() ? nullptr : &dual);
+        finished = again.run();
+        r.cover = again.best();
+        r.nodes += again.nodes();
       }
     }
     r.timed_out = !finished;

@@ -178,7 +178,9 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     default: {
       Normal_line_walk_2<K> walk(r.contacts);
       r.lines = walk.number_of_lines();
-      family = maximal_family<K>(r.contacts.size(), [&](auto f) { walk.for_each_candidate(f); });
+      family = maximal_family_of<K, typename Normal_line_walk_2<K>::Candidate>(
+        r.contacts.size(), [&](auto f) { walk.for_each_keyed_candidate(f); },
+        [&](const typename Normal_line_walk_2<K>::Candidate& c) { return walk.motion(c); });
       r.arrangement_vertices = walk.number_of_vertices();
       r.seconds_candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
     }
