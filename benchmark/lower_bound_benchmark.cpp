@@ -143,10 +143,12 @@ int scaling(int n, unsigned seed, double limit)
   const char* kind = r.cover.optimal ? "exact"
                      : (r.cover.has_lp && r.lower_bound == r.cover.lp_bound) ? "LP dual"
                      : (r.lower_bound == r.cover.independent.size()) ? "independent contacts" : "greedy/H(d)";
-  std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %.3f | %.3f | %.3f | %.0f |\n", n, r.contacts.size(),
-              r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound, kind,
-              r.cover.timed_out ? "yes" : "no", r.seconds_arrangement + r.seconds_candidates, r.seconds_cover,
-              r.seconds_total, peak_mib());
+  // the bound was proven once the cover engine had it: everything before the cover, plus its time to the bound
+  const double proven_at = r.seconds_total - r.seconds_cover + r.cover.seconds_to_bound;
+  std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n", n,
+              r.contacts.size(), r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
+              r.cover.cover.size(), kind, r.cover.timed_out ? "yes" : "no", r.seconds_arrangement + r.seconds_candidates,
+              r.cover.seconds_lp, proven_at, r.seconds_cover, r.seconds_total, peak_mib());
   return 0;
 }
 

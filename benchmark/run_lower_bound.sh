@@ -35,10 +35,12 @@ out=benchmark/RESULTS-lower-bound.md
   echo
   echo "## Scaling: random star-shaped polygons in ice (seed 1), strong model, K = 3, cover time limit 60 s"
   echo
-  echo "Each size runs in its own process, so the peak memory is that of one instance."
+  echo "Each size runs in its own process, so the peak memory is that of one instance. 'best cover': the"
+  echo "smallest cover found (the minimum when exact). 'bound proven at s': from the start until the lower"
+  echo "bound had its final value (the search may go on to the time limit for a smaller cover or a proof)."
   echo
-  echo "| edges | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | proven by | cover timed out | candidates s | cover s | total s | peak MiB |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| edges | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | best cover | proven by | cover timed out | candidates s | LP s | bound proven at s | cover s | total s | peak MiB |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   n=16
   while [ "$n" -le "$max" ]; do
     build/bin/lower_bound_benchmark scaling "$n" 1 60

@@ -609,9 +609,12 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
 {
   Maximal_family_2<K> out;
   const std::size_t W = (number_of_contacts + 63) / 64; // words per set (Bitset blocks)
-  std::vector<std::uint64_t> pool;                       // the distinct sets, W words each
+  // the distinct sets, W words each, in chunks of 2^14 sets (a growing vector would need up to
+  // three times the room while it moves)
+  const std::size_t chunk_sets = std::size_t(1) << 14;
+  std::vector<std::vector<std::uint64_t>> pool;
   std::vector<Stored> stored;
-  auto words = [&](std::size_t i) { return pool.data() + i * W; };
+  auto words = [&](std::size_t i) { return pool[i >> 14].data() + (i & (chunk_sets - 1)) * W; };
   auto hash = [&](std::size_t i) { return boost::hash_range(words(i), words(i) + W); };
   auto equal = [&](std::size_t i, std::size_t j) { return std::equal(words(i), words(i) + W, words(j)); };
   std::unordered_set<std::size_t, decltype(hash), decltype(equal)> index(1024, hash, equal);
@@ -623,9 +626,11 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
     if(prev == b) return; // already in the index
     prev = b;
     const std::size_t id = stored.size();
-    boost::to_block_range(b, std::back_inserter(pool));
+    if(id % chunk_sets == 0 && pool.size() == id / chunk_sets) pool.emplace_back().reserve(chunk_sets * W);
+    std::vector<std::uint64_t>& chunk = pool.back();
+    boost::to_block_range(b, std::back_inserter(chunk));
     if(index.insert(id).second) stored.push_back(m);
-    else pool.resize(id * W);
+    else chunk.resize((id % chunk_sets) * W);
   });
   index.clear();
   const std::size_t count = stored.size();
@@ -636,9 +641,11 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
-  // a superset of S contains every element of S: test only the kept sets through S's rarest element
-  std::vector<std::vector<std::size_t>> kept_with(number_of_contacts);
+  // a superset of S contains every element of S: only the kept sets through S's rarest element are
+  // tried, their words compared in a copy of the kept sets (in the order kept: fewer cache misses)
+  std::vector<std::vector<std::uint32_t>> kept_with(number_of_contacts);
   std::vector<std::size_t> kept;
+  std::vector<std::uint64_t> kept_words;
   for(std::size_t i : order) {
     const std::uint64_t* s = words(i);
     std::size_t rare = number_of_contacts;
@@ -648,16 +655,18 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
         if(rare == number_of_contacts || kept_with[e].size() < kept_with[rare].size()) rare = e;
       }
     bool dominated = false;
-    for(std::size_t j : kept_with[rare]) {
-      const std::uint64_t* t = words(j);
+    for(std::uint32_t k : kept_with[rare]) {
+      const std::uint64_t* t = kept_words.data() + std::size_t(k) * W;
       std::size_t w = 0;
       while(w < W && (s[w] & ~t[w]) == 0) ++w;
       if(w == W) { dominated = true; break; }
     }
     if(dominated) continue;
+    const std::uint32_t k = static_cast<std::uint32_t>(kept.size());
     kept.push_back(i);
+    kept_words.insert(kept_words.end(), s, s + W);
     for(std::size_t w = 0; w < W; ++w)
-      for(std::uint64_t x = s[w]; x != 0; x &= x - 1) kept_with[w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))].push_back(i);
+      for(std::uint64_t x = s[w]; x != 0; x &= x - 1) kept_with[w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))].push_back(k);
   }
   for(std::size_t i : kept) {
     Bitset b(words(i), words(i) + W);

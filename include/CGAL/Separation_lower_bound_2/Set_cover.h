@@ -68,7 +68,7 @@ struct Options
   double quick_search_seconds = 0.25;
   /// The LP is not attempted on families larger than this (GLPK's time grows quickly with it);
   /// the independent-elements bound and greedy / H(d) remain.
-  std::size_t lp_max_sets = 50000;
+  std::size_t lp_max_sets = 2000000;
 };
 
 /*!
@@ -90,6 +90,8 @@ struct Result
   std::vector<CGAL::Exact_rational> dual; ///< exact y >= 0 with sum over every set <= 1 (when has_lp)
   std::size_t nodes = 0;              ///< branch-and-bound nodes
   std::string solver;                 ///< what produced the cover and the proof
+  double seconds_lp = 0;              ///< spent solving and certifying the LP
+  double seconds_to_bound = 0;        ///< from the start until `lower_bound` had its final value
 };
 
 /// ceil(x) for a nonnegative exact rational.
@@ -284,10 +286,11 @@ inline bool packing_lp(std::size_t n, const std::vector<Bitset>& sets, const std
 
 // The packing LP (the dual of the cover LP) by row generation: solved with GLPK on a few of the
 // sets' constraints (for every element, a largest set holding it), then again with the most violated
-// constraints added, until none is violated; the solution is then made exactly feasible for every
-// set (scaled_dual). A GLPK run over all the constraints at once is far slower (87 s against 1.6 s
-// for 27,833 sets on 647 elements, benchmark/RESULTS-lower-bound.md). When the deadline passes
-// between two rounds, the last solution is scaled to feasibility: still a proven bound, maybe weaker.
+// constraints added (and those with slack dropped), until none is violated; the solution is then
+// made exactly feasible for every set (scaled_dual). A GLPK run over all the constraints at once is
+// far slower (measured: 87 s against 1.9 s for the 27,833 sets on 647 contacts of the 256-edge random star).
+// When the deadline passes between two rounds, the last solution is scaled to feasibility: still a
+// proven bound, maybe weaker.
 inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, Integer_dual& dual,
                               std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max())
 {
@@ -305,7 +308,7 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
   }
   std::vector<double> y;
   const std::size_t batch = (std::max)(n, std::size_t(100));
-  for(;;) {
+  for(std::size_t round = 0;; ++round) {
     if(!packing_lp(n, sets, rows, y)) return false;
     std::vector<std::pair<double, std::size_t>> violated;
     for(std::size_t s = 0; s < sets.size(); ++s) {
@@ -318,6 +321,19 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
     if(violated.size() > batch) {
       std::nth_element(violated.begin(), violated.begin() + batch, violated.end(), std::greater<std::pair<double, std::size_t>>());
       violated.resize(batch);
+    }
+    // constraints with slack leave the LP (they may come back): y stays optimal without them
+    // (complementary slackness), and GLPK's time grows quickly with the rows; not after 30 rounds,
+    // so that the rounds cannot cycle
+    if(round < 30 && rows.size() > 2 * n) {
+      std::vector<std::size_t> binding;
+      for(std::size_t r : rows) {
+        double t = 0;
+        for(std::size_t i = sets[r].find_first(); i != Bitset::npos; i = sets[r].find_next(i)) t += y[i];
+        if(t > 1 - 1e-7) binding.push_back(r);
+        else in_rows[r] = 0;
+      }
+      rows.swap(binding);
     }
     for(const auto& v : violated) { in_rows[v.second] = 1; rows.push_back(v.second); }
   }
@@ -364,15 +380,33 @@ public:
   bool timed_out() const { return m_timed_out; }
 
 private:
-  // A lower bound on the sets needed to cover `u`: the LP dual's weight on `u` (when there is one)
-  // or elements no two of which share a set (tried rarest first, where independent elements are
-  // likeliest), whichever is larger.
-  std::size_t bound(const Bitset& u) const
+  // y, feasible for the sets restricted to u, raised element by element (rarest first) by the least
+  // slack of the sets through it (dual ascent, in exact integers): still feasible there. Returns the
+  // weight of y on u, or as soon as it exceeds `limit` (then y is not raised further).
+  std::int64_t ascent(const Bitset& u, std::vector<std::int64_t>& y, std::int64_t limit)
   {
-    const std::size_t by_dual = m_dual ? m_dual->bound(u) : 0;
-    return (std::max)(by_dual, independent(u));
+    const std::int64_t den = m_dual->den;
+    std::int64_t total = 0;
+    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) total += y[i];
+    if(total > limit) return total;
+    m_load.assign(m_sets.size(), 0);
+    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i))
+      if(y[i] != 0)
+        for(std::size_t s : m_containing[i]) m_load[s] += y[i];
+    for(std::size_t i : m_rarest_first) {
+      if(!u[i]) continue;
+      std::int64_t slack = den;
+      for(std::size_t s : m_containing[i]) slack = (std::min)(slack, den - m_load[s]);
+      if(slack <= 0) continue;
+      y[i] += slack;
+      total += slack;
+      for(std::size_t s : m_containing[i]) m_load[s] += slack;
+    }
+    return total;
   }
 
+  // A lower bound on the sets needed to cover `u`: elements no two of which share a set (tried
+  // rarest first, where independent elements are likeliest).
   std::size_t independent(const Bitset& u) const
   {
     Bitset blocked(m_n);
@@ -385,7 +419,8 @@ private:
     return count;
   }
 
-  void search(const Bitset& uncovered, std::vector<std::size_t>& chosen)
+  // `parent`: the dual of the parent node (feasible here too: fewer elements), null without a dual
+  void search(const Bitset& uncovered, std::vector<std::size_t>& chosen, const std::vector<std::int64_t>* parent = nullptr)
   {
     if(m_timed_out) return;
     if((++m_nodes & 15) == 0 && std::chrono::steady_clock::now() > m_deadline) { m_timed_out = true; return; }
@@ -410,7 +445,22 @@ private:
         }
       return;
     }
-    if(bound(uncovered) > budget) return;
+    if(independent(uncovered) > budget) return;
+    // with a dual: its weight on what is uncovered, over den and rounded up, bounds the sets still
+    // needed; the parent's dual is raised here first (a stronger bound, passed on to the children)
+    std::vector<std::int64_t> y;
+    std::int64_t weight_left = 0;
+    const std::int64_t allowed = m_dual ? static_cast<std::int64_t>(budget) * m_dual->den : 0; // weight > allowed: prune
+    if(m_dual) {
+      y = parent ? *parent : m_dual->num;
+      weight_left = ascent(uncovered, y, allowed);
+      if(weight_left > allowed) return;
+    }
+    auto weight = [&](const Bitset& b) {
+      std::int64_t t = 0;
+      for(std::size_t i = b.find_first(); i != Bitset::npos; i = b.find_next(i)) t += y[i];
+      return t;
+    };
     // candidate sets, largest new coverage first, without duplicates on `uncovered` and, among
     // the first ones, without sets dominated there
     std::vector<std::pair<std::size_t, Bitset>> cands;
@@ -418,7 +468,7 @@ private:
     // (with a dual: most dual weight on `uncovered` first, the sets an optimal LP solution uses; then
     // most elements; a superset on `uncovered` comes before its subsets either way)
     std::vector<std::pair<std::int64_t, std::size_t>> key(cands.size());
-    for(std::size_t c = 0; c < cands.size(); ++c) key[c] = {m_dual ? m_dual->weight(cands[c].second) : 0, cands[c].second.count()};
+    for(std::size_t c = 0; c < cands.size(); ++c) key[c] = {m_dual ? weight(cands[c].second) : 0, cands[c].second.count()};
     std::vector<std::size_t> order(cands.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] > key[b]; });
@@ -430,10 +480,9 @@ private:
     }
     // with a dual, a set leaving more weight uncovered than the budget after it allows is skipped
     // (the child's own bound, without building the child)
-    const std::int64_t weight_left = m_dual ? m_dual->weight(uncovered) : 0;
     std::vector<std::pair<std::size_t, Bitset>> kept;
     for(std::size_t c = 0; c < cands.size(); ++c) {
-      if(m_dual && weight_left - key[order[c]].first > static_cast<std::int64_t>(budget - 1) * m_dual->den) break;
+      if(m_dual && weight_left - key[order[c]].first > allowed - m_dual->den) break;
       auto& c_set = cands[c];
       bool dominated = false;
       for(std::size_t k = 0; k < kept.size() && k < 64; ++k)
@@ -445,7 +494,7 @@ private:
     }
     for(const auto& k : kept) {
       chosen.push_back(k.first);
-      search(uncovered - k.second, chosen);
+      search(uncovered - k.second, chosen, m_dual ? &y : nullptr);
       chosen.pop_back();
       if(m_timed_out || m_best.size() <= m_root_lb) return;
       if(m_best.size() <= chosen.size() + 1) return; // the incumbent improved to the point of pruning here
@@ -460,6 +509,7 @@ private:
   std::vector<std::size_t> m_best;
   std::size_t m_root_lb;
   const Integer_dual* m_dual;
+  std::vector<std::int64_t> m_load; // per set: the weight of the node's dual on its uncovered elements
   std::chrono::steady_clock::time_point m_deadline;
   std::size_t m_nodes = 0;
   bool m_timed_out = false;
@@ -483,6 +533,8 @@ Solves minimum set cover over `sets` on the universe {0, ..., n-1}.
 */
 inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Options& options = Options())
 {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   Result r;
   r.cover = greedy_cover(n, sets);
   CGAL_precondition(n == 0 || !r.cover.empty());
@@ -492,18 +544,23 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.solver = "greedy";
   r.independent = independent_elements(n, sets);
   r.lower_bound = (std::max)(r.lower_bound, r.independent.size());
-  const auto start = std::chrono::steady_clock::now();
+  r.seconds_to_bound = elapsed();
   const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                   std::chrono::duration<double>(options.time_limit_seconds));
   internal::Integer_dual dual;
   auto run_lp = [&] {
 #ifdef CGAL_USE_GLPK
+    const double t = elapsed();
     if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, dual, deadline)) {
       r.dual = dual.exact();
       r.has_lp = true;
       r.lp_bound = dual_bound(r.dual);
-      r.lower_bound = (std::max)(r.lower_bound, r.lp_bound);
+      if(r.lp_bound > r.lower_bound) {
+        r.lower_bound = r.lp_bound;
+        r.seconds_to_bound = elapsed();
+      }
     }
+    r.seconds_lp = elapsed() - t;
 #endif
   };
   if(options.solver == Solver::lp || (options.solver == Solver::exact && options.always_lp)) run_lp();
@@ -517,7 +574,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     return r;
   }
   if(options.solver == Solver::exact) {
-    auto seconds_left = [&] { return options.time_limit_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    auto seconds_left = [&] { return options.time_limit_seconds - elapsed(); };
     // a short search first: most geometric covers are settled by it, without an LP
     const double quick = r.has_lp ? seconds_left() : (std::min)(options.quick_search_seconds, seconds_left());
     internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick, dual.empty() ? nullptr : &dual);
@@ -541,6 +598,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     if(finished) {
       r.optimal = true;
       r.lower_bound = r.cover.size();
+      r.seconds_to_bound = elapsed();
     }
     if(r.has_lp) r.solver += "+lp";
   }
