@@ -172,8 +172,10 @@ int methods(int n, unsigned seed)
     vertices.push_back(family.second ? family.second : vertex_count_hint);
   };
   time_family([&] {
-    SLB::Normal_line_walk_2<K> w(contacts);
-    auto f = SLB::maximal_family<K>(contacts.size(), [&](auto g) { w.for_each_candidate(g); });
+    SLB::Normal_line_walk_2<K> w(contacts); // as compute_lower_bound_2 runs it: keys, motions of the maximal sets only
+    typedef SLB::Normal_line_walk_2<K>::Candidate Candidate;
+    auto f = SLB::maximal_family_of<K, Candidate>(
+      contacts.size(), [&](auto g) { w.for_each_keyed_candidate(g); }, [&](const Candidate& c) { return w.motion(c); });
     return std::make_pair(std::move(f), w.number_of_vertices());
   }, 0);
   time_family([&] {

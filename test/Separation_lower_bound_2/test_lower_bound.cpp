@@ -182,9 +182,11 @@ TEST_CASE("degenerate: rectilinear shapes, collinear vertices, concurrent lines"
     "POLYGON((0 0, 2 0, 4 0, 7 0, 7 3, 6 3, 6 1, 5 1, 5 3, 4 3, 4 1, 3 1, 3 3, 2 3, 2 1, 1 1, 1 3, 0 3))");
   for(auto model : {SLB::Vertex_model::strong, SLB::Vertex_model::paper}) check_walk_against_pairwise(comb, model, 3);
   CHECK(lower_bound(comb).lower_bound >= 2);
-  // the same shape with every coordinate scaled by 1e12, by 1e-12 and translated by 1e9: same bound, same family size
+  // the same shape with every coordinate scaled by 1e12, by 1e-12 and by 1e160 (products overflow
+  // doubles: the line walk's interval filter must hand those crossings to the exact path) and
+  // translated by 1e9: same bound, same family size
   const auto base = lower_bound(comb);
-  for(const char* scale : {"1e12", "1e-12"}) {
+  for(const char* scale : {"1e12", "1e-12", "1e160"}) {
     std::ostringstream wkt;
     const FT s = SLB::parse_exact_number<FT>(scale);
     CGAL::Polygon_2<K> scaled;

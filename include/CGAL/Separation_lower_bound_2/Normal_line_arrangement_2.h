@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -444,13 +445,14 @@ public:
           // respect to line j is sign(cross(n_j, base.point - p_j) + s cross(n_j, d)): it is 0 at
           // s = t, and has the sign of cross(n_j, d) = -den beyond it
           const I tj = ((px - bx) * ny - (py - by) * nx) / den;
+          if(!(std::isfinite(tj.inf()) && std::isfinite(tj.sup()))) { unsure.push_back(j); continue; } // overflow
           lo[j] = tj.inf();
           hi[j] = tj.sup();
           side[j] = den.inf() > 0 ? -1 : 1;
           crossing.push_back(j);
         }
       }
-      for(std::size_t j : unsure) { // the sign of the denominator decided exactly
+      for(std::size_t j : unsure) { // decided exactly: the sign of the denominator, the parameter
         const ET den = m_exact[k][2] * m_exact[j][3] - m_exact[k][3] * m_exact[j][2];
         const CGAL::Sign ds = CGAL::sign(den);
         if(ds == CGAL::ZERO) { // parallel: a constant sign along the line
