@@ -38,33 +38,37 @@ struct Motion_2
 Sign of the first-order motion of point `p` along the normal `n` under `m`
 (DESIGN §3): for a rotation, `sign * sign(cross(p - c, n))`; for a
 translation, `sign(n . d)`. The constraint (p, n) is satisfied iff it is >= 0.
-This is the reference definition the certificate checker uses; it is written
-with plain exact arithmetic, independently of the arrangement code.
+This is the reference definition the certificate checker uses, evaluated by the
+kernel's exact (filtered) predicates, independently of the arrangement code:
+cross(p - c, n) has the sign of `orientation(c, p, ahead)` with `ahead = p + n`, and
+n . d that of `angle(n, d)`. `ahead` may be passed in when many motions are
+checked against the same constraint.
 */
 template <class K>
-int constraint_sign(const typename K::Point_2& p, const typename K::Vector_2& n, const Motion_2<K>& m)
+int constraint_sign(const typename K::Point_2& p, const typename K::Vector_2& n, const Motion_2<K>& m,
+                    const typename K::Point_2* ahead = nullptr)
 {
-  if(m.is_rotation()) {
-    const typename K::FT cross = (p.x() - m.center.x()) * n.y() - (p.y() - m.center.y()) * n.x();
-    return m.sign * static_cast<int>(CGAL::sign(cross));
-  }
-  return static_cast<int>(CGAL::sign(n.x() * m.direction.x() + n.y() * m.direction.y()));
+  if(m.is_rotation())
+    return m.sign * static_cast<int>(ahead ? CGAL::orientation(m.center, p, *ahead) : CGAL::orientation(m.center, p, p + n));
+  const CGAL::Angle a = CGAL::angle(n, m.direction);
+  return a == CGAL::ACUTE ? 1 : (a == CGAL::RIGHT ? 0 : -1);
 }
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
 True iff contact point `c` may move under `m` without entering A, to first
 order: edge points need their constraint, convex points one of their two
-constraints, concave points both.
+constraints, concave points both. `ahead`, if given, holds `c.point + c.normals[k]`
+for every normal k (see `constraint_sign()`).
 */
 template <class K>
-bool is_feasible(const Contact_point_2<K>& c, const Motion_2<K>& m)
+bool is_feasible(const Contact_point_2<K>& c, const Motion_2<K>& m, const typename K::Point_2* ahead = nullptr)
 {
-  const bool s0 = constraint_sign<K>(c.point, c.normals[0], m) >= 0;
+  const bool s0 = constraint_sign<K>(c.point, c.normals[0], m, ahead) >= 0;
   switch(c.kind) {
     case Contact_kind::edge: return s0;
-    case Contact_kind::convex: return s0 || constraint_sign<K>(c.point, c.normals[1], m) >= 0;
-    default: return s0 && constraint_sign<K>(c.point, c.normals[1], m) >= 0;
+    case Contact_kind::convex: return s0 || constraint_sign<K>(c.point, c.normals[1], m, ahead ? ahead + 1 : nullptr) >= 0;
+    default: return s0 && constraint_sign<K>(c.point, c.normals[1], m, ahead ? ahead + 1 : nullptr) >= 0;
   }
 }
 

@@ -59,15 +59,17 @@ inline const char* to_string(Solver s) { return s == Solver::exact ? "exact" : (
 struct Options
 {
   Solver solver = Solver::exact;
-  double time_limit_seconds = 60; ///< for the branch and bound
+  /// For the search and the LP's rounds together (one GLPK solve is not interrupted: the limit is
+  /// checked between rounds).
+  double time_limit_seconds = 60;
   /// With `Solver::exact`, also solve the LP when the search alone proves the optimum (by default
-  /// the LP is solved only when the search is cut short by the time limit, or for `Solver::lp`).
+  /// the LP is solved only when the quick search does not finish, or for `Solver::lp`).
   bool always_lp = false;
   /// With `Solver::exact`: seconds of search before the LP bound is brought in (then the search
-  /// resumes with it for the rest of the time limit).
+  /// resumes for the rest of the time limit, every node bounded by the LP dual raised by dual ascent).
   double quick_search_seconds = 0.25;
-  /// The LP is not attempted on families larger than this (GLPK's time grows quickly with it);
-  /// the independent-elements bound and greedy / H(d) remain.
+  /// The LP is not attempted on families larger than this (each round of the row generation scans
+  /// every set); the independent-elements bound and greedy / H(d) remain.
   std::size_t lp_max_sets = 2000000;
 };
 

@@ -11,6 +11,7 @@
 #include <CGAL/Separation_lower_bound_2/Set_cover.h>
 #include <CGAL/Separation_lower_bound_2/Twist_cone_arrangement_2.h>
 
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <string>
@@ -208,10 +209,13 @@ std::string check_lower_bound_2(const Lower_bound_2<K>& r)
 {
   const std::size_t n = r.contacts.size();
   if(r.maximal_sets.size() != r.maximal_motions.size()) return "maximal sets and motions differ in number";
+  std::vector<std::array<typename K::Point_2, 2>> ahead(n); // point + normal, once per constraint
+  for(std::size_t c = 0; c < n; ++c)
+    for(std::size_t k = 0; k < r.contacts[c].normals.size() && k < 2; ++k) ahead[c][k] = r.contacts[c].point + r.contacts[c].normals[k];
   for(std::size_t i = 0; i < r.maximal_sets.size(); ++i) {
     if(r.maximal_sets[i].size() != n) return "maximal set " + std::to_string(i) + " has the wrong universe";
     for(std::size_t c = 0; c < n; ++c)
-      if(r.maximal_sets[i][c] != is_feasible(r.contacts[c], r.maximal_motions[i]))
+      if(r.maximal_sets[i][c] != is_feasible(r.contacts[c], r.maximal_motions[i], ahead[c].data()))
         return "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
                (r.maximal_sets[i][c] ? " is listed but cannot move" : " can move but is not listed");
   }
