@@ -354,16 +354,31 @@ public:
       m_deadline(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                    std::chrono::duration<double>(seconds)))
   {
+    CGAL_precondition(sets.size() < (std::size_t(1) << 32));
     m_containing.resize(n);
+    for(std::size_t i = 0; i < n; ++i) m_containing[i].reserve(64);
     for(std::size_t s = 0; s < sets.size(); ++s)
-      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i)) m_containing[i].push_back(s);
+      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i))
+        m_containing[i].push_back(static_cast<std::uint32_t>(s));
+    // set by set (each read once, the n x n bits stay in cache), not contact by contact
     m_cocoverable.assign(n, Bitset(n));
-    for(std::size_t i = 0; i < n; ++i)
-      for(std::size_t s : m_containing[i]) m_cocoverable[i] |= sets[s];
+    for(const Bitset& s : sets)
+      for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) m_cocoverable[i] |= s;
     m_rarest_first.resize(n);
     std::iota(m_rarest_first.begin(), m_rarest_first.end(), std::size_t(0));
     std::stable_sort(m_rarest_first.begin(), m_rarest_first.end(),
                      [&](std::size_t a, std::size_t b) { return m_containing[a].size() < m_containing[b].size(); });
+  }
+
+  // A new search on the same sets (their indexes are kept): a root bound, a time limit and a dual.
+  void restart(std::size_t root_lower_bound, double seconds, const Integer_dual* dual)
+  {
+    m_root_lb = root_lower_bound;
+    m_dual = dual;
+    m_deadline = std::chrono::steady_clock::now() +
+                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+    m_nodes = 0;
+    m_timed_out = false;
   }
 
   // Returns true if the search finished (the incumbent is optimal).
@@ -505,7 +520,7 @@ private:
 
   std::size_t m_n;
   const std::vector<Bitset>& m_sets;
-  std::vector<std::vector<std::size_t>> m_containing;
+  std::vector<std::vector<std::uint32_t>> m_containing; // per element, the sets holding it
   std::vector<Bitset> m_cocoverable;
   std::vector<std::size_t> m_rarest_first;
   std::vector<std::size_t> m_best;
@@ -590,10 +605,10 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
       if(r.lower_bound >= r.cover.size()) {
         finished = true;
       } else if(seconds_left() > 0) {
-        internal::Branch_and_bound again(n, sets, r.cover, r.lower_bound, seconds_left(), dual.empty() ? nullptr : &dual);
-        finished = again.run();
-        r.cover = again.best();
-        r.nodes += again.nodes();
+        bnb.restart(r.lower_bound, seconds_left(), dual.empty() ? nullptr : &dual); // from the quick search's incumbent
+        finished = bnb.run();
+        r.cover = bnb.best();
+        r.nodes += bnb.nodes();
       }
     }
     r.timed_out = !finished;
