@@ -219,6 +219,15 @@ namespace internal {
 // A dual of the cover LP scaled to exact integers: y_i = num[i] / den, with sum_{i in S} num[i] <= den
 // for every set S (checked exactly in integers), so every cover has at least sum(num) / den sets, and
 // at least ceil(sum_{i in U} num[i] / den) sets to cover a subset U.
+// Sum of w over the elements of u (w: per element; double or integer weights).
+template <class T>
+T weight_on(const std::vector<T>& w, const Bitset& u)
+{
+  T t = 0;
+  for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) t += w[i];
+  return t;
+}
+
 struct Integer_dual
 {
   std::vector<std::int64_t> num;
@@ -226,12 +235,7 @@ struct Integer_dual
 
   bool empty() const { return num.empty(); }
   // sum of num over the elements of u
-  std::int64_t weight(const Bitset& u) const
-  {
-    std::int64_t t = 0;
-    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) t += num[i];
-    return t;
-  }
+  std::int64_t weight(const Bitset& u) const { return weight_on(num, u); }
   // ceil(weight(u) / den)
   std::size_t bound(const Bitset& u) const { return static_cast<std::size_t>((weight(u) + den - 1) / den); }
   std::vector<CGAL::Exact_rational> exact() const
@@ -258,11 +262,7 @@ inline Integer_dual scaled_dual(const std::vector<double>& y, const std::vector<
   for(std::size_t i = 0; i < y.size(); ++i)
     if(y[i] > 0) d.num[i] = static_cast<std::int64_t>(std::floor(std::ldexp((std::min)(y[i], 1.0), 40)));
   d.den = unit;
-  for(const Bitset& s : sets) {
-    std::int64_t t = 0;
-    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) t += d.num[i];
-    d.den = (std::max)(d.den, t);
-  }
+  for(const Bitset& s : sets) d.den = (std::max)(d.den, d.weight(s));
   return d;
 }
 
@@ -315,8 +315,7 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
     std::vector<std::pair<double, std::size_t>> violated;
     for(std::size_t s = 0; s < sets.size(); ++s) {
       if(in_rows[s]) continue;
-      double t = 0;
-      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i)) t += y[i];
+      const double t = weight_on(y, sets[s]);
       if(t > 1 + 1e-9) violated.push_back({t, s});
     }
     if(violated.empty() || std::chrono::steady_clock::now() > deadline) break;
@@ -330,9 +329,7 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
     if(round < 30 && rows.size() > 2 * n) {
       std::vector<std::size_t> binding;
       for(std::size_t r : rows) {
-        double t = 0;
-        for(std::size_t i = sets[r].find_first(); i != Bitset::npos; i = sets[r].find_next(i)) t += y[i];
-        if(t > 1 - 1e-7) binding.push_back(r);
+        if(weight_on(y, sets[r]) > 1 - 1e-7) binding.push_back(r);
         else in_rows[r] = 0;
       }
       rows.swap(binding);
@@ -403,8 +400,7 @@ private:
   std::int64_t ascent(const Bitset& u, std::vector<std::int64_t>& y, std::int64_t limit)
   {
     const std::int64_t den = m_dual->den;
-    std::int64_t total = 0;
-    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) total += y[i];
+    std::int64_t total = weight_on(y, u);
     if(total > limit) return total;
     m_load.assign(m_sets.size(), 0);
     for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i))
@@ -473,34 +469,31 @@ private:
       weight_left = ascent(uncovered, y, allowed);
       if(weight_left > allowed) return;
     }
-    auto weight = [&](const Bitset& b) {
-      std::int64_t t = 0;
-      for(std::size_t i = b.find_first(); i != Bitset::npos; i = b.find_next(i)) t += y[i];
-      return t;
-    };
-    // candidate sets, largest new coverage first, without duplicates on `uncovered` and, among
-    // the first ones, without sets dominated there
-    std::vector<std::pair<std::size_t, Bitset>> cands;
-    for(std::size_t s : m_containing[pick]) cands.push_back({s, m_sets[s] & uncovered});
-    // (with a dual: most dual weight on `uncovered` first, the sets an optimal LP solution uses; then
-    // most elements; a superset on `uncovered` comes before its subsets either way)
-    std::vector<std::pair<std::int64_t, std::size_t>> key(cands.size());
-    for(std::size_t c = 0; c < cands.size(); ++c) key[c] = {m_dual ? weight(cands[c].second) : 0, cands[c].second.count()};
-    std::vector<std::size_t> order(cands.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] > key[b]; });
+    // candidate sets, largest new coverage first (with a dual: most dual weight on `uncovered`
+    // first, the sets an optimal LP solution uses, then most elements; a superset on `uncovered`
+    // comes before its subsets either way), without duplicates on `uncovered` and, among the first
+    // ones, without sets dominated there
+    struct Candidate
     {
-      std::vector<std::pair<std::size_t, Bitset>> sorted;
-      sorted.reserve(cands.size());
-      for(std::size_t c : order) sorted.push_back(std::move(cands[c]));
-      cands.swap(sorted);
+      std::int64_t weight;
+      std::size_t count, set;
+      Bitset part; // the set on `uncovered`
+    };
+    std::vector<Candidate> cands;
+    for(std::size_t s : m_containing[pick]) {
+      Bitset part = m_sets[s] & uncovered;
+      const std::int64_t w = m_dual ? weight_on(y, part) : 0;
+      cands.push_back({w, part.count(), s, std::move(part)});
     }
-    // with a dual, a set leaving more weight uncovered than the budget after it allows is skipped
-    // (the child's own bound, without building the child)
+    std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
+      return a.weight != b.weight ? a.weight > b.weight : a.count > b.count;
+    });
+    // with a dual, a set leaving more weight uncovered than the budget after it allows ends the
+    // list (the child's own bound, without building the child; later sets weigh no more)
     std::vector<std::pair<std::size_t, Bitset>> kept;
-    for(std::size_t c = 0; c < cands.size(); ++c) {
-      if(m_dual && weight_left - key[order[c]].first > allowed - m_dual->den) break;
-      auto& c_set = cands[c];
+    for(Candidate& c : cands) {
+      if(m_dual && weight_left - c.weight > allowed - m_dual->den) break;
+      std::pair<std::size_t, Bitset> c_set{c.set, std::move(c.part)};
       bool dominated = false;
       for(std::size_t k = 0; k < kept.size() && k < 64; ++k)
         if(c_set.second.is_subset_of(kept[k].second)) { dominated = true; break; }
