@@ -349,6 +349,15 @@ public:
       m_rep[k] = lines.emplace(key, k).first->second;
     }
     m_lines = lines.size();
+    // the coordinates of every constraint, exact and enclosed in intervals, for the walk
+    m_exact.resize(m_constraints.size());
+    m_interval.resize(m_constraints.size());
+    for(std::size_t k = 0; k < m_constraints.size(); ++k) {
+      const auto& x = m_constraints[k];
+      m_exact[k] = {internal::exact_value(x.point.x()), internal::exact_value(x.point.y()),
+                    internal::exact_value(x.normal.x()), internal::exact_value(x.normal.y())};
+      for(int c = 0; c < 4; ++c) m_interval[k][c] = CGAL::Interval_nt<false>(CGAL::to_interval(m_exact[k][c]));
+    }
   }
 
   std::size_t number_of_lines() const { return m_lines; }
@@ -405,16 +414,6 @@ public:
     const std::size_t nc = m_constraints.size();
     m_vertices = 0;
     m_extra.clear();
-    if(m_exact.size() != nc) {
-      m_exact.resize(nc);
-      m_interval.resize(nc);
-      for(std::size_t k = 0; k < nc; ++k) {
-        const auto& x = m_constraints[k];
-        m_exact[k] = {internal::exact_value(x.point.x()), internal::exact_value(x.point.y()),
-                      internal::exact_value(x.normal.x()), internal::exact_value(x.normal.y())};
-        for(int c = 0; c < 4; ++c) m_interval[k][c] = I(CGAL::to_interval(m_exact[k][c]));
-      }
-    }
     std::vector<signed char> sign(nc, 0), side(nc, 0);
     std::vector<std::size_t> group(nc, 0);
     std::vector<double> lo(nc), hi(nc);

@@ -555,11 +555,11 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.independent = independent_elements(n, sets);
   r.lower_bound = (std::max)(r.lower_bound, r.independent.size());
   r.seconds_to_bound = elapsed();
-  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(options.time_limit_seconds));
   internal::Integer_dual dual;
   auto run_lp = [&] {
 #ifdef CGAL_USE_GLPK
+    const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(options.time_limit_seconds));
     const double t = elapsed();
     if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, dual, deadline)) {
       r.dual = dual.exact();
