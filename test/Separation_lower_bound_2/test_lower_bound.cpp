@@ -61,6 +61,21 @@ void check_walk_against_pairwise(const Pair& pair, SLB::Vertex_model model, std:
   CHECK(keyed.distinct == by_lines.distinct);
   for(std::size_t i = 0; i < keyed.sets.size(); ++i)
     for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(keyed.sets[i][c] == SLB::is_feasible(contacts[c], keyed.motions[i]));
+  // the local dominance test (neighbours on the sphere of twists, union-find over equal sets) drops
+  // only non-maximal sets and, when it says it is complete (no convex contact), all of them: then no
+  // dominance filter runs at all
+  const auto local = SLB::maximal_family_of<K, Candidate>(
+    contacts.size(), [&](auto f) { lines.for_each_keyed_candidate(f, true); }, [&](const Candidate& c) { return lines.motion(c); },
+    lines.local_test_is_complete());
+  CHECK(as_id_sets(local.sets) == as_id_sets(walk.sets));
+  CHECK(lines.number_of_candidates() == by_lines.candidates);
+  CHECK(lines.number_of_vertices() == arr.number_of_vertices());
+  bool has_convex = false;
+  for(const auto& c : contacts) has_convex = has_convex || c.kind == SLB::Contact_kind::convex;
+  CHECK(lines.local_test_is_complete() == (!has_convex && arr.number_of_vertices() > 0));
+  if(lines.local_test_is_complete()) CHECK(local.candidates == local.sets.size()); // one candidate per maximal set
+  for(std::size_t i = 0; i < local.sets.size(); ++i)
+    for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(local.sets[i][c] == SLB::is_feasible(contacts[c], local.motions[i]));
   // every set is exactly the feasible set of its motion
   for(std::size_t i = 0; i < walk.sets.size(); ++i)
     for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(walk.sets[i][c] == SLB::is_feasible(contacts[c], walk.motions[i]));

@@ -89,6 +89,50 @@ private:
   Bitset m_pos, m_neg;
 };
 
+// Candidates (nodes) compared pairwise: a node whose set is strictly inside another's is dominated,
+// and so is every node joined to it through equal sets (union-find).
+class Dominance_closure
+{
+public:
+  explicit Dominance_closure(std::size_t nodes) : m_parent(nodes), m_flag(nodes, 0)
+  {
+    CGAL_precondition(nodes < (std::size_t(1) << 32));
+    std::iota(m_parent.begin(), m_parent.end(), std::uint32_t(0));
+  }
+
+  void compare(std::size_t a, const Bitset& sa, std::size_t b, const Bitset& sb)
+  {
+    if(sa == sb) m_parent[find(a)] = static_cast<std::uint32_t>(find(b));
+    else if(sa.is_subset_of(sb)) m_flag[a] = 1;
+    else if(sb.is_subset_of(sa)) m_flag[b] = 1;
+  }
+
+  // per node: 1 if dominated (directly or through equal sets) or not the first node of its class of
+  // nodes joined through equal sets, 0 for the nodes to report
+  std::vector<char> skipped()
+  {
+    for(std::size_t x = 0; x < m_parent.size(); ++x)
+      if(m_flag[x]) m_flag[find(x)] = 1;
+    std::vector<char> out(m_parent.size());
+    for(std::size_t x = 0; x < m_parent.size(); ++x) {
+      char& root = m_flag[find(x)];
+      out[x] = root;
+      root = 1; // the later nodes of the class are skipped
+    }
+    return out;
+  }
+
+private:
+  std::size_t find(std::size_t x)
+  {
+    while(m_parent[x] != x) x = m_parent[x] = m_parent[m_parent[x]];
+    return x;
+  }
+
+  std::vector<std::uint32_t> m_parent;
+  std::vector<char> m_flag;
+};
+
 template <class K>
 std::vector<std::size_t> first_constraints(const std::vector<Contact_point_2<K>>& contacts)
 {
@@ -349,6 +393,12 @@ public:
       m_rep[k] = lines.emplace(key, k).first->second;
     }
     m_lines = lines.size();
+    m_line_rank.assign(m_constraints.size(), 0);
+    for(std::size_t k = 0, r = 0; k < m_constraints.size(); ++k)
+      if(m_rep[k] == k) m_line_rank[k] = r++;
+    for(std::size_t k = 0; k < m_constraints.size() && !m_any_crossing; ++k)
+      m_any_crossing = CGAL::orientation(m_constraints[0].normal, m_constraints[k].normal) != CGAL::COLLINEAR;
+    for(const auto& c : contacts) m_convex_contacts = m_convex_contacts || c.kind == Contact_kind::convex;
     // the coordinates of every constraint, exact and enclosed in intervals, for the walk
     m_exact.resize(m_constraints.size());
     m_interval.resize(m_constraints.size());
@@ -406,14 +456,143 @@ public:
   computed and compared only inside runs of overlapping intervals, where concurrent lines (equal
   parameters) are found. So the order and the vertices are exact, at nearly the cost of a sort of
   doubles.
+
+  With `maximal_only`, the candidates whose sets are found to be strictly inside another
+  candidate's set by the local test below are not reported (the others are, duplicates included).
+  When `local_test_is_complete()`, every reported set is maximal; otherwise the reported ones
+  still need a dominance filter (`maximal_family_of()` does it).
+
+  The local test compares neighbours of the arrangement of great circles on the sphere of twists
+  (the cone arrangement of the linear-algebraic method, whose vertices are our rotations, both
+  senses, and translations): consecutive vertices along a line (same sense), the two senses at a
+  vertex, the ends of every line with the translations along its normal's tangent (where the line
+  passes from one sense to the other), and opposite translations. A set strictly inside a
+  neighbour's set is not maximal, and neither is any vertex's set equal to it across a chain of
+  neighbours (union-find). Complete for edge and concave contacts: their feasible regions are closed
+  hemispheres or intersections of two, so the region of twists freeing a set S is convex; inside it,
+  a path along the arrangement from a vertex with set S to any vertex with a larger set passes two
+  neighbours, one with set S and one with a larger set (or the region is an antipodal pair: the
+  two senses at a vertex, or opposite translations). Convex contacts (an *or* of two normals) make
+  the region a union, possibly disconnected.
   */
   template <class F>
-  void for_each_keyed_candidate(F f)
+  void for_each_keyed_candidate(F f, bool maximal_only = false)
+  {
+    m_vertices = 0;
+    m_extra.clear();
+    std::vector<Bitset> extra_sets;
+    auto collect = [&](const Motion_2<K>& m, const Bitset& b) { m_extra.push_back(m); extra_sets.push_back(b); };
+    if(!m_any_crossing) // no two lines cross: a point of every line, both senses
+      for(std::size_t k = 0; k < m_constraints.size(); ++k)
+        if(m_rep[k] == k) internal::for_each_rotation_about(m_contacts, m_constraints[k].point, collect);
+    const std::size_t first_translation = m_extra.size();
+    internal::for_each_translation_candidate(m_contacts, collect);
+    auto report_extras = [&](const std::vector<char>* skip) {
+      for(std::uint32_t e = 0; e < m_extra.size(); ++e) {
+        if(skip && (*skip)[e]) continue;
+        Candidate c;
+        c.line = e;
+        f(static_cast<const Candidate&>(c), extra_sets[e]);
+      }
+    };
+    auto report_vertex = [&](std::size_t k, std::uint64_t key, const internal::Feasibility_state<K>& state, const char* skip) {
+      Candidate c;
+      c.line = static_cast<std::uint32_t>(k);
+      c.other = static_cast<std::uint32_t>((key >> 1) & 0xffffffffu);
+      c.sign = 1;
+      if(!skip || !skip[0]) f(static_cast<const Candidate&>(c), state.ccw());
+      c.sign = -1;
+      if(!skip || !skip[1]) f(static_cast<const Candidate&>(c), state.cw());
+    };
+    if(!maximal_only || !m_any_crossing) {
+      walk_lines([&](std::size_t k, std::uint64_t key, bool first_line, const internal::Feasibility_state<K>& state) {
+        if(!first_line) return; // a vertex is reported from the first of its lines only
+        ++m_vertices;
+        report_vertex(k, key, state, nullptr);
+      }, []() {});
+      report_extras(nullptr);
+      return;
+    }
+    // nodes: the extras, then sense s at the vertex whose two lowest lines have ranks a < b as node
+    // extras + 2 (pair number of (a, b)) + s (pairs that are no vertex stay unused)
+    const std::size_t extras = m_extra.size();
+    const std::size_t L = m_lines;
+    auto node_of = [&](std::uint64_t key) {
+      const std::size_t a = m_line_rank[static_cast<std::size_t>(key >> 33)];
+      const std::size_t b = m_line_rank[static_cast<std::size_t>((key >> 1) & 0xffffffffu)];
+      return extras + 2 * (a * L - a * (a + 1) / 2 + (b - a - 1));
+    };
+    internal::Dominance_closure closure(extras + L * (L - 1));
+    // the translations along the tangent of every line's normal, and opposite translations
+    std::map<typename K::Direction_2, std::size_t> translation;
+    for(std::size_t e = first_translation; e < extras; ++e) translation.emplace(typename K::Direction_2(m_extra[e].direction), e);
+    auto tangent_translation = [&](std::size_t k, int s) {
+      const auto& n = m_constraints[k].normal;
+      return translation.find(typename K::Direction_2(typename K::Vector_2(-s * n.y(), s * n.x())))->second;
+    };
+    for(const auto& t : translation) {
+      const std::size_t o = translation.find(-t.first)->second;
+      closure.compare(t.second, extra_sets[t.second], o, extra_sets[o]);
+    }
+    // neighbours along each line: the vertices' sets in order, the ends' sets kept for the translations
+    Bitset previous[2], first_set[2];
+    std::size_t previous_node = 0, first_node = 0, line = 0;
+    bool on_line = false;
+    walk_lines([&](std::size_t k, std::uint64_t key, bool, const internal::Feasibility_state<K>& state) {
+      const std::size_t v = node_of(key);
+      const Bitset* here[2] = {&state.ccw(), &state.cw()};
+      closure.compare(v, *here[0], v + 1, *here[1]);
+      for(int s = 0; s < 2; ++s) {
+        if(on_line) closure.compare(previous_node + s, previous[s], v + s, *here[s]);
+        else first_set[s] = *here[s];
+        previous[s] = *here[s];
+      }
+      if(!on_line) first_node = v;
+      previous_node = v;
+      on_line = true;
+      line = k;
+    }, [&]() {
+      // where the line leaves the plane: its ends, either sense, meet the tangent translations and
+      // each other (the other sense comes back from the opposite end)
+      for(int t : {1, -1}) {
+        const std::size_t e = tangent_translation(line, t);
+        for(int s = 0; s < 2; ++s) {
+          closure.compare(first_node + s, first_set[s], e, extra_sets[e]);
+          closure.compare(previous_node + s, previous[s], e, extra_sets[e]);
+        }
+      }
+      closure.compare(first_node, first_set[0], previous_node + 1, previous[1]);
+      closure.compare(first_node + 1, first_set[1], previous_node, previous[0]);
+      on_line = false;
+    });
+    const std::vector<char> skipped = closure.skipped();
+    walk_lines([&](std::size_t k, std::uint64_t key, bool first_line, const internal::Feasibility_state<K>& state) {
+      if(!first_line) return;
+      ++m_vertices;
+      report_vertex(k, key, state, skipped.data() + node_of(key));
+    }, []() {});
+    report_extras(&skipped);
+  }
+
+  /// True when, with `maximal_only`, `for_each_keyed_candidate()` reports maximal sets only: no
+  /// convex contact (an *or* of two normals), and some two normal lines cross.
+  bool local_test_is_complete() const { return m_any_crossing && !m_convex_contacts; }
+
+  /// Candidate motions examined by the last `for_each_keyed_candidate()` (both senses at every
+  /// vertex, and the extra candidates), whether reported or not.
+  std::size_t number_of_candidates() const { return 2 * m_vertices + m_extra.size(); }
+
+private:
+  typedef internal::Exact_value_t<typename K::FT> ET; // for Epeck: the rationals behind the lazy numbers
+
+  // Walks every distinct line, calling vertex(k, key, first_line, state) at each vertex along
+  // line k in order (key: the vertex's two lowest lines, line << 33 | other line << 1; first_line:
+  // k is the lower; state: the feasible sets there) and end_line() after each line with vertices.
+  template <class Vertex, class End_line>
+  void walk_lines(Vertex vertex, End_line end_line) const
   {
     typedef CGAL::Interval_nt<false> I;
     const std::size_t nc = m_constraints.size();
-    m_vertices = 0;
-    m_extra.clear();
     std::vector<signed char> sign(nc, 0), side(nc, 0);
     std::vector<std::size_t> group(nc, 0);
     std::vector<double> lo(nc), hi(nc);
@@ -421,7 +600,6 @@ public:
     std::vector<char> has_exact(nc, 0);
     std::vector<std::size_t> crossing, unsure, starts;
     internal::Feasibility_state<K> state(m_contacts, m_first);
-    bool any_vertex = false;
     auto exact_t = [&](std::size_t k, std::size_t j) -> const ET& {
       if(!has_exact[j]) { t[j] = crossing_parameter(k, j); has_exact[j] = 1; }
       return t[j];
@@ -467,7 +645,6 @@ public:
         crossing.push_back(j);
       }
       if(crossing.empty()) continue;
-      any_vertex = true;
       // sorted by lower ends; a run whose intervals overlap (one chain) is sorted exactly, and an
       // interval that starts beyond every earlier upper end lies beyond all of them
       std::sort(crossing.begin(), crossing.end(), [&](std::size_t a, std::size_t b) { return lo[a] < lo[b]; });
@@ -498,34 +675,19 @@ public:
           for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) sign[crossing[i]] = 0;
           for(std::size_t i = starts[g - 1]; i < starts[g + 1]; ++i) state.update(m_constraints[crossing[i]].contact, sign);
         }
-        // report the vertex from the first of its lines only
-        bool first_line = true;
-        for(std::size_t i = starts[g]; i < starts[g + 1] && first_line; ++i) first_line = m_rep[crossing[i]] > k;
-        if(!first_line) continue;
-        ++m_vertices;
-        Candidate c;
-        c.line = static_cast<std::uint32_t>(k);
-        c.other = static_cast<std::uint32_t>(crossing[starts[g]]);
-        c.sign = 1;
-        f(static_cast<const Candidate&>(c), state.ccw());
-        c.sign = -1;
-        f(static_cast<const Candidate&>(c), state.cw());
+        // the vertex's key: its two lowest lines (k may be one), each a line's first constraint
+        std::size_t low = k, second = nc;
+        for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) {
+          const std::size_t r = m_rep[crossing[i]];
+          if(r < low) { second = low; low = r; }
+          else if(r != low && r < second) second = r;
+        }
+        vertex(k, (std::uint64_t(low) << 33) | (std::uint64_t(second) << 1), low == k, static_cast<const internal::Feasibility_state<K>&>(state));
       }
+      end_line();
     }
-    auto extra = [&](const Motion_2<K>& m, const Bitset& b) {
-      Candidate c;
-      c.line = static_cast<std::uint32_t>(m_extra.size());
-      m_extra.push_back(m);
-      f(static_cast<const Candidate&>(c), b);
-    };
-    if(!any_vertex) // no two lines cross: a point of every line, both senses
-      for(std::size_t k = 0; k < nc; ++k)
-        if(m_rep[k] == k) internal::for_each_rotation_about(m_contacts, m_constraints[k].point, extra);
-    internal::for_each_translation_candidate(m_contacts, extra);
   }
 
-private:
-  typedef internal::Exact_value_t<typename K::FT> ET; // for Epeck: the rationals behind the lazy numbers
 
   // The parameter t of the crossing of line j with line k, at point_k + t normal_k, exactly.
   ET crossing_parameter(std::size_t k, std::size_t j) const
@@ -539,6 +701,8 @@ private:
   std::vector<std::size_t> m_first;
   std::vector<std::size_t> m_rep;
   std::size_t m_lines = 0, m_vertices = 0;
+  bool m_any_crossing = false, m_convex_contacts = false;
+  std::vector<std::size_t> m_line_rank; // of every line's first constraint: 0, 1, ... in order
   std::vector<std::array<ET, 4>> m_exact;                   // exact p.x, p.y, n.x, n.y of every constraint
   std::vector<std::array<CGAL::Interval_nt<false>, 4>> m_interval; // their enclosures
   std::vector<Motion_2<K>> m_extra;                         // the extra candidates of the last walk
@@ -603,10 +767,14 @@ the motions of the maximal sets alone). `Stored` also tells which kind of candid
 `stored.slot()` or, for `Motion_2<K>`, its kind and sense.
 
 The distinct sets are stored in one flat array of words; a set is dropped when a kept set (largest
-first) contains it: only the kept sets through its rarest element are tried.
+first) contains it: only the kept sets through its rarest element are tried. With
+`enumerated_sets_are_maximal` (the enumeration vouches for it, as
+`Normal_line_walk_2::for_each_keyed_candidate()` with `maximal_only` does when its local test is
+complete), only duplicates are merged.
 */
 template <class K, class Stored, class Enumerate, class Make_motion>
-Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate enumerate, Make_motion motion)
+Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate enumerate, Make_motion motion,
+                                      bool enumerated_sets_are_maximal = false)
 {
   Maximal_family_2<K> out;
   const std::size_t W = (number_of_contacts + 63) / 64; // words per set (Bitset blocks)
@@ -648,6 +816,7 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
   std::vector<std::size_t> kept;
   std::vector<std::uint64_t> kept_words;
   for(std::size_t i : order) {
+    if(enumerated_sets_are_maximal) { kept.push_back(i); continue; }
     const std::uint64_t* s = words(i);
     std::size_t rare = number_of_contacts;
     for(std::size_t w = 0; w < W; ++w)

@@ -61,6 +61,10 @@ struct Lower_bound_options
   Candidate_engine engine = Candidate_engine::line_walk; ///< method and candidate enumeration
   Vertex_model vertex_model = Vertex_model::strong; ///< how convex vertices are modelled
   std::size_t points_per_edge = 3;                   ///< K points per contact segment (K >= 2)
+  /// `line_walk` only: drop the non-maximal candidates by comparing neighbours of the arrangement
+  /// (`Normal_line_walk_2::for_each_keyed_candidate()` with `maximal_only`) before the dominance
+  /// filter, which is then skipped when the local test is complete. Same maximal sets either way.
+  bool local_dominance = true;
   Set_cover::Options cover;                          ///< solver and time limit
 };
 
@@ -85,7 +89,9 @@ struct Lower_bound_2
   std::vector<Contact_point_2<K>> contacts;
   std::size_t lines = 0;                 ///< distinct normal lines (= distinct great circles of the cone arrangement)
   std::size_t arrangement_vertices = 0;  ///< vertices of the engine's arrangement (finite vertices in the plane, or on the sphere)
-  std::size_t candidate_motions = 0;
+  std::size_t candidate_motions = 0;     ///< candidate motions examined
+  /// distinct feasible sets among the candidates given to the dominance filter (with the line
+  /// walk's local dominance test, the non-maximal ones are mostly or entirely dropped before)
   std::size_t distinct_sets = 0;
   std::vector<Motion_2<K>> maximal_motions;
   std::vector<Bitset> maximal_sets;
@@ -179,9 +185,13 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     default: {
       Normal_line_walk_2<K> walk(r.contacts);
       r.lines = walk.number_of_lines();
+      // non-maximal sets dropped by the walk's local test (for edge and concave contacts, all of
+      // them), the others by the dominance filter
       family = maximal_family_of<K, typename Normal_line_walk_2<K>::Candidate>(
-        r.contacts.size(), [&](auto f) { walk.for_each_keyed_candidate(f); },
-        [&](const typename Normal_line_walk_2<K>::Candidate& c) { return walk.motion(c); });
+        r.contacts.size(), [&](auto f) { walk.for_each_keyed_candidate(f, options.local_dominance); },
+        [&](const typename Normal_line_walk_2<K>::Candidate& c) { return walk.motion(c); },
+        options.local_dominance && walk.local_test_is_complete());
+      family.candidates = walk.number_of_candidates();
       r.arrangement_vertices = walk.number_of_vertices();
       r.seconds_candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
     }
