@@ -309,6 +309,66 @@ TEST_CASE("set cover: the LP by row generation has the value of the LP over ever
   }
 }
 
+TEST_CASE("set cover: lazy greedy, byte-table sums, repaired duals, the LP-first path", "[set-cover]")
+{
+  std::mt19937 rng(13);
+  for(int trial = 0; trial < 60; ++trial) {
+    const std::size_t n = 1 + trial * 7 % 150, m = 5 + trial * 13 % 200;
+    std::bernoulli_distribution in(0.02 + 0.01 * (trial % 30));
+    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+    for(auto& s : sets)
+      for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
+    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true;
+    INFO("trial " << trial);
+    // the plain greedy: the first set of largest gain, every round
+    std::vector<std::size_t> plain;
+    SLB::Bitset uncovered(n);
+    uncovered.set();
+    while(uncovered.any()) {
+      std::size_t best = 0, gain = 0;
+      for(std::size_t i = 0; i < m; ++i)
+        if((sets[i] & uncovered).count() > gain) { gain = (sets[i] & uncovered).count(); best = i; }
+      plain.push_back(best);
+      uncovered -= sets[best];
+    }
+    CHECK(SC::greedy_cover(n, sets) == plain);
+    // sums over a set by bytes = by bits (integers: exactly; doubles: to rounding)
+    std::vector<std::int64_t> wi(n);
+    std::vector<double> wd(n);
+    std::uniform_int_distribution<std::int64_t> weight(0, std::int64_t(1) << 40);
+    for(std::size_t i = 0; i < n; ++i) { wi[i] = weight(rng); wd[i] = std::ldexp(static_cast<double>(wi[i]), -40); }
+    const SC::internal::Byte_weights<std::int64_t> by_bytes(wi);
+    const SC::internal::Byte_weights<double> by_bytes_d(wd);
+    for(const auto& s : sets) {
+      CHECK(by_bytes(s) == SC::internal::weight_on(wi, s));
+      CHECK(std::abs(by_bytes_d(s) - SC::internal::weight_on(wd, s)) <= 1e-9 * (1 + SC::internal::weight_on(wd, s)));
+    }
+    // any y >= 0, repaired element by element, is a feasible dual, at least as good as scaled as a whole
+    std::vector<double> load(m);
+    double largest = 1, total = 0;
+    for(std::size_t s = 0; s < m; ++s) largest = (std::max)(largest, load[s] = SC::internal::weight_on(wd, sets[s]));
+    for(double v : wd) total += v;
+    const auto repaired = SC::internal::scaled_dual(SC::internal::repaired_dual(wd, sets, load), sets);
+    const std::vector<CGAL::Exact_rational> repaired_y = repaired.exact();
+    CHECK(SC::is_dual_feasible(sets, repaired_y));
+    const double repaired_total = CGAL::to_double(std::accumulate(repaired_y.begin(), repaired_y.end(), CGAL::Exact_rational(0)));
+    CHECK(repaired_total >= total / largest * (1 - 1e-6));
+    if(n > 40) continue; // random covers that large can take the search long
+    // the LP first (as on very large families), then the search: still the optimum
+    SC::Options lp_first;
+    lp_first.lp_first_memberships = 0;
+    const SC::Result a = SC::solve(n, sets, lp_first), b = SC::solve(n, sets);
+    CHECK(a.optimal);
+    CHECK(a.cover.size() == b.cover.size());
+    CHECK(SC::is_cover(n, sets, a.cover));
+    if(SC::has_lp_solver()) CHECK(a.has_lp);
+    // a search out of time during its set-up proves nothing and keeps the incumbent
+    SC::internal::Branch_and_bound late(n, sets, plain, 0, 0.0);
+    CHECK_FALSE(late.run());
+    CHECK(late.best() == plain);
+  }
+}
+
 TEST_CASE("set cover: the time limit returns a proven bound", "[set-cover]")
 {
   // a random instance whose LP bound is below the optimum, so that the search needs many nodes

@@ -68,6 +68,10 @@ struct Options
   /// With `Solver::exact`: seconds of search before the LP bound is brought in (then the search
   /// resumes for the rest of the time limit, every node bounded by the LP dual raised by dual ascent).
   double quick_search_seconds = 0.25;
+  /// With `Solver::exact`, on families with more memberships than this (sum of the set sizes) the
+  /// LP comes first, then the search: its set-up alone takes seconds there (the 456,650 sets of the
+  /// 1024-edge random star hold 5 * 10^8 memberships).
+  std::size_t lp_first_memberships = std::size_t(1) << 26;
   /// The LP is not attempted on families larger than this (each round of the row generation scans
   /// every set); the independent-elements bound and greedy / H(d) remain.
   std::size_t lp_max_sets = 2000000;
@@ -89,6 +93,9 @@ struct Result
   std::size_t lp_bound = 0;           ///< ceil(sum of y): certified by `dual` (0 when no LP was solved)
   std::vector<std::size_t> independent; ///< elements no two of which share a set: a cover needs one set each
   bool has_lp = false;                ///< an LP was solved and certified
+  /// the row generation converged: `dual` is an optimal LP solution (up to its 2^-40 rounding); else
+  /// the time limit stopped it and `dual` is the best of its rounds' solutions, repaired to feasibility
+  bool lp_converged = false;
   std::vector<CGAL::Exact_rational> dual; ///< exact y >= 0 with sum over every set <= 1 (when has_lp)
   std::size_t nodes = 0;              ///< branch-and-bound nodes
   std::string solver;                 ///< what produced the cover and the proof
@@ -195,21 +202,37 @@ inline bool are_independent(const std::vector<Bitset>& sets, const std::vector<s
   return true;
 }
 
-/// Greedy cover (Chvatal): repeatedly the set covering most uncovered elements.
+/// Greedy cover (Chvatal): repeatedly the set covering most uncovered elements (the first such
+/// set on ties). Lazy: the sets wait in a heap under their last computed gain, which can only
+/// have decreased since; a set whose gain, recomputed, still beats the heap's top is the one.
 inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bitset>& sets)
 {
   std::vector<std::size_t> chosen;
   Bitset uncovered(n);
   uncovered.set();
-  while(uncovered.any()) {
-    std::size_t best = sets.size(), best_gain = 0;
-    for(std::size_t i = 0; i < sets.size(); ++i) {
-      const std::size_t g = (sets[i] & uncovered).count();
-      if(g > best_gain) { best_gain = g; best = i; }
+  typedef std::pair<std::size_t, std::size_t> Entry; // (gain, sets.size() - index): ties to the first set
+  std::vector<Entry> heap;
+  heap.reserve(sets.size());
+  for(std::size_t i = 0; i < sets.size(); ++i)
+    if(sets[i].any()) heap.push_back({sets[i].count(), sets.size() - i});
+  std::make_heap(heap.begin(), heap.end());
+  std::size_t left = n;
+  while(left > 0) {
+    if(heap.empty()) return {}; // not coverable
+    std::pop_heap(heap.begin(), heap.end());
+    Entry e = heap.back();
+    heap.pop_back();
+    const std::size_t i = sets.size() - e.second;
+    e.first = (sets[i] & uncovered).count();
+    if(e.first == 0) continue;
+    if(!heap.empty() && e < heap.front()) { // stale: back in the heap under its true gain
+      heap.push_back(e);
+      std::push_heap(heap.begin(), heap.end());
+      continue;
     }
-    if(best == sets.size()) return {}; // not coverable
-    chosen.push_back(best);
-    uncovered -= sets[best];
+    chosen.push_back(i);
+    uncovered -= sets[i];
+    left -= e.first;
   }
   return chosen;
 }
@@ -227,6 +250,38 @@ T weight_on(const std::vector<T>& w, const Bitset& u)
   for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) t += w[i];
   return t;
 }
+
+// The same sums over many sets, eight elements at a time: for every byte of the universe, the
+// weights of its 256 subsets (for scans of a whole family).
+template <class T>
+class Byte_weights
+{
+public:
+  explicit Byte_weights(const std::vector<T>& w) : m_table(((w.size() + 7) / 8) * 256, T(0))
+  {
+    for(std::size_t b = 0; b < m_table.size() / 256; ++b)
+      for(unsigned v = 1; v < 256; ++v) {
+        const std::size_t e = 8 * b + static_cast<std::size_t>(__builtin_ctz(v));
+        m_table[256 * b + v] = m_table[256 * b + (v & (v - 1))] + (e < w.size() ? w[e] : T(0));
+      }
+  }
+
+  T operator()(const Bitset& u) const
+  {
+    m_blocks.clear();
+    boost::to_block_range(u, std::back_inserter(m_blocks));
+    T t = 0;
+    const T* row = m_table.data();
+    for(std::uint64_t x : m_blocks) {
+      for(int k = 0; k < 8 && row < m_table.data() + m_table.size(); ++k, row += 256) t += row[(x >> (8 * k)) & 0xff];
+    }
+    return t;
+  }
+
+private:
+  std::vector<T> m_table;
+  mutable std::vector<std::uint64_t> m_blocks;
+};
 
 struct Integer_dual
 {
@@ -262,8 +317,23 @@ inline Integer_dual scaled_dual(const std::vector<double>& y, const std::vector<
   for(std::size_t i = 0; i < y.size(); ++i)
     if(y[i] > 0) d.num[i] = static_cast<std::int64_t>(std::floor(std::ldexp((std::min)(y[i], 1.0), 40)));
   d.den = unit;
-  for(const Bitset& s : sets) d.den = (std::max)(d.den, d.weight(s));
+  const Byte_weights<std::int64_t> weight(d.num);
+  for(const Bitset& s : sets) d.den = (std::max)(d.den, weight(s));
   return d;
+}
+
+// y made feasible element by element: y_i divided by the largest load y(S) of a set S holding i (if
+// above 1), so that every set's load is at most 1 (then `scaled_dual` makes it exact). Far better
+// than dividing all of y by the largest load when only some sets are overloaded. `load`: y(S) per set.
+inline std::vector<double> repaired_dual(const std::vector<double>& y, const std::vector<Bitset>& sets, const std::vector<double>& load)
+{
+  std::vector<double> worst(y.size(), 1.0);
+  for(std::size_t s = 0; s < sets.size(); ++s)
+    if(load[s] > 1)
+      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i)) worst[i] = (std::max)(worst[i], load[s]);
+  std::vector<double> r(y.size());
+  for(std::size_t i = 0; i < y.size(); ++i) r[i] = y[i] / worst[i];
+  return r;
 }
 
 #ifdef CGAL_USE_GLPK
@@ -291,11 +361,13 @@ inline bool packing_lp(std::size_t n, const std::vector<Bitset>& sets, const std
 // constraints added (and those with slack dropped), until none is violated; the solution is then
 // made exactly feasible for every set (scaled_dual). A GLPK run over all the constraints at once is
 // far slower (measured: 87 s against 1.9 s for the 27,833 sets on 647 contacts of the 256-edge random star).
-// When the deadline passes between two rounds, the last solution is scaled to feasibility: still a
-// proven bound, maybe weaker.
+// When the deadline passes between two rounds, the best of the solutions so far, each repaired to
+// feasibility (`repaired_dual`), is returned: still a proven bound, maybe weaker.
 inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, Integer_dual& dual,
-                              std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max())
+                              std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
+                              bool* converged = nullptr)
 {
+  if(converged) *converged = false;
   std::vector<std::size_t> rows;
   std::vector<char> in_rows(sets.size(), 0);
   {
@@ -308,17 +380,32 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
     for(std::size_t i = 0; i < n; ++i)
       if(largest[i] < sets.size() && !in_rows[largest[i]]) { in_rows[largest[i]] = 1; rows.push_back(largest[i]); }
   }
-  std::vector<double> y;
+  std::vector<double> y, load(sets.size());
   const std::size_t batch = (std::max)(n, std::size_t(100));
+  bool have_dual = false;
+  const Bitset all = Bitset(n).set();
+  auto keep_if_better = [&](Integer_dual&& d) {
+    if(!have_dual || static_cast<long double>(d.weight(all)) / d.den > static_cast<long double>(dual.weight(all)) / dual.den) dual = std::move(d);
+    have_dual = true;
+  };
+  auto round_start = std::chrono::steady_clock::now();
   for(std::size_t round = 0;; ++round) {
-    if(!packing_lp(n, sets, rows, y)) return false;
+    if(!packing_lp(n, sets, rows, y)) return have_dual;
     std::vector<std::pair<double, std::size_t>> violated;
-    for(std::size_t s = 0; s < sets.size(); ++s) {
-      if(in_rows[s]) continue;
-      const double t = weight_on(y, sets[s]);
-      if(t > 1 + 1e-9) violated.push_back({t, s});
+    {
+      const Byte_weights<double> weight(y);
+      for(std::size_t s = 0; s < sets.size(); ++s) {
+        load[s] = weight(sets[s]);
+        if(!in_rows[s] && load[s] > 1 + 1e-9) violated.push_back({load[s], s});
+      }
     }
-    if(violated.empty() || std::chrono::steady_clock::now() > deadline) break;
+    if(violated.empty()) break;
+    // not yet feasible: the solution repaired is a certificate, maybe the one returned at the deadline
+    keep_if_better(scaled_dual(repaired_dual(y, sets, load), sets));
+    // no new round when the last one would not fit in the time left (GLPK cannot be interrupted)
+    const auto now = std::chrono::steady_clock::now();
+    if(now > deadline || deadline - now < now - round_start) return true;
+    round_start = now;
     if(violated.size() > batch) {
       std::nth_element(violated.begin(), violated.begin() + batch, violated.end(), std::greater<std::pair<double, std::size_t>>());
       violated.resize(batch);
@@ -329,14 +416,15 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
     if(round < 30 && rows.size() > 2 * n) {
       std::vector<std::size_t> binding;
       for(std::size_t r : rows) {
-        if(weight_on(y, sets[r]) > 1 - 1e-7) binding.push_back(r);
+        if(load[r] > 1 - 1e-7) binding.push_back(r);
         else in_rows[r] = 0;
       }
       rows.swap(binding);
     }
     for(const auto& v : violated) { in_rows[v.second] = 1; rows.push_back(v.second); }
   }
-  dual = scaled_dual(y, sets);
+  keep_if_better(scaled_dual(y, sets));
+  if(converged) *converged = true;
   return true;
 }
 #endif
@@ -345,26 +433,46 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
 class Branch_and_bound
 {
 public:
+  // `seconds`: for the search, from the end of the set-up; nothing goes on past `hard_deadline` (a
+  // set-up stopped by it leaves `run()` nothing to search: it returns false)
   Branch_and_bound(std::size_t n, const std::vector<Bitset>& sets, std::vector<std::size_t> incumbent,
-                   std::size_t root_lower_bound, double seconds, const Integer_dual* dual = nullptr)
-    : m_n(n), m_sets(sets), m_best(std::move(incumbent)), m_root_lb(root_lower_bound), m_dual(dual),
-      m_deadline(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                   std::chrono::duration<double>(seconds)))
+                   std::size_t root_lower_bound, double seconds, const Integer_dual* dual = nullptr,
+                   std::chrono::steady_clock::time_point hard_deadline = std::chrono::steady_clock::time_point::max())
+    : m_n(n), m_sets(sets), m_best(std::move(incumbent)), m_root_lb(root_lower_bound), m_dual(dual)
   {
     CGAL_precondition(sets.size() < (std::size_t(1) << 32));
+    // per element, the sets holding it: counted, then filled (word by word: the families can hold
+    // hundreds of millions of memberships)
+    std::vector<std::size_t> count(n, 0);
+    std::vector<std::uint64_t> blocks;
+    auto for_each_element = [&](const Bitset& b, auto f) {
+      blocks.clear();
+      boost::to_block_range(b, std::back_inserter(blocks));
+      for(std::size_t w = 0; w < blocks.size(); ++w)
+        for(std::uint64_t x = blocks[w]; x != 0; x &= x - 1) f(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x)));
+    };
+    // (on the largest families this takes seconds: the time limit stops it too, and the search)
+    auto out_of_time = [&](std::size_t s) {
+      if((s & 4095) == 4095 && std::chrono::steady_clock::now() > hard_deadline) m_incomplete = true;
+      return m_incomplete;
+    };
+    for(std::size_t s = 0; s < sets.size() && !out_of_time(s); ++s) for_each_element(sets[s], [&](std::size_t i) { ++count[i]; });
     m_containing.resize(n);
-    for(std::size_t i = 0; i < n; ++i) m_containing[i].reserve(64);
-    for(std::size_t s = 0; s < sets.size(); ++s)
-      for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i))
-        m_containing[i].push_back(static_cast<std::uint32_t>(s));
-    // set by set (each read once, the n x n bits stay in cache), not contact by contact
-    m_cocoverable.assign(n, Bitset(n));
-    for(const Bitset& s : sets)
-      for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) m_cocoverable[i] |= s;
+    for(std::size_t i = 0; i < n && !m_incomplete; ++i) m_containing[i].reserve(count[i]);
+    for(std::size_t s = 0; s < sets.size() && !out_of_time(s); ++s)
+      for_each_element(sets[s], [&](std::size_t i) { m_containing[i].push_back(static_cast<std::uint32_t>(s)); });
+    if(m_incomplete) {
+      m_containing.clear();
+      return;
+    }
+    m_cocoverable.resize(n); // built when first needed (only for elements tried as independent)
     m_rarest_first.resize(n);
     std::iota(m_rarest_first.begin(), m_rarest_first.end(), std::size_t(0));
     std::stable_sort(m_rarest_first.begin(), m_rarest_first.end(),
                      [&](std::size_t a, std::size_t b) { return m_containing[a].size() < m_containing[b].size(); });
+    const auto now = std::chrono::steady_clock::now();
+    m_deadline = (hard_deadline - now < std::chrono::duration<double>(seconds)) ? hard_deadline
+               : now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
   }
 
   // A new search on the same sets (their indexes are kept): a root bound, a time limit and a dual.
@@ -382,6 +490,10 @@ public:
   bool run()
   {
     if(m_best.size() <= m_root_lb) return true;
+    if(m_incomplete) { // the set-up ran out of time
+      m_timed_out = true;
+      return false;
+    }
     Bitset uncovered(m_n);
     uncovered.set();
     std::vector<std::size_t> chosen;
@@ -420,23 +532,35 @@ private:
 
   // A lower bound on the sets needed to cover `u`: elements no two of which share a set (tried
   // rarest first, where independent elements are likeliest).
-  std::size_t independent(const Bitset& u) const
+  std::size_t independent(const Bitset& u)
   {
     Bitset blocked(m_n);
     std::size_t count = 0;
     for(std::size_t i : m_rarest_first) {
       if(!u[i] || blocked[i]) continue;
       ++count;
-      blocked |= m_cocoverable[i];
+      blocked |= cocoverable(i);
     }
     return count;
+  }
+
+  // the elements sharing a set with i
+  const Bitset& cocoverable(std::size_t i)
+  {
+    Bitset& b = m_cocoverable[i];
+    if(b.empty()) {
+      b.resize(m_n);
+      for(std::uint32_t s : m_containing[i]) b |= m_sets[s];
+    }
+    return b;
   }
 
   // `parent`: the dual of the parent node (feasible here too: fewer elements), null without a dual
   void search(const Bitset& uncovered, std::vector<std::size_t>& chosen, const std::vector<std::int64_t>* parent = nullptr)
   {
     if(m_timed_out) return;
-    if((++m_nodes & 15) == 0 && std::chrono::steady_clock::now() > m_deadline) { m_timed_out = true; return; }
+    ++m_nodes; // a node may take long on large families: the clock is read at every one
+    if(std::chrono::steady_clock::now() > m_deadline) { m_timed_out = true; return; }
     if(uncovered.none()) {
       if(chosen.size() < m_best.size()) m_best = chosen;
       return;
@@ -514,7 +638,7 @@ private:
   std::size_t m_n;
   const std::vector<Bitset>& m_sets;
   std::vector<std::vector<std::uint32_t>> m_containing; // per element, the sets holding it
-  std::vector<Bitset> m_cocoverable;
+  std::vector<Bitset> m_cocoverable; // per element, empty until `cocoverable()` builds it
   std::vector<std::size_t> m_rarest_first;
   std::vector<std::size_t> m_best;
   std::size_t m_root_lb;
@@ -523,6 +647,7 @@ private:
   std::chrono::steady_clock::time_point m_deadline;
   std::size_t m_nodes = 0;
   bool m_timed_out = false;
+  bool m_incomplete = false; // the set-up was stopped by the time limit: no search
 };
 
 } // namespace internal
@@ -561,7 +686,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(options.time_limit_seconds));
     const double t = elapsed();
-    if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, dual, deadline)) {
+    if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, dual, deadline, &r.lp_converged)) {
       r.dual = dual.exact();
       r.has_lp = true;
       r.lp_bound = dual_bound(r.dual);
@@ -573,7 +698,12 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     r.seconds_lp = elapsed() - t;
 #endif
   };
-  if(options.solver == Solver::lp || (options.solver == Solver::exact && options.always_lp)) run_lp();
+  // on very large families the search's set-up alone takes seconds (its per-element lists hold
+  // every membership): the LP comes first there
+  std::size_t memberships = 0;
+  for(const Bitset& s : sets) memberships += s.count();
+  const bool large = memberships > options.lp_first_memberships;
+  if(options.solver == Solver::lp || (options.solver == Solver::exact && (options.always_lp || large))) run_lp();
   if(r.has_lp) r.solver = "greedy+lp";
   if(r.lower_bound >= r.cover.size()) { // the bounds already prove the greedy cover optimal
     r.solver += r.has_lp && r.lp_bound >= r.cover.size() ? " (optimal by the LP dual)"
@@ -585,13 +715,18 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   }
   if(options.solver == Solver::exact) {
     auto seconds_left = [&] { return options.time_limit_seconds - elapsed(); };
+    if(seconds_left() <= 0) { // the LP used the time (very large families: the search's set-up costs seconds)
+      r.timed_out = true;
+      return r;
+    }
     // a short search first: most geometric covers are settled by it, without an LP
     const double quick = r.has_lp ? seconds_left() : (std::min)(options.quick_search_seconds, seconds_left());
-    internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick, dual.empty() ? nullptr : &dual);
+    const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(options.time_limit_seconds));
+    internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick, dual.empty() ? nullptr : &dual, deadline);
     bool finished = bnb.run();
     r.cover = bnb.best();
     r.nodes = bnb.nodes();
-    r.solver = "branch-and-bound";
     if(!finished && !r.has_lp) {
       // then the LP bound, and the search again with the dual bounding every node, for the time left
       run_lp();
@@ -610,7 +745,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
       r.lower_bound = r.cover.size();
       r.seconds_to_bound = elapsed();
     }
-    if(r.has_lp) r.solver += "+lp";
+    r.solver = std::string(r.nodes > 0 ? "branch-and-bound" : "greedy") + (r.has_lp ? "+lp" : "");
   }
   return r;
 }
