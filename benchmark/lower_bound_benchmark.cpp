@@ -49,10 +49,11 @@ double peak_mib()
 }
 
 SLB::Lower_bound_2<K> run(const SLB::Interlocked_pair_2<K>& pair, SLB::Vertex_model model, std::size_t k, double limit,
-                          SLB::Candidate_engine engine = SLB::Candidate_engine::line_walk)
+                          SLB::Candidate_engine engine = SLB::Candidate_engine::line_walk, bool local_dominance = true)
 {
   SLB::Lower_bound_options o;
   o.engine = engine;
+  o.local_dominance = local_dominance;
   o.vertex_model = model;
   o.points_per_edge = k;
   o.cover.time_limit_seconds = limit;
@@ -76,13 +77,15 @@ std::string row(const std::string& name, const SLB::Interlocked_pair_2<K>& pair,
 {
   const auto r = run(pair, model, k, 600);
   const auto a = run(pair, model, k, 600, SLB::Candidate_engine::cone_arrangement);
+  // the distinct sets of all candidates (the default run drops most non-maximal ones before counting)
+  const auto all = run(pair, model, k, 600, SLB::Candidate_engine::line_walk, false);
   const bool same = a.lower_bound == r.lower_bound && sorted_sets(a.maximal_sets) == sorted_sets(r.maximal_sets);
   char buf[640];
   std::snprintf(buf, sizeof buf, "| %s | %zu | %s | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %.3f | %zu | %zu | %.3f | %s |",
                 name.c_str(), pair.atomic().size(), SLB::to_string(r.vertex_model), r.points_per_edge, r.contacts.size(),
-                r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
+                r.lines, r.arrangement_vertices, all.distinct_sets, r.maximal_sets.size(), r.lower_bound,
                 r.cover.optimal ? "yes" : "no", r.seconds_total, a.arrangement_vertices, a.maximal_sets.size(),
-                a.seconds_total, same ? "yes" : "NO");
+                a.seconds_total, same && all.maximal_sets.size() == r.maximal_sets.size() ? "yes" : "NO");
   return buf;
 }
 
@@ -141,12 +144,12 @@ int scaling(int n, unsigned seed, double limit)
   const SLB::Interlocked_pair_2<K> pair(random_star(n, seed));
   const auto r = run(pair, SLB::Vertex_model::strong, 3, limit);
   const char* kind = r.cover.optimal ? "exact"
-                     : (r.cover.has_lp && r.lower_bound == r.cover.lp_bound) ? "LP dual"
+                     : (r.cover.has_lp && r.lower_bound == r.cover.lp_bound) ? (r.cover.lp_converged ? "LP dual" : "LP dual (rounds stopped)")
                      : (r.lower_bound == r.cover.independent.size()) ? "independent contacts" : "greedy/H(d)";
   // the bound was proven once the cover engine had it: everything before the cover, plus its time to the bound
   const double proven_at = r.seconds_total - r.seconds_cover + r.cover.seconds_to_bound;
   std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n", n,
-              r.contacts.size(), r.lines, r.arrangement_vertices, r.distinct_sets, r.maximal_sets.size(), r.lower_bound,
+              r.contacts.size(), r.lines, r.arrangement_vertices, r.candidate_motions, r.maximal_sets.size(), r.lower_bound,
               r.cover.cover.size(), kind, r.cover.timed_out ? "yes" : "no", r.seconds_arrangement + r.seconds_candidates,
               r.cover.seconds_lp, proven_at, r.seconds_cover, r.seconds_total, peak_mib());
   return 0;
@@ -171,9 +174,16 @@ int methods(int n, unsigned seed)
     same = same && sorted_sets(family.first.sets) == sorted_sets(r.maximal_sets);
     vertices.push_back(family.second ? family.second : vertex_count_hint);
   };
+  typedef SLB::Normal_line_walk_2<K>::Candidate Candidate;
   time_family([&] {
-    SLB::Normal_line_walk_2<K> w(contacts); // as compute_lower_bound_2 runs it: keys, motions of the maximal sets only
-    typedef SLB::Normal_line_walk_2<K>::Candidate Candidate;
+    SLB::Normal_line_walk_2<K> w(contacts); // as compute_lower_bound_2 runs it: keys, local dominance test
+    auto f = SLB::maximal_family_of<K, Candidate>(
+      contacts.size(), [&](auto g) { w.for_each_keyed_candidate(g, true); }, [&](const Candidate& c) { return w.motion(c); },
+      w.local_test_is_complete());
+    return std::make_pair(std::move(f), w.number_of_vertices());
+  }, 0);
+  time_family([&] {
+    SLB::Normal_line_walk_2<K> w(contacts); // every candidate through the global dominance filter
     auto f = SLB::maximal_family_of<K, Candidate>(
       contacts.size(), [&](auto g) { w.for_each_keyed_candidate(g); }, [&](const Candidate& c) { return w.motion(c); });
     return std::make_pair(std::move(f), w.number_of_vertices());
@@ -194,11 +204,11 @@ int methods(int n, unsigned seed)
       return std::make_pair(std::move(f), std::size_t(0));
     }, 0);
   std::printf("| %d | %zu | %zu | %zu |", n, contacts.size(), r.maximal_sets.size(), r.lower_bound);
-  for(std::size_t i = 0; i < 4; ++i) {
+  for(std::size_t i = 0; i < 5; ++i) {
     if(i < secs.size()) std::printf(" %.3f |", secs[i]);
     else std::printf(" - |");
   }
-  std::printf(" %zu | %zu | %s | %.3f | %.3f |\n", vertices[0], vertices[2], same ? "yes" : "NO", r.seconds_cover, r.seconds_total);
+  std::printf(" %zu | %zu | %s | %.3f | %.3f |\n", vertices[0], vertices[3], same ? "yes" : "NO", r.seconds_cover, r.seconds_total);
   return same ? 0 : 3;
 }
 

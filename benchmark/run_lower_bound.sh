@@ -18,12 +18,13 @@ out=benchmark/RESULTS-lower-bound.md
   echo "## Graphical against algebraic by size: random star-shaped polygons in ice (seed 1), strong model, K = 3"
   echo
   echo "Seconds of each candidate engine from the contact points to the maximal sets (arrangement construction"
-  echo "included): lines and arrangement are the graphical method, cones and pairs (the paper's Algorithm 2, only up"
-  echo "to 128 edges) the algebraic one. The set cover does not depend on the engine: solved once (cover s, time"
-  echo "limit 60 s), total s is the whole run with the default engine (lines)."
+  echo "included): lines (the default: the line walk with its local dominance test), lines with the global"
+  echo "dominance filter instead, and arrangement are the graphical method, cones and pairs (the paper's"
+  echo "Algorithm 2, only up to 128 edges) the algebraic one. The set cover does not depend on the engine: solved"
+  echo "once (cover s, time limit 60 s), total s is the whole run with the default engine (lines)."
   echo
-  echo "| edges | contacts | maximal sets | lower bound | lines s | arrangement s | cones s | pairs s | plane vertices | sphere vertices | same sets | cover s | total s |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| edges | contacts | maximal sets | lower bound | lines s | lines, global filter s | arrangement s | cones s | pairs s | plane vertices | sphere vertices | same sets | cover s | total s |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   for n in 16 32 64 128 256; do
     build/bin/lower_bound_benchmark methods "$n" 1
   done
@@ -39,11 +40,19 @@ out=benchmark/RESULTS-lower-bound.md
   echo "smallest cover found (the minimum when exact). 'bound proven at s': from the start until the lower"
   echo "bound had its final value (the search may go on to the time limit for a smaller cover or a proof)."
   echo
-  echo "| edges | contacts | normal lines | arrangement vertices | distinct sets | maximal sets | lower bound | best cover | proven by | cover timed out | candidates s | LP s | bound proven at s | cover s | total s | peak MiB |"
+  echo "| edges | contacts | normal lines | arrangement vertices | candidate motions | maximal sets | lower bound | best cover | proven by | cover timed out | candidates s | LP s | bound proven at s | cover s | total s | peak MiB |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   n=16
   while [ "$n" -le "$max" ]; do
     build/bin/lower_bound_benchmark scaling "$n" 1 60
     n=$((n * 2))
   done
+  if [ "$max" -ge 1024 ]; then
+    echo
+    echo "The 1024-edge star again with a cover time limit of 45 s, so that the whole run stays within 60 s:"
+    echo
+    echo "| edges | contacts | normal lines | arrangement vertices | candidate motions | maximal sets | lower bound | best cover | proven by | cover timed out | candidates s | LP s | bound proven at s | cover s | total s | peak MiB |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    build/bin/lower_bound_benchmark scaling 1024 1 45
+  fi
 } | tee "$out"

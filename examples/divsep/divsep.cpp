@@ -295,8 +295,7 @@ int command_lower_bound(const std::vector<std::string>& args)
             << "method: " << r.method << " (engine " << SLB::to_string(r.engine) << "), vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
             << "contact points: " << r.contacts.size() << ", normal lines: " << r.lines
             << ", arrangement vertices: " << r.arrangement_vertices << "\n"
-            << "candidate motions: " << r.candidate_motions << ", distinct sets: " << r.distinct_sets
-            << ", maximal sets: " << r.maximal_sets.size() << "\n"
+            << "candidate motions: " << r.candidate_motions << ", maximal sets: " << r.maximal_sets.size() << "\n"
             << "lower bound: " << r.lower_bound << (r.cover.optimal ? " (exact minimum cover" : " (proven bound, cover not proven minimum")
             << ", solver " << r.cover.solver << (r.cover.timed_out ? ", time limit reached" : "") << ")\n"
             << "bounds: exact " << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "-")

@@ -369,6 +369,24 @@ TEST_CASE("set cover: lazy greedy, byte-table sums, repaired duals, the LP-first
   }
 }
 
+TEST_CASE("set cover: the exact dual check", "[set-cover][certificate]")
+{
+  typedef CGAL::Exact_rational Q;
+  std::vector<SLB::Bitset> sets(2, SLB::Bitset(3));
+  sets[0][0] = sets[0][2] = true;
+  sets[1][1] = true;
+  std::vector<Q> y = {Q(1) / Q(3), Q(1), Q(2) / Q(3)}; // both sums exactly 1
+  CHECK(SC::is_dual_feasible(sets, y));
+  Q tiny(1);
+  for(int i = 0; i < 30; ++i) tiny /= Q(10);
+  y[2] += tiny; // 1 + 10^-30
+  CHECK_FALSE(SC::is_dual_feasible(sets, y));
+  CHECK_FALSE(SC::is_dual_feasible(sets, {Q(-1), Q(0), Q(0)}));
+  CHECK_FALSE(SC::is_dual_feasible(sets, {Q(0), Q(0)})); // element 2 has no y
+  CHECK_FALSE(SC::is_dual_feasible(sets, {}));
+  CHECK(SC::is_dual_feasible({}, {}));
+}
+
 TEST_CASE("set cover: the time limit returns a proven bound", "[set-cover]")
 {
   // a random instance whose LP bound is below the optimum, so that the search needs many nodes

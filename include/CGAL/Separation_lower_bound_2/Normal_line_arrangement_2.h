@@ -504,7 +504,7 @@ public:
       c.sign = -1;
       if(!skip || !skip[1]) f(static_cast<const Candidate&>(c), state.cw());
     };
-    if(!maximal_only || !m_any_crossing) {
+    if(!maximal_only || !local_test_applies()) {
       walk_lines([&](std::size_t k, std::uint64_t key, bool first_line, const internal::Feasibility_state<K>& state) {
         if(!first_line) return; // a vertex is reported from the first of its lines only
         ++m_vertices;
@@ -575,8 +575,9 @@ public:
   }
 
   /// True when, with `maximal_only`, `for_each_keyed_candidate()` reports maximal sets only: no
-  /// convex contact (an *or* of two normals), and some two normal lines cross.
-  bool local_test_is_complete() const { return m_any_crossing && !m_convex_contacts; }
+  /// convex contact (an *or* of two normals), some two normal lines cross, and fewer than 2^15
+  /// distinct lines (beyond, the local test is not run: its union-find numbers every pair of lines).
+  bool local_test_is_complete() const { return local_test_applies() && !m_convex_contacts; }
 
   /// Candidate motions examined by the last `for_each_keyed_candidate()` (both senses at every
   /// vertex, and the extra candidates), whether reported or not.
@@ -584,6 +585,9 @@ public:
 
 private:
   typedef internal::Exact_value_t<typename K::FT> ET; // for Epeck: the rationals behind the lazy numbers
+
+  // The local test needs vertices, and numbers a node for each sense of each pair of lines (32 bits)
+  bool local_test_applies() const { return m_any_crossing && m_lines < (std::size_t(1) << 15); }
 
   // Walks every distinct line, calling vertex(k, key, first_line, state) at each vertex along
   // line k in order (key: the vertex's two lowest lines, line << 33 | other line << 1; first_line:

@@ -156,14 +156,17 @@ inline bool is_cover(std::size_t n, const std::vector<Bitset>& sets, const std::
 /// at least sum(y) sets (LP duality), so ceil(sum(y)) is a lower bound.
 inline bool is_dual_feasible(const std::vector<Bitset>& sets, const std::vector<CGAL::Exact_rational>& y)
 {
-  for(const auto& v : y)
-    if(v < 0) return false;
+  std::vector<std::size_t> support; // the elements with y > 0: only they add to the sums
+  for(std::size_t i = 0; i < y.size(); ++i) {
+    if(y[i] < 0) return false;
+    if(y[i] > 0) support.push_back(i);
+  }
   for(const Bitset& s : sets) {
+    if(s.size() > y.size() && (y.empty() ? s.find_first() : s.find_next(y.size() - 1)) != Bitset::npos)
+      return false; // an element without y
     CGAL::Exact_rational t(0);
-    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) {
-      if(i >= y.size()) return false;
-      t += y[i];
-    }
+    for(std::size_t i : support)
+      if(i < s.size() && s[i]) t += y[i];
     if(t > 1) return false;
   }
   return true;
