@@ -466,6 +466,7 @@ public:
       for_each_element(sets[s], [&](std::size_t i) { m_containing[i].push_back(static_cast<std::uint32_t>(s)); });
     if(m_incomplete) {
       m_containing.clear();
+      m_deadline = hard_deadline;
       return;
     }
     m_cocoverable.resize(n); // built when first needed (only for elements tried as independent)
