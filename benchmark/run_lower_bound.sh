@@ -12,6 +12,8 @@ out=benchmark/RESULTS-lower-bound.md
   echo "Columns up to 'seconds': the graphical method (Normal_line_walk_2). The 'algebraic' columns: the same"
   echo "instance by the linear-algebraic method (Twist_cone_arrangement_2, vertices on the sphere), and whether"
   echo "both found the same maximal sets and the same bound. Seconds: whole computation to the certified bound."
+  echo "'distinct sets': of all candidate motions, from a run without the line walk's local dominance test"
+  echo "(which drops most non-maximal sets before they are counted)."
   echo
   build/bin/lower_bound_benchmark table examples/data
   echo
