@@ -178,14 +178,12 @@ void for_each_translation_candidate(const std::vector<Contact_point_2<K>>& conta
     for(std::size_t j = 0; j < c.normals.size(); ++j) sign.push_back(0);
   Feasibility_state<K> state(contacts, first);
   for(const auto& d : dirs) {
+    const Motion_2<K> m = Motion_2<K>::translation(d.second);
     std::size_t k = 0;
     for(const auto& c : contacts)
-      for(const auto& n : c.normals) { // sign of n . d, a filtered predicate
-        const CGAL::Angle a = CGAL::angle(n, d.second);
-        sign[k++] = a == CGAL::ACUTE ? 1 : (a == CGAL::RIGHT ? 0 : -1);
-      }
+      for(const auto& n : c.normals) sign[k++] = static_cast<signed char>(constraint_sign<K>(c.point, n, m));
     for(std::size_t i = 0; i < contacts.size(); ++i) state.update(i, sign);
-    f(Motion_2<K>::translation(d.second), state.ccw());
+    f(m, state.ccw());
   }
 }
 
@@ -509,7 +507,7 @@ public:
         if(!first_line) return; // a vertex is reported from the first of its lines only
         ++m_vertices;
         report_vertex(k, key, state, nullptr);
-      }, []() {});
+      }, [](std::size_t) {});
       report_extras(nullptr);
       return;
     }
@@ -536,9 +534,9 @@ public:
     }
     // neighbours along each line: the vertices' sets in order, the ends' sets kept for the translations
     Bitset previous[2], first_set[2];
-    std::size_t previous_node = 0, first_node = 0, line = 0;
+    std::size_t previous_node = 0, first_node = 0;
     bool on_line = false;
-    walk_lines([&](std::size_t k, std::uint64_t key, bool, const internal::Feasibility_state<K>& state) {
+    walk_lines([&](std::size_t, std::uint64_t key, bool, const internal::Feasibility_state<K>& state) {
       const std::size_t v = node_of(key);
       const Bitset* here[2] = {&state.ccw(), &state.cw()};
       closure.compare(v, *here[0], v + 1, *here[1]);
@@ -550,8 +548,7 @@ public:
       if(!on_line) first_node = v;
       previous_node = v;
       on_line = true;
-      line = k;
-    }, [&]() {
+    }, [&](std::size_t line) {
       // where the line leaves the plane: its ends, either sense, meet the tangent translations and
       // each other (the other sense comes back from the opposite end)
       for(int t : {1, -1}) {
@@ -570,7 +567,7 @@ public:
       if(!first_line) return;
       ++m_vertices;
       report_vertex(k, key, state, skipped.data() + node_of(key));
-    }, []() {});
+    }, [](std::size_t) {});
     report_extras(&skipped);
   }
 
@@ -591,7 +588,7 @@ private:
 
   // Walks every distinct line, calling vertex(k, key, first_line, state) at each vertex along
   // line k in order (key: the vertex's two lowest lines, line << 33 | other line << 1; first_line:
-  // k is the lower; state: the feasible sets there) and end_line() after each line with vertices.
+  // k is the lower; state: the feasible sets there) and end_line(k) after each line with vertices.
   template <class Vertex, class End_line>
   void walk_lines(Vertex vertex, End_line end_line) const
   {
@@ -688,7 +685,7 @@ private:
         }
         vertex(k, (std::uint64_t(low) << 33) | (std::uint64_t(second) << 1), low == k, static_cast<const internal::Feasibility_state<K>&>(state));
       }
-      end_line();
+      end_line(k);
     }
   }
 
@@ -823,11 +820,9 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
     if(enumerated_sets_are_maximal) { kept.push_back(i); continue; }
     const std::uint64_t* s = words(i);
     std::size_t rare = number_of_contacts;
-    for(std::size_t w = 0; w < W; ++w)
-      for(std::uint64_t x = s[w]; x != 0; x &= x - 1) {
-        const std::size_t e = w * 64 + static_cast<std::size_t>(__builtin_ctzll(x));
-        if(rare == number_of_contacts || kept_with[e].size() < kept_with[rare].size()) rare = e;
-      }
+    Set_cover::internal::for_each_bit(s, W, [&](std::size_t e) {
+      if(rare == number_of_contacts || kept_with[e].size() < kept_with[rare].size()) rare = e;
+    });
     bool dominated = false;
     for(std::uint32_t k : kept_with[rare]) {
       const std::uint64_t* t = kept_words.data() + std::size_t(k) * W;
@@ -839,8 +834,7 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
     const std::uint32_t k = static_cast<std::uint32_t>(kept.size());
     kept.push_back(i);
     kept_words.insert(kept_words.end(), s, s + W);
-    for(std::size_t w = 0; w < W; ++w)
-      for(std::uint64_t x = s[w]; x != 0; x &= x - 1) kept_with[w * 64 + static_cast<std::size_t>(__builtin_ctzll(x))].push_back(k);
+    Set_cover::internal::for_each_bit(s, W, [&](std::size_t e) { kept_with[e].push_back(k); });
   }
   for(std::size_t i : kept) {
     Bitset b(words(i), words(i) + W);

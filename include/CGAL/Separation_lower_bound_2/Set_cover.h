@@ -242,6 +242,14 @@ inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bi
 
 namespace internal {
 
+// f(i) for every bit i set in the W words at `words` (bit i: word i / 64, bit i % 64)
+template <class F>
+void for_each_bit(const std::uint64_t* words, std::size_t W, F f)
+{
+  for(std::size_t w = 0; w < W; ++w)
+    for(std::uint64_t x = words[w]; x != 0; x &= x - 1) f(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x)));
+}
+
 // A dual of the cover LP scaled to exact integers: y_i = num[i] / den, with sum_{i in S} num[i] <= den
 // for every set S (checked exactly in integers), so every cover has at least sum(num) / den sets, and
 // at least ceil(sum_{i in U} num[i] / den) sets to cover a subset U.
@@ -451,8 +459,7 @@ public:
     auto for_each_element = [&](const Bitset& b, auto f) {
       blocks.clear();
       boost::to_block_range(b, std::back_inserter(blocks));
-      for(std::size_t w = 0; w < blocks.size(); ++w)
-        for(std::uint64_t x = blocks[w]; x != 0; x &= x - 1) f(w * 64 + static_cast<std::size_t>(__builtin_ctzll(x)));
+      for_each_bit(blocks.data(), blocks.size(), f);
     };
     // (on the largest families this takes seconds: the time limit stops it too, and the search)
     auto out_of_time = [&](std::size_t s) {
