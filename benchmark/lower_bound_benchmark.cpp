@@ -144,6 +144,7 @@ int scaling(int n, unsigned seed, double limit)
   const SLB::Interlocked_pair_2<K> pair(random_star(n, seed));
   const auto r = run(pair, SLB::Vertex_model::strong, 3, limit);
   const char* kind = r.cover.optimal ? "exact"
+                     : (r.cover.search_bound > 0 && r.lower_bound == r.cover.search_bound) ? "search levels"
                      : (r.cover.has_lp && r.lower_bound == r.cover.lp_bound) ? (r.cover.lp_converged ? "LP dual" : "LP dual (rounds stopped)")
                      : (r.lower_bound == r.cover.independent.size()) ? "independent contacts" : "greedy/H(d)";
   // the bound was proven once the cover engine had it: everything before the cover, plus its time to the bound

@@ -300,6 +300,7 @@ int command_lower_bound(const std::vector<std::string>& args)
             << ", solver " << r.cover.solver << (r.cover.timed_out ? ", time limit reached" : "") << ")\n"
             << "bounds: exact " << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "-")
             << ", lp_dual " << (r.cover.has_lp ? std::to_string(r.cover.lp_bound) : "-")
+            << ", search " << (r.cover.search_bound ? std::to_string(r.cover.search_bound) : "-")
             << ", independent contacts " << r.cover.independent.size() << ", greedy_over_H " << r.cover.greedy_over_H
             << " (greedy cover " << r.cover.greedy_size << ")\n";
   for(std::size_t i = 0; i < r.cover.cover.size(); ++i) {

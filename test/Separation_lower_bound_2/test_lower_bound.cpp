@@ -269,6 +269,76 @@ TEST_CASE("set cover: the exact solver matches exhaustive search; bounds are val
   }
 }
 
+TEST_CASE("set cover: the search by levels proves each level it finishes", "[set-cover]")
+{
+  // sparse random instances, whose LP bound is often more than one below the optimum
+  std::mt19937 rng(5);
+  for(int trial = 0; trial < 120; ++trial) {
+    const std::size_t n = 10 + trial % 9, m = 12 + trial % 7;
+    std::uniform_int_distribution<std::size_t> element(0, n - 1);
+    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+    for(auto& s : sets)
+      for(int j = 0; j < 3 + trial % 2; ++j) s[element(rng)] = true;
+    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+    const std::size_t opt = exhaustive_minimum(n, sets);
+    INFO("trial " << trial << ", optimum " << opt);
+    SC::internal::Integer_dual dual;
+#ifdef CGAL_USE_GLPK
+    REQUIRE(SC::internal::certified_lp_dual(n, sets, dual));
+#endif
+    // level t, from the greedy cover, with and without the dual: finds a cover of at most t sets
+    // exactly when t >= the optimum, and finishes either way
+    const SC::internal::Integer_dual* duals[] = {nullptr, &dual};
+    for(const SC::internal::Integer_dual* d : duals) {
+      if(d && d->empty()) continue;
+      for(std::size_t t = 0; t <= opt + 1; ++t) {
+        INFO("level " << t << (d ? ", with the dual" : ""));
+        const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
+        SC::internal::Branch_and_bound bnb(n, sets, greedy, 0, 60, d);
+        REQUIRE(bnb.run(t));
+        CHECK(SC::is_cover(n, sets, bnb.best()));
+        CHECK((bnb.best().size() <= t) == (t >= opt || greedy.size() <= t));
+        if(t < opt) CHECK(bnb.best().size() == greedy.size()); // covers of more than t sets are not searched
+      }
+    }
+    // solve() without the quick search: the LP, then the levels
+    SC::Options o;
+    o.quick_search_seconds = 0;
+    const SC::Result r = SC::solve(n, sets, o);
+    CHECK(r.optimal);
+    CHECK(r.cover.size() == opt);
+    CHECK(r.search_bound <= opt);
+    if(r.search_bound > 0) CHECK(r.search_bound > r.lp_bound);
+  }
+  // An integrality gap of q - 2: the nonzero vectors u of GF(2)^q, the sets {u : u.v = 1}, one
+  // per nonzero v. Each set holds 2^(q-1) of the 2^q - 1 elements, so the LP bound is
+  // ceil((2^q - 1) / 2^(q-1)) = 2; sets of v_1..v_k cover everything iff only u = 0 is orthogonal
+  // to every v_i, i.e. the v_i span GF(2)^q: the optimum is q (checked exhaustively for q = 4).
+  for(std::size_t q = 4; q <= 5; ++q) {
+    INFO("GF(2)^" << q);
+    const std::size_t n = (std::size_t(1) << q) - 1;
+    std::vector<SLB::Bitset> sets(n, SLB::Bitset(n));
+    for(std::size_t v = 1; v <= n; ++v)
+      for(std::size_t u = 1; u <= n; ++u) sets[v - 1][u - 1] = __builtin_popcountll(u & v) % 2 == 1;
+    if(q == 4) REQUIRE(exhaustive_minimum(n, sets) == q);
+    SC::Options o;
+    o.quick_search_seconds = 0; // the LP, then the levels
+    const SC::Result r = SC::solve(n, sets, o);
+    CHECK(r.optimal);
+    CHECK(r.cover.size() == q);
+    if(SC::has_lp_solver()) {
+      CHECK(r.lp_bound == 2);
+      CHECK(r.search_bound == q - 1); // levels 2 .. q - 2 finished without a cover; the last found one of q
+    }
+    // the levels one by one: none below q finds a cover
+    for(std::size_t t = 1; t < q; ++t) {
+      SC::internal::Branch_and_bound bnb(n, sets, SC::greedy_cover(n, sets), 0, 60);
+      CHECK(bnb.run(t));
+      CHECK(bnb.best().size() > t);
+    }
+  }
+}
+
 TEST_CASE("set cover: the LP by row generation has the value of the LP over every set", "[set-cover][lp]")
 {
   if(!SC::has_lp_solver()) return;
@@ -437,6 +507,10 @@ TEST_CASE("certificates: the checker accepts real results and rejects tampered o
     bad.cover.independent.clear();
     bad.lower_bound = r.cover.cover.size();
     CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not justified"));
+    bad.cover.search_bound = bad.lower_bound; // ... unless the search's levels proved it
+    CHECK(SLB::check_lower_bound_2(bad).empty());
+    bad.cover.search_bound = r.cover.cover.size() + 1; // a search bound above a cover
+    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("search's bound exceeds"));
   }
   if(SC::has_lp_solver()) {
     SLB::Lower_bound_options o;
@@ -473,7 +547,13 @@ TEST_CASE("lower-bound JSON carries the certificate", "[lower-bound][json]")
   CHECK_THAT(j, Catch::Contains("\"format\": \"divsep-lower-bound-1\""));
   CHECK_THAT(j, Catch::Contains("\"lower_bound\": " + std::to_string(r.lower_bound)));
   CHECK_THAT(j, Catch::Contains("\"type\":\"rotation\"") || Catch::Contains("\"type\":\"translation\""));
+  CHECK_THAT(j, Catch::Contains("\"search\": null")); // settled by the quick search: no level proved anything
   CHECK(std::count(j.begin(), j.end(), '{') == std::count(j.begin(), j.end(), '}'));
+  auto levels = r; // a bound proven by the search's levels is written out
+  levels.cover.search_bound = 2;
+  std::ostringstream os2;
+  SLB::write_lower_bound_json(os2, levels);
+  CHECK_THAT(os2.str(), Catch::Contains("\"search\": 2,"));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -79,8 +79,8 @@ struct Options
 
 /*!
 The answer. `lower_bound` is always proven: the optimum when `optimal`, else the
-best of the certified LP bound, the independent elements and greedy / H(d). `cover` is the best cover found
-(an optimum when `optimal`).
+best of the certified LP bound, the independent elements, greedy / H(d) and the bound proven by the
+search's finished levels (`search_bound`). `cover` is the best cover found (an optimum when `optimal`).
 */
 struct Result
 {
@@ -97,6 +97,9 @@ struct Result
   /// the time limit stopped it and `dual` is the best of its rounds' solutions, repaired to feasibility
   bool lp_converged = false;
   std::vector<CGAL::Exact_rational> dual; ///< exact y >= 0 with sum over every set <= 1 (when has_lp)
+  /// proven by the search with the LP dual, level by level (see `solve()`): no cover of fewer sets
+  /// exists (0 when no level ended). Like `optimal`, a result of the search, not a certificate.
+  std::size_t search_bound = 0;
   std::size_t nodes = 0;              ///< branch-and-bound nodes
   std::string solver;                 ///< what produced the cover and the proof
   double seconds_lp = 0;              ///< spent solving and certifying the LP
@@ -497,9 +500,12 @@ public:
     m_timed_out = false;
   }
 
-  // Returns true if the search finished (the incumbent is optimal).
-  bool run()
+  // Returns true if the search finished: the incumbent is optimal, or, with a `target`, the
+  // incumbent has at most `target` sets or there is no cover of `target` sets or fewer.
+  static constexpr std::size_t no_target = std::numeric_limits<std::size_t>::max();
+  bool run(std::size_t target = no_target)
   {
+    m_target = target < m_best.size() ? target : no_target;
     if(m_best.size() <= m_root_lb) return true;
     if(m_incomplete) { // the set-up ran out of time
       m_timed_out = true;
@@ -577,8 +583,8 @@ private:
       return;
     }
     // sets that may still be added for a better cover than the incumbent
-    if(m_best.size() <= chosen.size() + 1) return;
-    const std::size_t budget = m_best.size() - 1 - chosen.size();
+    if(bar() <= chosen.size() + 1) return;
+    const std::size_t budget = bar() - 1 - chosen.size();
     // branch on the uncovered element with the fewest sets containing it
     std::size_t pick = m_n;
     for(std::size_t i : m_rarest_first)
@@ -641,10 +647,13 @@ private:
       chosen.push_back(k.first);
       search(uncovered - k.second, chosen, m_dual ? &y : nullptr);
       chosen.pop_back();
-      if(m_timed_out || m_best.size() <= m_root_lb) return;
-      if(m_best.size() <= chosen.size() + 1) return; // the incumbent improved to the point of pruning here
+      if(m_timed_out || m_best.size() <= m_root_lb || (m_target != no_target && m_best.size() <= m_target)) return;
+      if(bar() <= chosen.size() + 1) return; // the incumbent improved to the point of pruning here
     }
   }
+
+  // the covers searched have fewer sets than this
+  std::size_t bar() const { return m_target < m_best.size() ? m_target + 1 : m_best.size(); }
 
   std::size_t m_n;
   const std::vector<Bitset>& m_sets;
@@ -653,6 +662,7 @@ private:
   std::vector<std::size_t> m_rarest_first;
   std::vector<std::size_t> m_best;
   std::size_t m_root_lb;
+  std::size_t m_target = no_target; // covers of more sets are not searched
   const Integer_dual* m_dual;
   std::vector<std::int64_t> m_load; // per set: the weight of the node's dual on its uncovered elements
   std::chrono::steady_clock::time_point m_deadline;
@@ -675,6 +685,14 @@ inline bool has_lp_solver()
 
 /*!
 Solves minimum set cover over `sets` on the universe {0, ..., n-1}.
+
+With `Solver::exact`: the greedy cover, the independent elements and greedy / H(d); a short
+branch and bound (`Options::quick_search_seconds`); if it does not finish, the certified LP
+bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent,
+level by level: level t searches only for covers of at most t sets, from t = the proven lower
+bound up; a level that ends without a cover proves the bound t + 1 (`Result::search_bound`), and
+the last level, t = best - 1, is the search for a better cover. When the time limit stops a level,
+the bound proven so far is returned.
 \pre every element is in some set.
 */
 inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Options& options = Options())
@@ -735,19 +753,42 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(options.time_limit_seconds));
     internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick, dual.empty() ? nullptr : &dual, deadline);
-    bool finished = bnb.run();
-    r.cover = bnb.best();
-    r.nodes = bnb.nodes();
+    auto collect = [&](bool finished) {
+      r.cover = bnb.best();
+      r.nodes += bnb.nodes();
+      return finished;
+    };
+    // With the dual, the search goes level by level: level t searches only for covers of t sets
+    // or fewer, and one that ends without finding any proves the bound t + 1 (the LP bound is
+    // often more than one below the optimum; each lower level is searched far faster than the
+    // last, t = best - 1, the search for a better cover). The lower levels have half the time
+    // left; a level stopped by it leaves the rest to the search for a better cover.
+    auto by_levels = [&] {
+      const auto levels_end = std::chrono::steady_clock::now() +
+                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds_left() / 2));
+      for(std::size_t t = r.lower_bound; t + 1 < r.cover.size(); ++t) {
+        bnb.restart(r.lower_bound, std::chrono::duration<double>(levels_end - std::chrono::steady_clock::now()).count(), &dual);
+        if(!collect(bnb.run(t))) break;
+        if(r.cover.size() <= t) return true; // found at level t: optimal, the levels below are done
+        r.lower_bound = r.search_bound = t + 1;
+        r.seconds_to_bound = elapsed();
+      }
+      if(r.lower_bound >= r.cover.size()) return true;
+      if(seconds_left() <= 0) return false;
+      bnb.restart(r.lower_bound, seconds_left(), &dual);
+      return collect(bnb.run());
+    };
+    bool finished = r.has_lp ? by_levels() : collect(bnb.run());
     if(!finished && !r.has_lp) {
       // then the LP bound, and the search again with the dual bounding every node, for the time left
       run_lp();
       if(r.lower_bound >= r.cover.size()) {
         finished = true;
+      } else if(!dual.empty()) {
+        finished = by_levels(); // from the quick search's incumbent
       } else if(seconds_left() > 0) {
-        bnb.restart(r.lower_bound, seconds_left(), dual.empty() ? nullptr : &dual); // from the quick search's incumbent
-        finished = bnb.run();
-        r.cover = bnb.best();
-        r.nodes += bnb.nodes();
+        bnb.restart(r.lower_bound, seconds_left(), nullptr);
+        finished = collect(bnb.run());
       }
     }
     r.timed_out = !finished;

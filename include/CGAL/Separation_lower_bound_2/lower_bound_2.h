@@ -211,8 +211,10 @@ returns an empty string when it is valid, otherwise the first problem found:
 - the cover's sets are maximal sets and cover every contact;
 - `lower_bound` is at most the cover size and is justified: by optimality, by an
   exactly feasible LP dual (y >= 0, sum over every maximal set <= 1, ceil(sum y)
-  >= the claimed LP bound), by contacts no two of which share a maximal set, or by
-  ceil(greedy / H(d)) recomputed.
+  >= the claimed LP bound), by contacts no two of which share a maximal set, by
+  ceil(greedy / H(d)) recomputed, or by the search's finished levels
+  (`Set_cover::Result::search_bound`: like optimality, a result of the branch and
+  bound, which this function does not re-run).
 */
 template <class K>
 std::string check_lower_bound_2(const Lower_bound_2<K>& r)
@@ -249,7 +251,10 @@ std::string check_lower_bound_2(const Lower_bound_2<K>& r)
       return "the LP dual certificate is not feasible";
     justified = (std::max)(justified, Set_cover::dual_bound(r.cover.dual));
   }
-  if(r.lower_bound > justified) return "the lower bound is not justified by the LP dual, independent contacts or greedy / H(d)";
+  if(r.cover.search_bound > r.cover.cover.size()) return "the search's bound exceeds the size of a cover";
+  justified = (std::max)(justified, r.cover.search_bound);
+  if(r.lower_bound > justified)
+    return "the lower bound is not justified by the LP dual, independent contacts, greedy / H(d) or the search's levels";
   return "";
 }
 

@@ -74,7 +74,8 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
     os << (i ? "," : "") << "\n      " << motion_set(r, r.cover.cover[i]);
   os << "\n    ]\n  },\n  \"lower_bound\": " << r.lower_bound << ",\n  \"bounds\": {\"exact\": "
      << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "null") << ", \"lp_dual\": "
-     << (r.cover.has_lp ? std::to_string(r.cover.lp_bound) : "null") << ", \"greedy_over_H\": " << r.cover.greedy_over_H
+     << (r.cover.has_lp ? std::to_string(r.cover.lp_bound) : "null") << ", \"search\": "
+     << (r.cover.search_bound ? std::to_string(r.cover.search_bound) : "null") << ", \"greedy_over_H\": " << r.cover.greedy_over_H
      << ", \"independent_contacts\": " << r.cover.independent.size() << ", \"greedy_cover\": " << r.cover.greedy_size << "}";
   os << ",\n  \"independent_contacts\": " << ids(r.cover.independent);
   if(r.cover.has_lp) {
