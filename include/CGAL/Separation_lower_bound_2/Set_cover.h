@@ -538,7 +538,10 @@ private:
     for(std::size_t i : m_rarest_first) {
       if(!u[i]) continue;
       std::int64_t slack = den;
-      for(std::size_t s : m_containing[i]) slack = (std::min)(slack, den - m_load[s]);
+      for(std::size_t s : m_containing[i]) {
+        slack = (std::min)(slack, den - m_load[s]);
+        if(slack <= 0) break; // a tight set: i stays (most elements, after the parent's ascent)
+      }
       if(slack <= 0) continue;
       y[i] += slack;
       total += slack;
