@@ -500,9 +500,11 @@ public:
     m_timed_out = false;
   }
 
-  // Returns true if the search finished: the incumbent is optimal, or, with a `target`, the
-  // incumbent has at most `target` sets or there is no cover of `target` sets or fewer.
   static constexpr std::size_t no_target = std::numeric_limits<std::size_t>::max();
+
+  // Returns true if the search finished: the incumbent is optimal, or, with a `target` below the
+  // incumbent's size, the incumbent has at most `target` sets or there is no cover of `target`
+  // sets or fewer (covers of more sets are then not searched).
   bool run(std::size_t target = no_target)
   {
     m_target = target < m_best.size() ? target : no_target;
