@@ -288,12 +288,12 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
 #endif
     // level t, from the greedy cover, with and without the dual: finds a cover of at most t sets
     // exactly when t >= the optimum, and finishes either way
+    const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
     const SC::internal::Integer_dual* duals[] = {nullptr, &dual};
     for(const SC::internal::Integer_dual* d : duals) {
       if(d && d->empty()) continue;
       for(std::size_t t = 0; t <= opt + 1; ++t) {
         INFO("level " << t << (d ? ", with the dual" : ""));
-        const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
         SC::internal::Branch_and_bound bnb(n, sets, greedy, 0, 60, d);
         REQUIRE(bnb.run(t));
         CHECK(SC::is_cover(n, sets, bnb.best()));
@@ -331,8 +331,9 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
       CHECK(r.search_bound == q - 1); // levels 2 .. q - 2 finished without a cover; the last found one of q
     }
     // the levels one by one: none below q finds a cover
+    const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
     for(std::size_t t = 1; t < q; ++t) {
-      SC::internal::Branch_and_bound bnb(n, sets, SC::greedy_cover(n, sets), 0, 60);
+      SC::internal::Branch_and_bound bnb(n, sets, greedy, 0, 60);
       CHECK(bnb.run(t));
       CHECK(bnb.best().size() > t);
     }

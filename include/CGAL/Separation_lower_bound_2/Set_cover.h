@@ -715,10 +715,10 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.lower_bound = (std::max)(r.lower_bound, r.independent.size());
   r.seconds_to_bound = elapsed();
   internal::Integer_dual dual;
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(options.time_limit_seconds));
   auto run_lp = [&] {
 #ifdef CGAL_USE_GLPK
-    const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(options.time_limit_seconds));
     const double t = elapsed();
     if(n > 0 && sets.size() <= options.lp_max_sets && internal::certified_lp_dual(n, sets, dual, deadline, &r.lp_converged)) {
       r.dual = dual.exact();
@@ -755,8 +755,6 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     }
     // a short search first: most geometric covers are settled by it, without an LP
     const double quick = r.has_lp ? seconds_left() : (std::min)(options.quick_search_seconds, seconds_left());
-    const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(options.time_limit_seconds));
     internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick, dual.empty() ? nullptr : &dual, deadline);
     auto collect = [&](bool finished) {
       r.cover = bnb.best();
@@ -769,10 +767,9 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     // last, t = best - 1, the search for a better cover). The lower levels have half the time
     // left; a level stopped by it leaves the rest to the search for a better cover.
     auto by_levels = [&] {
-      const auto levels_end = std::chrono::steady_clock::now() +
-                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds_left() / 2));
+      const double levels_end = elapsed() + seconds_left() / 2; // seconds from the start
       for(std::size_t t = r.lower_bound; t + 1 < r.cover.size(); ++t) {
-        bnb.restart(r.lower_bound, std::chrono::duration<double>(levels_end - std::chrono::steady_clock::now()).count(), &dual);
+        bnb.restart(r.lower_bound, levels_end - elapsed(), &dual);
         if(!collect(bnb.run(t))) break;
         if(r.cover.size() <= t) return true; // found at level t: optimal, the levels below are done
         r.lower_bound = r.search_bound = t + 1;
