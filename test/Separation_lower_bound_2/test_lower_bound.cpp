@@ -273,6 +273,7 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
 {
   // sparse random instances, whose LP bound is often more than one below the optimum
   std::mt19937 rng(5);
+  std::size_t fixed = 0; // sets excluded by reduced-cost fixing, over every search with the dual
   for(int trial = 0; trial < 120; ++trial) {
     const std::size_t n = 10 + trial % 9, m = 12 + trial % 7;
     std::uniform_int_distribution<std::size_t> element(0, n - 1);
@@ -287,19 +288,23 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
     REQUIRE(SC::internal::certified_lp_dual(n, sets, dual));
 #endif
     // level t, from the greedy cover, with and without the dual: finds a cover of at most t sets
-    // exactly when t >= the optimum, and finishes either way
+    // exactly when t >= the optimum, and finishes either way; one search restarted level after
+    // level, as in solve() (the sets a level's nodes excluded are usable again in the next)
     const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
     const SC::internal::Integer_dual* duals[] = {nullptr, &dual};
     for(const SC::internal::Integer_dual* d : duals) {
       if(d && d->empty()) continue;
+      SC::internal::Branch_and_bound bnb(n, sets, greedy, 0, 60, d);
       for(std::size_t t = 0; t <= opt + 1; ++t) {
         INFO("level " << t << (d ? ", with the dual" : ""));
-        SC::internal::Branch_and_bound bnb(n, sets, greedy, 0, 60, d);
+        bnb.restart(0, 60, d);
         REQUIRE(bnb.run(t));
         CHECK(SC::is_cover(n, sets, bnb.best()));
         CHECK((bnb.best().size() <= t) == (t >= opt || greedy.size() <= t));
         if(t < opt) CHECK(bnb.best().size() == greedy.size()); // covers of more than t sets are not searched
       }
+      if(d) fixed += bnb.fixed();
+      else CHECK(bnb.fixed() == 0); // no fixing without a dual
     }
     // solve() without the quick search: the LP, then the levels
     SC::Options o;
@@ -310,6 +315,7 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
     CHECK(r.search_bound <= opt);
     if(r.search_bound > 0) CHECK(r.search_bound > r.lp_bound);
   }
+  if(SC::has_lp_solver()) CHECK(fixed > 0); // the levels above went through reduced-cost fixing
   // An integrality gap of q - 2: the nonzero vectors u of GF(2)^q, the sets {u : u.v = 1}, one
   // per nonzero v. Each set holds 2^(q-1) of the 2^q - 1 elements, so the LP bound is
   // ceil((2^q - 1) / 2^(q-1)) = 2; sets of v_1..v_k cover everything iff only u = 0 is orthogonal

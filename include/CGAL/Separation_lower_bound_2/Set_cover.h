@@ -479,6 +479,7 @@ public:
       m_deadline = hard_deadline;
       return;
     }
+    m_excluded.assign(sets.size(), 0);
     m_cocoverable.resize(n); // built when first needed (only for elements tried as independent)
     m_rarest_first.resize(n);
     std::iota(m_rarest_first.begin(), m_rarest_first.end(), std::size_t(0));
@@ -522,12 +523,15 @@ public:
 
   const std::vector<std::size_t>& best() const { return m_best; }
   std::size_t nodes() const { return m_nodes; }
+  // sets excluded by reduced-cost fixing (`fix()`), summed over the nodes, since the construction
+  std::size_t fixed() const { return m_fixed; }
   bool timed_out() const { return m_timed_out; }
 
 private:
-  // y, feasible for the sets restricted to u, raised element by element (rarest first) by the least
-  // slack of the sets through it (dual ascent, in exact integers): still feasible there. Returns the
-  // weight of y on u, or as soon as it exceeds `limit` (then y is not raised further).
+  // y, feasible for the sets not excluded, restricted to u, raised element by element (rarest first)
+  // by the least slack of those sets through it (dual ascent, in exact integers): still feasible
+  // there. Returns the weight of y on u, or as soon as it exceeds `limit` (then y is not raised
+  // further); `infeasible` when an element of u is in no set left. `m_load`: y's weight on each set.
   std::int64_t ascent(const Bitset& u, std::vector<std::int64_t>& y, std::int64_t limit)
   {
     const std::int64_t den = m_dual->den;
@@ -539,11 +543,13 @@ private:
         for(std::size_t s : m_containing[i]) m_load[s] += y[i];
     for(std::size_t i : m_rarest_first) {
       if(!u[i]) continue;
-      std::int64_t slack = den;
+      std::int64_t slack = infeasible;
       for(std::size_t s : m_containing[i]) {
+        if(m_excluded[s]) continue;
         slack = (std::min)(slack, den - m_load[s]);
         if(slack <= 0) break; // a tight set: i stays (most elements, after the parent's ascent)
       }
+      if(slack == infeasible) return infeasible;
       if(slack <= 0) continue;
       y[i] += slack;
       total += slack;
@@ -551,6 +557,46 @@ private:
     }
     return total;
   }
+
+  static constexpr std::int64_t infeasible = std::numeric_limits<std::int64_t>::max();
+
+  // Reduced-cost fixing. With y the node's dual, W its weight on u (> 0 sets left in the budget b),
+  // a cover of u within the budget holding a set S covers u - S with at most b - 1 other sets, so
+  // W - load(S) <= (b - 1) den: a set with less load than W - b den + den is in no such cover. Those
+  // sets are excluded below this node (`fixed`, for the caller to restore): the children's duals
+  // need not respect them, and then the element of u in the fewest sets left is the one to branch
+  // on (`pick`). Returns false when an element of u is in no set left: no cover within the budget.
+  bool fix(const Bitset& u, std::int64_t weight, std::int64_t allowed, std::size_t& pick, std::vector<std::uint32_t>& fixed)
+  {
+    const std::int64_t threshold = weight - allowed + m_dual->den;
+    if(threshold <= 0) return true; // every set may still be in a cover within the budget
+    for(std::size_t s = 0; s < m_sets.size(); ++s)
+      if(!m_excluded[s] && m_load[s] < threshold) {
+        ++m_excluded[s];
+        fixed.push_back(static_cast<std::uint32_t>(s));
+      }
+    m_fixed += fixed.size();
+    std::size_t fewest = std::numeric_limits<std::size_t>::max();
+    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) {
+      std::size_t count = 0;
+      for(std::uint32_t s : m_containing[i])
+        if(!m_excluded[s] && ++count >= fewest) break;
+      if(count == 0) return false;
+      if(count < fewest) {
+        fewest = count;
+        pick = i;
+      }
+    }
+    return true;
+  }
+
+  // the sets a node excluded, excluded again when it returns
+  struct Restore_excluded
+  {
+    std::vector<std::uint32_t>& excluded;
+    std::vector<std::uint32_t> fixed;
+    ~Restore_excluded() { for(std::uint32_t s : fixed) --excluded[s]; }
+  };
 
   // A lower bound on the sets needed to cover `u`: elements no two of which share a set (tried
   // rarest first, where independent elements are likeliest).
@@ -590,7 +636,8 @@ private:
     // sets that may still be added for a better cover than the incumbent
     if(bar() <= chosen.size() + 1) return;
     const std::size_t budget = bar() - 1 - chosen.size();
-    // branch on the uncovered element with the fewest sets containing it
+    // branch on the uncovered element with the fewest sets containing it (with a dual: the fewest
+    // sets left after the fixing, chosen by `fix()`)
     std::size_t pick = m_n;
     for(std::size_t i : m_rarest_first)
       if(uncovered[i]) { pick = i; break; }
@@ -606,14 +653,17 @@ private:
     }
     if(independent(uncovered) > budget) return;
     // with a dual: its weight on what is uncovered, over den and rounded up, bounds the sets still
-    // needed; the parent's dual is raised here first (a stronger bound, passed on to the children)
+    // needed; the parent's dual is raised here first (a stronger bound, passed on to the children),
+    // then the sets it shows to be in no cover within the budget are excluded below this node
     std::vector<std::int64_t> y;
     std::int64_t weight_left = 0;
     const std::int64_t allowed = m_dual ? static_cast<std::int64_t>(budget) * m_dual->den : 0; // weight > allowed: prune
+    Restore_excluded restore{m_excluded, {}};
     if(m_dual) {
       y = parent ? *parent : m_dual->num;
       weight_left = ascent(uncovered, y, allowed);
       if(weight_left > allowed) return;
+      if(!fix(uncovered, weight_left, allowed, pick, restore.fixed)) return;
     }
     // candidate sets, largest new coverage first (with a dual: most dual weight on `uncovered`
     // first, the sets an optimal LP solution uses, then most elements; a superset on `uncovered`
@@ -627,6 +677,7 @@ private:
     };
     std::vector<Candidate> cands;
     for(std::size_t s : m_containing[pick]) {
+      if(m_excluded[s]) continue;
       Bitset part = m_sets[s] & uncovered;
       const std::int64_t w = m_dual ? weight_on(y, part) : 0;
       cands.push_back({w, part.count(), s, std::move(part)});
@@ -670,8 +721,10 @@ private:
   std::size_t m_target = no_target; // covers of more sets are not searched
   const Integer_dual* m_dual;
   std::vector<std::int64_t> m_load; // per set: the weight of the node's dual on its uncovered elements
+  std::vector<std::uint32_t> m_excluded; // per set: by how many nodes on the path it is excluded (0: usable)
   std::chrono::steady_clock::time_point m_deadline;
   std::size_t m_nodes = 0;
+  std::size_t m_fixed = 0;
   bool m_timed_out = false;
   bool m_incomplete = false; // the set-up was stopped by the time limit: no search
 };
