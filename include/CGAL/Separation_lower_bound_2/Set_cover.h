@@ -590,7 +590,7 @@ private:
     return true;
   }
 
-  // the sets a node excluded, excluded again when it returns
+  // the sets a node excluded, usable again when it returns
   struct Restore_excluded
   {
     std::vector<std::uint32_t>& excluded;
@@ -746,7 +746,9 @@ Solves minimum set cover over `sets` on the universe {0, ..., n-1}.
 
 With `Solver::exact`: the greedy cover, the independent elements and greedy / H(d); a short
 branch and bound (`Options::quick_search_seconds`); if it does not finish, the certified LP
-bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent,
+bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent
+(the sets that dual shows to be in no cover within the node's budget are excluded below the node,
+reduced-cost fixing, and the search branches on the element in the fewest sets left),
 level by level: level t searches only for covers of at most t sets, from t = the proven lower
 bound up; a level that ends without a cover proves the bound t + 1 (`Result::search_bound`), and
 the last level, t = best - 1, is the search for a better cover. When the time limit stops a level,
