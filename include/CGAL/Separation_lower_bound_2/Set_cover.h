@@ -577,7 +577,8 @@ private:
       }
     m_fixed += fixed.size();
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
-    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) {
+    for(std::size_t i : m_rarest_first) { // the rarest first: each count stops at the fewest so far
+      if(!u[i]) continue;
       std::size_t count = 0;
       for(std::uint32_t s : m_containing[i])
         if(!m_excluded[s] && ++count >= fewest) break;
