@@ -637,8 +637,8 @@ private:
     // sets that may still be added for a better cover than the incumbent
     if(bar() <= chosen.size() + 1) return;
     const std::size_t budget = bar() - 1 - chosen.size();
-    // branch on the uncovered element with the fewest sets containing it (with a dual: the fewest
-    // sets left after the fixing, chosen by `fix()`)
+    // branch on the uncovered element with the fewest sets containing it (at a node where the dual
+    // fixes sets: the fewest sets left, chosen by `fix()`)
     std::size_t pick = m_n;
     for(std::size_t i : m_rarest_first)
       if(uncovered[i]) { pick = i; break; }
