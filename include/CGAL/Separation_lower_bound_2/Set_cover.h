@@ -680,17 +680,16 @@ private:
     for(std::size_t s : m_containing[pick]) {
       if(m_excluded[s]) continue;
       Bitset part = m_sets[s] & uncovered;
-      const std::int64_t w = m_dual ? weight_on(y, part) : 0;
+      const std::int64_t w = m_dual ? m_load[s] : 0; // the dual's weight on `part` (ascent())
       cands.push_back({w, part.count(), s, std::move(part)});
     }
     std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
       return a.weight != b.weight ? a.weight > b.weight : a.count > b.count;
     });
-    // with a dual, a set leaving more weight uncovered than the budget after it allows ends the
-    // list (the child's own bound, without building the child; later sets weigh no more)
+    // (with a dual, a set leaving more weight uncovered than the budget after it allows is not
+    // among them: `fix()` excluded it)
     std::vector<std::pair<std::size_t, Bitset>> kept;
     for(Candidate& c : cands) {
-      if(m_dual && weight_left - c.weight > allowed - m_dual->den) break;
       std::pair<std::size_t, Bitset> c_set{c.set, std::move(c.part)};
       bool dominated = false;
       for(std::size_t k = 0; k < kept.size() && k < 64; ++k)
