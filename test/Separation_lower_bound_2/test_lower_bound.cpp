@@ -274,6 +274,7 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
   // sparse random instances, whose LP bound is often more than one below the optimum
   std::mt19937 rng(5);
   std::size_t fixed = 0; // sets excluded by reduced-cost fixing, over every search with the dual
+  std::size_t node_lps = 0, tried = 0; // LPs solved at nodes, and their duals tried at other nodes
   for(int trial = 0; trial < 120; ++trial) {
     const std::size_t n = 10 + trial % 9, m = 12 + trial % 7;
     std::uniform_int_distribution<std::size_t> element(0, n - 1);
@@ -291,12 +292,17 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
     // exactly when t >= the optimum, and finishes either way; one search restarted level after
     // level, as in solve() (the sets a level's nodes excluded are usable again in the next)
     const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
-    const SC::internal::Integer_dual* duals[] = {nullptr, &dual};
-    for(const SC::internal::Integer_dual* d : duals) {
+    // (with the dual also with LPs at the nodes: 1, or 1 to 3 sets chosen, where a node's reused
+    // dual may come from a node whose excluded sets differ, checked before it counts)
+    const SC::internal::Integer_dual* duals[] = {nullptr, &dual, &dual, &dual};
+    const std::size_t lp_depths[] = {0, 0, 1, 3};
+    for(int v = 0; v < 4; ++v) {
+      const SC::internal::Integer_dual* d = duals[v];
       if(d && d->empty()) continue;
       SC::internal::Branch_and_bound bnb(n, sets, greedy, 0, 60, d);
+      bnb.set_node_lp_depth(lp_depths[v]);
       for(std::size_t t = 0; t <= opt + 1; ++t) {
-        INFO("level " << t << (d ? ", with the dual" : ""));
+        INFO("level " << t << (d ? ", with the dual" : "") << ", LPs at nodes with 1 to " << lp_depths[v] << " sets");
         bnb.restart(0, 60, d);
         REQUIRE(bnb.run(t));
         CHECK(SC::is_cover(n, sets, bnb.best()));
@@ -305,6 +311,9 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
       }
       if(d) fixed += bnb.fixed();
       else CHECK(bnb.fixed() == 0); // no fixing without a dual
+      if(lp_depths[v] == 0) CHECK(bnb.node_lps() == 0);
+      node_lps += bnb.node_lps();
+      tried += bnb.node_duals_tried();
     }
     // solve() without the quick search: the LP, then the levels
     SC::Options o;
@@ -315,7 +324,11 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
     CHECK(r.search_bound <= opt);
     if(r.search_bound > 0) CHECK(r.search_bound > r.lp_bound);
   }
-  if(SC::has_lp_solver()) CHECK(fixed > 0); // the levels above went through reduced-cost fixing
+  if(SC::has_lp_solver()) {
+    CHECK(fixed > 0); // the levels above went through reduced-cost fixing
+    CHECK(node_lps > 0); // and through LPs at nodes, whose duals other nodes tried (kept when
+    CHECK(tried > 0);    // still feasible there and as good: the 256-edge benchmark, not here)
+  }
   // An integrality gap of q - 2: the nonzero vectors u of GF(2)^q, the sets {u : u.v = 1}, one
   // per nonzero v. Each set holds 2^(q-1) of the 2^q - 1 elements, so the LP bound is
   // ceil((2^q - 1) / 2^(q-1)) = 2; sets of v_1..v_k cover everything iff only u = 0 is orthogonal

@@ -25,6 +25,7 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -75,6 +76,11 @@ struct Options
   /// The LP is not attempted on families larger than this (each round of the row generation scans
   /// every set); the independent-elements bound and greedy / H(d) remain.
   std::size_t lp_max_sets = 2000000;
+  /// With `Solver::exact` and the LP: the search's nodes with 1 to this many sets chosen solve
+  /// the LP of what they leave uncovered (warm-started, or a sibling's dual reused when it is as
+  /// good), a far stronger bound there than the root's dual raised by ascent; 0: none. (256-edge
+  /// random star, no cover of 18 sets: 25,593 nodes with 12 LPs instead of 761,286 nodes.)
+  std::size_t node_lp_depth = 1;
 };
 
 /*!
@@ -376,14 +382,18 @@ inline bool packing_lp(std::size_t n, const std::vector<Bitset>& sets, const std
 // made exactly feasible for every set (scaled_dual). A GLPK run over all the constraints at once is
 // far slower (measured: 87 s against 1.9 s for the 27,833 sets on 647 contacts of the 256-edge random star).
 // When the deadline passes between two rounds, the best of the solutions so far, each repaired to
-// feasibility (`repaired_dual`), is returned: still a proven bound, maybe weaker.
+// feasibility (`repaired_dual`), is returned: still a proven bound, maybe weaker. `initial`: rows
+// to start from (a warm start: the sets tight for a dual close to the optimum).
 inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, Integer_dual& dual,
                               std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
-                              bool* converged = nullptr)
+                              bool* converged = nullptr, const std::vector<std::size_t>* initial = nullptr)
 {
   if(converged) *converged = false;
   std::vector<std::size_t> rows;
   std::vector<char> in_rows(sets.size(), 0);
+  if(initial)
+    for(std::size_t r : *initial)
+      if(!in_rows[r]) { in_rows[r] = 1; rows.push_back(r); }
   {
     std::vector<std::size_t> largest(n, sets.size()), size_of(n, 0);
     for(std::size_t s = 0; s < sets.size(); ++s) {
@@ -426,8 +436,9 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
     }
     // constraints with slack leave the LP (they may come back): y stays optimal without them
     // (complementary slackness), and GLPK's time grows quickly with the rows; not after 30 rounds,
-    // so that the rounds cannot cycle
-    if(round < 30 && rows.size() > 2 * n) {
+    // so that the rounds cannot cycle, and never from a warm start (`initial`: the rows it gives
+    // are most of those needed; dropping them made the search's LPs cycle for 30 rounds)
+    if(!initial && round < 30 && rows.size() > 2 * n) {
       std::vector<std::size_t> binding;
       for(std::size_t r : rows) {
         if(load[r] > 1 - 1e-7) binding.push_back(r);
@@ -499,9 +510,20 @@ public:
                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
     m_nodes = 0;
     m_timed_out = false;
+    m_node_duals.clear(); // (found for another root bound and dual)
   }
 
   static constexpr std::size_t no_target = std::numeric_limits<std::size_t>::max();
+
+  // With a dual (and GLPK): nodes with 1 to `depth` sets chosen solve the LP of what they leave
+  // uncovered (`node_dual()`); 0: none.
+  void set_node_lp_depth(std::size_t depth) { m_node_lp_depth = depth; }
+  // LPs solved at nodes, over all searches since the construction
+  std::size_t node_lps() const { return m_node_lps; }
+  // nodes where an earlier node's LP dual was tried, and where it was still feasible and kept
+  // instead of a new LP
+  std::size_t node_duals_tried() const { return m_node_duals_tried; }
+  std::size_t node_duals_reused() const { return m_node_duals_reused; }
 
   // Returns true if the search finished: the incumbent is optimal, or, with a `target` below the
   // incumbent's size, the incumbent has at most `target` sets or there is no cover of `target`
@@ -560,6 +582,88 @@ private:
 
   static constexpr std::int64_t infeasible = std::numeric_limits<std::int64_t>::max();
 
+  // true iff m_load (of a dual on u, see ascent()) is at most den on every set not excluded
+  bool loads_feasible() const
+  {
+    for(std::size_t s = 0; s < m_sets.size(); ++s)
+      if(!m_excluded[s] && m_load[s] > m_dual->den) return false;
+    return true;
+  }
+
+  // A node's own dual, stronger than the parent's raised by ascent(): deeper in the tree the
+  // parent's optimum, restricted to fewer elements, is tight on most of them and ascent() cannot
+  // raise it (256-edge random star: 15.998 after the first set, where the LP has 16.528). The LP
+  // of u over the sets not excluded, by certified_lp_dual() warm-started from the sets tight
+  // for y (m_load), made exact in units of den (rounded down: still feasible), in y, and raised by
+  // ascent(). An LP costs tenths of a second there: one of the earlier nodes with as many sets
+  // chosen is tried first (`m_node_duals`, zero outside what it left uncovered; kept if still
+  // feasible, checked exactly), and the LP is solved only when that falls short of what it had
+  // (siblings mostly share their LP optimum: 12 LPs for the 177 children of the root there;
+  // a sibling's dual is always feasible, as the later siblings exclude more sets, not so a
+  // cousin's, deeper than one set).
+  // Returns the weight of y on u as ascent() does; `y` and `m_load` are the best dual's.
+  std::int64_t node_dual(const Bitset& u, std::vector<std::int64_t>& y, std::int64_t weight, std::int64_t limit, std::size_t depth)
+  {
+#ifdef CGAL_USE_GLPK
+    if(m_node_duals.size() <= depth) m_node_duals.resize(depth + 1);
+    Node_dual& cached = m_node_duals[depth];
+    auto take = [&](std::vector<std::int64_t>& z, std::int64_t w) {
+      if(w == infeasible || w <= weight) return false; // (m_load is z's: restored by the caller)
+      y.swap(z);
+      weight = w;
+      return true;
+    };
+    bool best_loads = true; // m_load holds the loads of y
+    if(!cached.y.empty()) {
+      ++m_node_duals_tried;
+      std::vector<std::int64_t> z = cached.y;
+      // (no limit: the loads are needed to check that z is feasible here, before its weight counts)
+      const std::int64_t w = ascent(u, z, infeasible - 1);
+      const bool usable = w != infeasible && loads_feasible();
+      best_loads = usable && take(z, w);
+      if(weight > limit) return weight;
+      if(usable && weight >= cached.weight - m_dual->den / 1000) {
+        ++m_node_duals_reused;
+        if(!best_loads) ascent(u, y, limit);
+        return weight;
+      }
+    }
+    std::vector<std::size_t> index, local(m_n, m_n); // u, numbered
+    for(std::size_t i = u.find_first(); i != Bitset::npos; i = u.find_next(i)) { local[i] = index.size(); index.push_back(i); }
+    if(!best_loads) ascent(u, y, limit);
+    std::unordered_set<Bitset, Bitset_hash> seen;
+    std::vector<Bitset> parts;
+    std::vector<std::size_t> tight;
+    for(std::size_t s = 0; s < m_sets.size(); ++s) {
+      if(m_excluded[s]) continue;
+      Bitset part = m_sets[s] & u;
+      if(part.none() || !seen.insert(part).second) continue;
+      if(m_load[s] >= m_dual->den - (m_dual->den >> 20)) tight.push_back(parts.size());
+      Bitset b(index.size());
+      for(std::size_t i = part.find_first(); i != Bitset::npos; i = part.find_next(i)) b.set(local[i]);
+      parts.push_back(std::move(b));
+    }
+    Integer_dual d;
+    if(!certified_lp_dual(index.size(), parts, d, m_deadline, nullptr, &tight)) return weight;
+    ++m_node_lps;
+    std::vector<std::int64_t> z(m_n, 0);
+    for(std::size_t j = 0; j < index.size(); ++j)
+      z[index[j]] = static_cast<std::int64_t>((static_cast<__int128>(d.num[j]) * m_dual->den) / d.den);
+    const std::int64_t w = ascent(u, z, limit);
+    if(w != infeasible) cached = {z, w};
+    if(!take(z, w)) ascent(u, y, limit);
+#else
+    (void)u; (void)y; (void)limit; (void)depth;
+#endif
+    return weight;
+  }
+
+  struct Node_dual
+  {
+    std::vector<std::int64_t> y; // zero outside the elements its node left uncovered
+    std::int64_t weight = 0;
+  };
+
   // Reduced-cost fixing. With y the node's dual, W its weight on u (> 0 sets left in the budget b),
   // a cover of u within the budget holding a set S covers u - S with at most b - 1 other sets, so
   // W - load(S) <= (b - 1) den: a set with less load than W - b den + den is in no such cover. Those
@@ -591,7 +695,8 @@ private:
     return true;
   }
 
-  // the sets a node excluded, usable again when it returns
+  // the sets a node excluded (by fixing, and its children's sets for their later siblings), usable
+  // again when it returns
   struct Restore_excluded
   {
     std::vector<std::uint32_t>& excluded;
@@ -664,6 +769,10 @@ private:
       y = parent ? *parent : m_dual->num;
       weight_left = ascent(uncovered, y, allowed);
       if(weight_left > allowed) return;
+      if(!chosen.empty() && chosen.size() <= m_node_lp_depth) {
+        weight_left = node_dual(uncovered, y, weight_left, allowed, chosen.size());
+        if(weight_left > allowed) return;
+      }
       if(!fix(uncovered, weight_left, allowed, pick, restore.fixed)) return;
     }
     // candidate sets, largest new coverage first (with a dual: most dual weight on `uncovered`
@@ -699,10 +808,16 @@ private:
           if(c_set.second == kept[k].second) { dominated = true; break; }
       if(!dominated) kept.push_back(std::move(c_set));
     }
+    // the children partition the covers searched here: the k-th child searches those holding its
+    // set and none of the sets of the children before it (excluded below this node once their
+    // search is done; a set dominated on `uncovered` is replaced by the kept one dominating it).
+    // The later children's duals need not respect those sets either.
     for(const auto& k : kept) {
       chosen.push_back(k.first);
       search(uncovered - k.second, chosen, m_dual ? &y : nullptr);
       chosen.pop_back();
+      ++m_excluded[k.first];
+      restore.fixed.push_back(static_cast<std::uint32_t>(k.first));
       if(m_timed_out || m_best.size() <= m_root_lb || (m_target != no_target && m_best.size() <= m_target)) return;
       if(bar() <= chosen.size() + 1) return; // the incumbent improved to the point of pruning here
     }
@@ -725,6 +840,10 @@ private:
   std::chrono::steady_clock::time_point m_deadline;
   std::size_t m_nodes = 0;
   std::size_t m_fixed = 0;
+  std::size_t m_node_lp_depth = 0;
+  std::size_t m_node_lps = 0;
+  std::size_t m_node_duals_tried = 0, m_node_duals_reused = 0;
+  std::vector<Node_dual> m_node_duals; // per number of sets chosen: the last node LP's dual
   bool m_timed_out = false;
   bool m_incomplete = false; // the set-up was stopped by the time limit: no search
 };
@@ -811,6 +930,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     // a short search first: most geometric covers are settled by it, without an LP
     const double quick = r.has_lp ? seconds_left() : (std::min)(options.quick_search_seconds, seconds_left());
     internal::Branch_and_bound bnb(n, sets, r.cover, r.lower_bound, quick, dual.empty() ? nullptr : &dual, deadline);
+    bnb.set_node_lp_depth(options.node_lp_depth);
     auto collect = [&](bool finished) {
       r.cover = bnb.best();
       r.nodes += bnb.nodes();
