@@ -595,18 +595,18 @@ private:
   // raise it (256-edge random star: 15.998 after the first set, where the LP has 16.528). The LP
   // of u over the sets not excluded, by certified_lp_dual() warm-started from the sets tight
   // for y (m_load), made exact in units of den (rounded down: still feasible), in y, and raised by
-  // ascent(). An LP costs tenths of a second there: one of the earlier nodes with as many sets
-  // chosen is tried first (`m_node_duals`, zero outside what it left uncovered; kept if still
-  // feasible, checked exactly), and the LP is solved only when that falls short of what it had
-  // (siblings mostly share their LP optimum: 12 LPs for the 177 children of the root there;
-  // a sibling's dual is always feasible, as the later siblings exclude more sets, not so a
-  // cousin's, deeper than one set).
+  // ascent(). An LP costs tenths of a second there: the duals of the last `node_dual_pool` LPs at
+  // nodes with as many sets chosen are tried first (`m_node_duals`, zero outside what their node
+  // left uncovered; kept if still feasible, checked exactly), and the LP is solved only when each
+  // falls short of what it had (siblings often share their LP optimum: 6 LPs for the 177
+  // children of the root there, 14 with only the last LP's dual tried; a sibling's dual is always
+  // feasible, as the later siblings exclude more sets, not so a cousin's, deeper than one set).
   // Returns the weight of y on u as ascent() does; `y` and `m_load` are the best dual's.
   std::int64_t node_dual(const Bitset& u, std::vector<std::int64_t>& y, std::int64_t weight, std::int64_t limit, std::size_t depth)
   {
 #ifdef CGAL_USE_GLPK
     if(m_node_duals.size() <= depth) m_node_duals.resize(depth + 1);
-    Node_dual& cached = m_node_duals[depth];
+    std::vector<Node_dual>& pool = m_node_duals[depth];
     auto take = [&](std::vector<std::int64_t>& z, std::int64_t w) {
       if(w == infeasible || w <= weight) return false; // (m_load is z's: restored by the caller)
       y.swap(z);
@@ -614,15 +614,15 @@ private:
       return true;
     };
     bool best_loads = true; // m_load holds the loads of y
-    if(!cached.y.empty()) {
+    for(std::size_t k = pool.size(); k-- > 0;) { // the latest first
       ++m_node_duals_tried;
-      std::vector<std::int64_t> z = cached.y;
+      std::vector<std::int64_t> z = pool[k].y;
       // (no limit: the loads are needed to check that z is feasible here, before its weight counts)
       const std::int64_t w = ascent(u, z, infeasible - 1);
       const bool usable = w != infeasible && loads_feasible();
       best_loads = usable && take(z, w);
       if(weight > limit) return weight;
-      if(usable && weight >= cached.weight - m_dual->den / 1000) {
+      if(usable && w >= pool[k].weight - m_dual->den / 1000) {
         ++m_node_duals_reused;
         if(!best_loads) ascent(u, y, limit);
         return weight;
@@ -650,13 +650,18 @@ private:
     for(std::size_t j = 0; j < index.size(); ++j)
       z[index[j]] = static_cast<std::int64_t>((static_cast<__int128>(d.num[j]) * m_dual->den) / d.den);
     const std::int64_t w = ascent(u, z, limit);
-    if(w != infeasible) cached = {z, w};
+    if(w != infeasible) {
+      if(pool.size() == node_dual_pool) pool.erase(pool.begin());
+      pool.push_back({z, w});
+    }
     if(!take(z, w)) ascent(u, y, limit);
 #else
     (void)u; (void)y; (void)limit; (void)depth;
 #endif
     return weight;
   }
+
+  static constexpr std::size_t node_dual_pool = 4;
 
   struct Node_dual
   {
@@ -843,7 +848,7 @@ private:
   std::size_t m_node_lp_depth = 0;
   std::size_t m_node_lps = 0;
   std::size_t m_node_duals_tried = 0, m_node_duals_reused = 0;
-  std::vector<Node_dual> m_node_duals; // per number of sets chosen: the last node LP's dual
+  std::vector<std::vector<Node_dual>> m_node_duals; // per number of sets chosen: the last node LPs' duals
   bool m_timed_out = false;
   bool m_incomplete = false; // the set-up was stopped by the time limit: no search
 };
