@@ -872,7 +872,9 @@ With `Solver::exact`: the greedy cover, the independent elements and greedy / H(
 branch and bound (`Options::quick_search_seconds`); if it does not finish, the certified LP
 bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent
 (the sets that dual shows to be in no cover within the node's budget are excluded below the node,
-reduced-cost fixing, and the search branches on the element in the fewest sets left),
+reduced-cost fixing, and the search branches on the element in the fewest sets left; the
+children of a node partition its covers, and the nodes with up to `Options::node_lp_depth` sets
+chosen solve the LP of what they leave uncovered, or reuse an earlier such LP's dual),
 level by level: level t searches only for covers of at most t sets, from t = the proven lower
 bound up; a level that ends without a cover proves the bound t + 1 (`Result::search_bound`), and
 the last level, t = best - 1, is the search for a better cover. When the time limit stops a level,
