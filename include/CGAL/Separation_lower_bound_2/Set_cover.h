@@ -79,7 +79,8 @@ struct Options
   /// With `Solver::exact` and the LP: the search's nodes with 1 to this many sets chosen solve
   /// the LP of what they leave uncovered (warm-started, or a sibling's dual reused when it is as
   /// good), a far stronger bound there than the root's dual raised by ascent; 0: none. (256-edge
-  /// random star, no cover of 18 sets: 25,593 nodes with 12 LPs instead of 761,286 nodes.)
+  /// random star: the whole solve in 45,240 nodes with 6 LPs, where the level with no cover of
+  /// 18 sets alone took 761,286 nodes without them; see the README.)
   std::size_t node_lp_depth = 1;
 };
 
