@@ -269,6 +269,47 @@ TEST_CASE("set cover: the exact solver matches exhaustive search; bounds are val
   }
 }
 
+TEST_CASE("set cover: LPs at nodes deeper than one set, with duals reused from other nodes", "[set-cover]")
+{
+  // A dual reused from a node whose excluded sets differ (a cousin's) may be infeasible where it
+  // is tried: then it must not count. Random instances (20 to 40 elements, seeded) searched level
+  // by level with LPs at the nodes with up to 6 sets chosen, against the search without any
+  // dual; both levels and answers must agree (without the feasibility check of a reused dual,
+  // seed 1 gives a wrong level here: trial 39, level 7).
+  if(!SC::has_lp_solver()) return;
+  for(unsigned seed : {1u, 3u}) {
+    std::mt19937 rng(seed);
+    std::size_t infeasible = 0, node_lps = 0;
+    for(int trial = 0; trial < 100; ++trial) {
+      const std::size_t n = (seed == 1 ? 20 + trial % 21 : 15 + trial % 16), m = n + n / 2 + trial % 7;
+      std::uniform_int_distribution<std::size_t> element(0, n - 1);
+      std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+      for(auto& s : sets)
+        for(int j = 0; j < 3 + trial % 4; ++j) s[element(rng)] = true;
+      for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+      SC::internal::Integer_dual dual;
+      REQUIRE(SC::internal::certified_lp_dual(n, sets, dual));
+      const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
+      SC::internal::Branch_and_bound reference(n, sets, greedy, 0, 60); // no dual, no LP
+      REQUIRE(reference.run());
+      const std::size_t opt = reference.best().size();
+      SC::internal::Branch_and_bound bnb(n, sets, greedy, 0, 60, &dual);
+      bnb.set_node_lp_depth(seed == 1 ? 6 : 4);
+      for(std::size_t t = 0; t <= opt; ++t) {
+        INFO("seed " << seed << ", trial " << trial << ", optimum " << opt << ", level " << t);
+        bnb.restart(0, 60, &dual);
+        REQUIRE(bnb.run(t));
+        CHECK(SC::is_cover(n, sets, bnb.best()));
+        CHECK((bnb.best().size() <= t) == (t >= opt || greedy.size() <= t));
+      }
+      infeasible += bnb.node_duals_infeasible();
+      node_lps += bnb.node_lps();
+    }
+    CHECK(node_lps > 0);
+    CHECK(infeasible > 0); // the check above had something to reject
+  }
+}
+
 TEST_CASE("set cover: the search by levels proves each level it finishes", "[set-cover]")
 {
   // sparse random instances, whose LP bound is often more than one below the optimum

@@ -524,6 +524,8 @@ public:
   // nodes where an earlier node's LP dual was tried, and where it was still feasible and kept
   // instead of a new LP
   std::size_t node_duals_tried() const { return m_node_duals_tried; }
+  // tried duals that were not feasible at the node (not used there)
+  std::size_t node_duals_infeasible() const { return m_node_duals_infeasible; }
   std::size_t node_duals_reused() const { return m_node_duals_reused; }
 
   // Returns true if the search finished: the incumbent is optimal, or, with a `target` below the
@@ -621,6 +623,7 @@ private:
       // (no limit: the loads are needed to check that z is feasible here, before its weight counts)
       const std::int64_t w = ascent(u, z, infeasible - 1);
       const bool usable = w != infeasible && loads_feasible();
+      if(!usable) ++m_node_duals_infeasible;
       best_loads = usable && take(z, w);
       if(weight > limit) return weight;
       if(usable && w >= pool[k].weight - m_dual->den / 1000) {
@@ -848,7 +851,7 @@ private:
   std::size_t m_fixed = 0;
   std::size_t m_node_lp_depth = 0;
   std::size_t m_node_lps = 0;
-  std::size_t m_node_duals_tried = 0, m_node_duals_reused = 0;
+  std::size_t m_node_duals_tried = 0, m_node_duals_reused = 0, m_node_duals_infeasible = 0;
   std::vector<std::vector<Node_dual>> m_node_duals; // per number of sets chosen: the last node LPs' duals
   bool m_timed_out = false;
   bool m_incomplete = false; // the set-up was stopped by the time limit: no search
