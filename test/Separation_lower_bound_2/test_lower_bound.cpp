@@ -103,6 +103,18 @@ std::size_t exhaustive_minimum(std::size_t n, const std::vector<SLB::Bitset>& se
   return best;
 }
 
+// m sets of k elements drawn uniformly from {0, ..., n-1} (repeats allowed), then element i
+// added to set i % m so that the family covers everything
+std::vector<SLB::Bitset> random_family(std::mt19937& rng, std::size_t n, std::size_t m, std::size_t k)
+{
+  std::uniform_int_distribution<std::size_t> element(0, n - 1);
+  std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+  for(auto& s : sets)
+    for(std::size_t j = 0; j < k; ++j) s[element(rng)] = true;
+  for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true;
+  return sets;
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -282,11 +294,7 @@ TEST_CASE("set cover: LPs at nodes deeper than one set, with duals reused from o
     std::size_t infeasible = 0, node_lps = 0;
     for(int trial = 0; trial < 100; ++trial) {
       const std::size_t n = (seed == 1 ? 20 + trial % 21 : 15 + trial % 16), m = n + n / 2 + trial % 7;
-      std::uniform_int_distribution<std::size_t> element(0, n - 1);
-      std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
-      for(auto& s : sets)
-        for(int j = 0; j < 3 + trial % 4; ++j) s[element(rng)] = true;
-      for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+      const std::vector<SLB::Bitset> sets = random_family(rng, n, m, 3 + trial % 4);
       SC::internal::Integer_dual dual;
       REQUIRE(SC::internal::certified_lp_dual(n, sets, dual));
       const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
@@ -318,11 +326,7 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
   std::size_t node_lps = 0, tried = 0; // LPs solved at nodes, and their duals tried at other nodes
   for(int trial = 0; trial < 120; ++trial) {
     const std::size_t n = 10 + trial % 9, m = 12 + trial % 7;
-    std::uniform_int_distribution<std::size_t> element(0, n - 1);
-    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
-    for(auto& s : sets)
-      for(int j = 0; j < 3 + trial % 2; ++j) s[element(rng)] = true;
-    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+    const std::vector<SLB::Bitset> sets = random_family(rng, n, m, 3 + trial % 2);
     const std::size_t opt = exhaustive_minimum(n, sets);
     INFO("trial " << trial << ", optimum " << opt);
     SC::internal::Integer_dual dual;
@@ -523,11 +527,7 @@ TEST_CASE("set cover: the time limit returns a proven bound", "[set-cover]")
   // a random instance whose LP bound is below the optimum, so that the search needs many nodes
   std::mt19937 rng(11);
   const std::size_t n = 36, m = 60;
-  std::uniform_int_distribution<std::size_t> element(0, n - 1);
-  std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
-  for(std::size_t i = 0; i < m; ++i)
-    for(int j = 0; j < 5; ++j) sets[i][element(rng)] = true;
-  for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true;
+  const std::vector<SLB::Bitset> sets = random_family(rng, n, m, 5);
   SC::Options o;
   o.time_limit_seconds = 60;
   const SC::Result full = SC::solve(n, sets, o);

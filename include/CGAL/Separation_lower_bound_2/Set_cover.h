@@ -521,12 +521,9 @@ public:
   void set_node_lp_depth(std::size_t depth) { m_node_lp_depth = depth; }
   // LPs solved at nodes, over all searches since the construction
   std::size_t node_lps() const { return m_node_lps; }
-  // nodes where an earlier node's LP dual was tried, and where it was still feasible and kept
-  // instead of a new LP
+  // earlier nodes' LP duals tried at a node, and those of them not feasible there (not used)
   std::size_t node_duals_tried() const { return m_node_duals_tried; }
-  // tried duals that were not feasible at the node (not used there)
   std::size_t node_duals_infeasible() const { return m_node_duals_infeasible; }
-  std::size_t node_duals_reused() const { return m_node_duals_reused; }
 
   // Returns true if the search finished: the incumbent is optimal, or, with a `target` below the
   // incumbent's size, the incumbent has at most `target` sets or there is no cover of `target`
@@ -627,7 +624,6 @@ private:
       best_loads = usable && take(z, w);
       if(weight > limit) return weight;
       if(usable && w >= pool[k].weight - m_dual->den / 1000) {
-        ++m_node_duals_reused;
         if(!best_loads) ascent(u, y, limit);
         return weight;
       }
@@ -851,7 +847,7 @@ private:
   std::size_t m_fixed = 0;
   std::size_t m_node_lp_depth = 0;
   std::size_t m_node_lps = 0;
-  std::size_t m_node_duals_tried = 0, m_node_duals_reused = 0, m_node_duals_infeasible = 0;
+  std::size_t m_node_duals_tried = 0, m_node_duals_infeasible = 0;
   std::vector<std::vector<Node_dual>> m_node_duals; // per number of sets chosen: the last node LPs' duals
   bool m_timed_out = false;
   bool m_incomplete = false; // the set-up was stopped by the time limit: no search
