@@ -15,10 +15,33 @@ function(divsep_add_test name source)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer (float-to-integer overflow included), for the
+# programs that take hostile input: the fuzz corpora's replay and the hostile-plan tests. Every
+# report is fatal. The vptr check is off: CGAL 5.5's arrangement iterators downcast their DCEL
+# records (Arrangement_2_iterators.h, line 340), which it reports on every Boolean set operation.
+include(CheckCXXSourceCompiles)
+set(DIVSEP_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
+set(CMAKE_REQUIRED_FLAGS "-fsanitize=address,undefined,float-cast-overflow")
+set(CMAKE_REQUIRED_LINK_OPTIONS "-fsanitize=address,undefined,float-cast-overflow")
+check_cxx_source_compiles("int main() { return 0; }" DIVSEP_HAS_SANITIZERS)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+option(DIVSEP_SANITIZE "Build the hostile-input tests with the sanitizers" ${DIVSEP_HAS_SANITIZERS})
+function(divsep_sanitize target)
+  if(DIVSEP_SANITIZE)
+    # (-Wmaybe-uninitialized: false alarms inside CGAL that only the instrumented build shows)
+    target_compile_options(${target} PRIVATE ${DIVSEP_SANITIZER_FLAGS} -Wno-maybe-uninitialized)
+    target_link_options(${target} PRIVATE ${DIVSEP_SANITIZER_FLAGS})
+  endif()
+endfunction()
+
 divsep_add_test(test_input_model Separation_lower_bound_2/test_input_model.cpp)
 divsep_add_test(test_lower_bound Separation_lower_bound_2/test_lower_bound.cpp)
 divsep_add_test(test_algebraic Separation_lower_bound_2/test_algebraic.cpp)
 divsep_add_test(test_verify Disassembly_planning_2/test_verify.cpp)
+divsep_add_test(test_verify_hostile Disassembly_planning_2/test_verify_hostile.cpp)
+divsep_sanitize(test_verify_hostile)
+add_subdirectory(fuzz)
 
 # --- example programs ---
 add_test(NAME example_contacts_2 COMMAND contacts_2)
@@ -41,6 +64,7 @@ set_tests_properties(example_upper_bound_2 PROPERTIES
 # --- the package: install, then find_package(divsep) from a project of its own ---
 add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
+  "-DGENERATOR=${CMAKE_GENERATOR}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}" "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
 # --- the command line: exit codes and messages ---
@@ -66,7 +90,7 @@ function(divsep_cli_test name code)
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_command.cmake)
 endfunction()
 
-divsep_cli_test(help 0 -DSTDOUT_MATCH=Commands -- --help)
+divsep_cli_test(help 0 "-DSTDOUT_MATCH=Commands.*upper-bound IN.wkt.*4 a limit" -- --help)
 divsep_cli_test(version 0 -DSTDOUT_MATCH=divsep -- --version)
 divsep_cli_test(no_arguments 2 -- )
 divsep_cli_test(unknown_command 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=unknown -- frobnicate)
@@ -167,4 +191,46 @@ foreach(bad touching_self:not.simple bowtie:not.simple two_vertices:fewer.than.3
   list(GET parts 0 file)
   list(GET parts 1 pattern)
   divsep_cli_test(bad_${file} 1 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=${pattern} -- info ${DIVSEP_TEST_DATA}/bad/${file}.wkt)
+endforeach()
+
+# limits: the whole run bounded, nothing proven is exit 4 in one line; long covers summarised
+divsep_cli_test(lower_bound_time_limit_zero 4 "-DSTDERR_MATCH=limit reached: the time limit .--time-limit. stopped the contacts phase.*nothing is proven"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --time-limit 0)
+divsep_cli_test(lower_bound_max_memory_tiny 4 "-DSTDERR_MATCH=the memory limit .--max-memory. stopped"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --max-memory 1)
+divsep_cli_test(lower_bound_bad_max_memory 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=max-memory -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --max-memory 0)
+divsep_cli_test(lower_bound_time_limit_ample 0 "-DSTDOUT_MATCH=lower bound: 3 .exact minimum cover.*certificate: checked exactly"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --time-limit 60 --max-memory 4000 --quiet)
+divsep_cli_test(generate_leaves14 0 "-DEXPECT_FILES=${OUT}/leaves14.wkt" -- generate leaves 14 -o ${OUT}/leaves14.wkt)
+divsep_cli_test(lower_bound_long_cover 0 "-DSTDOUT_MATCH=lower bound: 1[4-9].*  set 10: [^\n]*\n  ... and [0-9]+ more sets .--json lists them all."
+  -- lower-bound ${OUT}/leaves14.wkt)
+set_tests_properties(cli_lower_bound_long_cover PROPERTIES DEPENDS cli_generate_leaves14)
+divsep_cli_test(upper_bound_time_limit_zero 0 "-DSTDOUT_MATCH=paper not tried .--time-limit.; peel not tried .--time-limit..*verified: yes"
+  -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit 0)
+divsep_cli_test(upper_bound_bad_time_limit 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=time-limit -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit -3)
+
+# hostile numbers: coordinates beyond a double's range work or are refused in one line
+set(CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+divsep_cli_test(verify_box_1e400 1 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=do not tile B"
+  -- verify ${PLANS}/triangle_on_triangle.wkt ${CORPUS}/plan/box_corner_1e400.json)
+divsep_cli_test(verify_move_1e30 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${PLANS}/square_under_triangle.wkt ${CORPUS}/plan/move_1e30.json)
+divsep_cli_test(verify_move_1e400 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${PLANS}/square_under_triangle.wkt ${CORPUS}/plan/move_1e400.json)
+divsep_cli_test(verify_part_1e400 1 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=not inside B"
+  -- verify ${PLANS}/square_under_triangle.wkt ${CORPUS}/plan/part_1e400.json)
+divsep_cli_test(info_1e400 0 "-DSTDOUT_MATCH=22 = 20 edge" -- info ${CORPUS}/wkt/cavity_times_1e400.wkt)
+divsep_cli_test(lower_bound_1e400 0 "-DSTDOUT_MATCH=lower bound: 2 .exact" -- lower-bound ${CORPUS}/wkt/cavity_times_1e400.wkt)
+divsep_cli_test(lower_bound_1e-400 0 "-DSTDOUT_MATCH=lower bound: 2 .exact" -- lower-bound ${CORPUS}/wkt/cavity_times_1e-400.wkt)
+divsep_cli_test(upper_bound_1e400 1 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=up to 2.500"
+  -- upper-bound ${CORPUS}/wkt/cavity_times_1e400.wkt)
+divsep_cli_test(upper_bound_mixed_scales 1 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=up to 2.500"
+  -- upper-bound ${CORPUS}/wkt/mixed_scales.wkt)
+divsep_cli_test(upper_bound_1e-400 0 "-DSTDOUT_MATCH=verified: yes" -- upper-bound ${CORPUS}/wkt/cavity_times_1e-400.wkt)
+
+# determinism: two runs write byte-identical JSON, timing fields aside
+foreach(shape cavity dumbbell four_notch spiral mammoth)
+  foreach(command lower-bound upper-bound)
+    add_test(NAME cli_deterministic_${command}_${shape} COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=${DIVSEP}@@${command}@@${DIVSEP_DATA_DIR}/${shape}.wkt" -DJSON=${OUT}/deterministic_${command}_${shape}.json
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_deterministic.cmake)
+  endforeach()
 endforeach()

@@ -11,7 +11,8 @@
 //   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
 //   divsep verify IN.wkt PLAN.json
 //
-// Exit codes: 0 success, 1 invalid input (the message names the problem), 2 usage error.
+// Exit codes: 0 success, 1 invalid input (the message names the problem) or an invalid plan
+// (verify), 2 usage error, 3 internal error, 4 a limit stopped the run before anything was proven.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
@@ -22,6 +23,8 @@
 
 #include <boost/program_options.hpp>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -29,6 +32,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace po = boost::program_options;
 namespace SLB = CGAL::Separation_lower_bound_2;
@@ -45,6 +50,78 @@ struct Usage_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+// A limit of the user's (--time-limit, --max-memory) stopped the run before anything was proven.
+struct Limit_reached : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+typedef std::chrono::steady_clock Clock;
+const Clock::time_point program_start = Clock::now();
+
+double elapsed() { return std::chrono::duration<double>(Clock::now() - program_start).count(); }
+
+// The resident memory of this process in MiB (Linux /proc; 0 where it cannot be read).
+double resident_mib()
+{
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if(!f) return 0;
+  long pages = 0, resident = 0;
+  const int got = std::fscanf(f, "%ld %ld", &pages, &resident);
+  std::fclose(f);
+  return got == 2 ? static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0) : 0;
+}
+
+// Progress on stderr (when it is a terminal and not --quiet, for runs past two seconds, at most
+// twice a second, on one line) and the memory limit, for the library's monitor callbacks.
+class Monitor
+{
+public:
+  Monitor(bool show, double max_mib) : m_show(show && isatty(2)), m_max_mib(max_mib) {}
+
+  // false when the memory limit is reached (then `over_memory()` says so)
+  bool operator()(const char* phase, double fraction)
+  {
+    const double t = elapsed();
+    if(t - m_last < 0.05) return true;
+    m_last = t;
+    if(m_max_mib > 0 && resident_mib() > m_max_mib) {
+      m_over_memory = true;
+      return false;
+    }
+    if(m_show && t > 2 && t - m_shown >= 0.5) {
+      m_shown = t;
+      std::fprintf(stderr, "\rdivsep: %s %3.0f%% (%.1f s)   ", phase, 100 * fraction, t);
+      std::fflush(stderr);
+      m_dirty = true;
+    }
+    return true;
+  }
+
+  void phase(const char* what)
+  {
+    if(m_show && elapsed() > 2) {
+      std::fprintf(stderr, "\rdivsep: %s (%.1f s)             ", what, elapsed());
+      std::fflush(stderr);
+      m_dirty = true;
+    }
+  }
+
+  void done()
+  {
+    if(m_dirty) std::fprintf(stderr, "\r%60s\r", "");
+    m_dirty = false;
+  }
+
+  bool over_memory() const { return m_over_memory; }
+
+private:
+  bool m_show;
+  double m_max_mib;
+  double m_last = -1, m_shown = 0;
+  bool m_dirty = false, m_over_memory = false;
+};
+
 const char* const main_help =
   "divsep: how many pieces must a divisible polygon B be cut into to be separated from an\n"
   "interlocked atomic polygon A? Exact arithmetic throughout.\n"
@@ -56,12 +133,16 @@ const char* const main_help =
   "                         as exact rationals; optional SVG figure and JSON\n"
   "  lower-bound IN.wkt     a proven lower bound on the number of pieces of B, with its\n"
   "                         certificate (cover sets and their motions), checked exactly\n"
+  "  upper-bound IN.wkt     an upper bound: B cut into pieces and a translational disassembly\n"
+  "                         plan that separates them, verified exactly (divsep-plan-1)\n"
   "  generate leaves N      WKT of the paper's Theorem 3 shape with N notches\n"
   "  verify IN.wkt PLAN     checks a disassembly plan (divsep-plan-1) exactly: exit 0 iff valid\n"
   "\n"
   "Input: WKT POLYGON (A; B is the square box around A minus A) or MULTIPOLYGON (A, then B with\n"
   "holes). Decimals are read exactly (0.1 is 1/10); n/d rationals are accepted too.\n"
-  "Exit codes: 0 success, 1 invalid input, 2 usage error.\n";
+  "Exit codes: 0 success; 1 invalid input, or a plan that is not valid (verify); 2 usage error;\n"
+  "3 internal error (a result whose own check fails: please report it); 4 a limit\n"
+  "(--time-limit, --max-memory) stopped the run before anything was proven.\n";
 
 // Parses the options of one command; throws Usage_error for anything po rejects.
 po::variables_map parse(const std::vector<std::string>& args, const po::options_description& visible,
@@ -247,7 +328,10 @@ int command_lower_bound(const std::vector<std::string>& args)
     ("help,h", "this help")
     ("method", po::value<std::string>()->default_value("graphical"), "graphical (normal lines) | algebraic (cones of twists)")
     ("cover", po::value<std::string>()->default_value("exact"), "exact | lp | greedy")
-    ("time-limit", po::value<double>()->default_value(600), "seconds for the exact search; then the best proven bound")
+    ("time-limit", po::value<double>()->default_value(600), "seconds for the whole run, certificate check included: the candidate phase stops "
+                                                              "(nothing proven: exit 4), the cover gets 60% of what is left, then the best proven bound")
+    ("max-memory", po::value<double>(), "MiB of resident memory for the candidate phase; beyond, the run stops (exit 4)")
+    ("quiet,q", "no progress line on stderr (shown only when stderr is a terminal)")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
     ("engine", po::value<std::string>(), "candidates; graphical: lines (default, line by line) | arrangement (CGAL Arrangement_2); "
                                          "algebraic: cones (default, CGAL arrangement on the sphere) | pairs (the paper's null spaces of row pairs, slow)")
@@ -280,16 +364,36 @@ int command_lower_bound(const std::vector<std::string>& args)
   else throw Usage_error("--engine must be lines, arrangement, cones or pairs, not '" + engine + "'");
   if(method != SLB::method_of(o.engine))
     throw Usage_error("--engine " + engine + " belongs to the " + SLB::method_of(o.engine) + " method, not to --method " + method);
-  if(!(o.cover.time_limit_seconds >= 0)) throw Usage_error("--time-limit must be >= 0");
+  if(!(o.cover.time_limit_seconds >= 0) || !(o.cover.time_limit_seconds < 1e9)) throw Usage_error("--time-limit must be >= 0 (and below 1e9)");
+  const double max_memory = vm.count("max-memory") ? vm["max-memory"].as<double>() : 0;
+  if(vm.count("max-memory") && !(max_memory > 0)) throw Usage_error("--max-memory must be positive (MiB)");
+  const Clock::time_point deadline =
+    program_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.cover.time_limit_seconds));
+  o.deadline = deadline;
+  Monitor monitor(vm.count("quiet") == 0, max_memory);
+  o.monitor = [&](const char* phase, double f) { return monitor(phase, f); };
   const std::string input = vm["input"].as<std::string>();
 
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
   std::cerr << "divsep: computing the lower bound of " << input << " ...\n";
-  const SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(pair, o);
-  const std::string problem = SLB::check_lower_bound_2(r);
-  if(!problem.empty()) {
-    std::cerr << "divsep: internal error: the certificate does not check: " << problem << "\n";
+  SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(pair, o);
+  monitor.done();
+  if(!r.complete)
+    throw Limit_reached(std::string(monitor.over_memory() ? "the memory limit (--max-memory)" : "the time limit (--time-limit)") + " stopped the " +
+                        r.stopped_in + " phase after " + std::to_string(elapsed()) + " s, " + std::to_string(r.contacts.size()) +
+                        " contacts: nothing is proven");
+  monitor.phase("checking the certificate");
+  const SLB::Lower_bound_check check = SLB::check_lower_bound_2(r, deadline);
+  monitor.done();
+  if(!check.valid) {
+    if(check.problem.rfind("the time limit", 0) == 0) throw Limit_reached(check.problem + " (" + std::to_string(elapsed()) + " s)");
+    std::cerr << "divsep: internal error: the certificate does not check: " << check.problem << "\n";
     return 3;
+  }
+  if(!check.complete) { // only what the checked contacts prove is claimed
+    r.lower_bound = check.bound;
+    r.cover.optimal = false;
+    r.cover.search_bound = 0;
   }
   std::cout << "instance: " << input << "\n"
             << "method: " << r.method << " (engine " << SLB::to_string(r.engine) << "), vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
@@ -303,19 +407,26 @@ int command_lower_bound(const std::vector<std::string>& args)
             << ", search " << (r.cover.search_bound ? std::to_string(r.cover.search_bound) : "-")
             << ", independent contacts " << r.cover.independent.size() << ", greedy_over_H " << r.cover.greedy_over_H
             << " (greedy cover " << r.cover.greedy_size << ")\n";
-  for(std::size_t i = 0; i < r.cover.cover.size(); ++i) {
+  const std::size_t listed = r.cover.cover.size() > 12 ? 10 : r.cover.cover.size();
+  for(std::size_t i = 0; i < listed; ++i) {
     const auto& m = r.maximal_motions[r.cover.cover[i]];
     std::cout << "  set " << i + 1 << ": " << r.maximal_sets[r.cover.cover[i]].count() << " contacts, ";
     if(m.is_rotation()) std::cout << (m.sign > 0 ? "ccw" : "cw") << " rotation about " << point_text(m.center) << "\n";
     else std::cout << "translation along " << point_text(K::Point_2(m.direction.x(), m.direction.y())) << "\n";
   }
-  std::cout << "certificate: checked exactly\n"
+  if(listed < r.cover.cover.size())
+    std::cout << "  ... and " << r.cover.cover.size() - listed << " more sets (--json lists them all)\n";
+  if(check.complete) std::cout << "certificate: checked exactly\n";
+  else
+    std::cout << "certificate: checked exactly on the " << check.contacts_checked << " contacts the bound rests on (LP dual support, independent contacts) of "
+              << r.contacts.size() << "; the time limit stopped the check of the others, so only that bound is claimed\n";
+  std::cout
             << "seconds: " << r.seconds_total << " (contacts " << r.seconds_contacts << ", arrangement " << r.seconds_arrangement
             << ", candidates " << r.seconds_candidates << ", cover " << r.seconds_cover << ")\n";
   const std::string name = std::filesystem::path(input).filename().string();
   if(vm.count("json")) {
     std::ofstream out = open_output(vm["json"].as<std::string>());
-    SLB::write_lower_bound_json(out, r, vm.count("all-sets") > 0);
+    SLB::write_lower_bound_json(out, r, vm.count("all-sets") > 0, &check);
     std::cout << "json: " << vm["json"].as<std::string>() << "\n";
   }
   if(vm.count("svg")) {
@@ -401,6 +512,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
     ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | best (all; fewest pieces)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
+    ("time-limit", po::value<double>(), "seconds: with --grouping best, no grouping is tried after this (the plan without grouping is always made)")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
   add_instance_options(opts);
   const std::optional<po::variables_map> parsed = parse_with_input(args, opts, "upper-bound");
@@ -420,8 +532,14 @@ int command_upper_bound(const std::vector<std::string>& args)
   else if(grouping == "peel") o.grouping = DP::Grouping::peel;
   else if(grouping == "best") o.grouping = DP::Grouping::best;
   else throw Usage_error("--grouping must be none, paper, peel or best, not '" + grouping + "'");
+  if(vm.count("time-limit")) {
+    const double limit = vm["time-limit"].as<double>();
+    if(!(limit >= 0) || !(limit < 1e9)) throw Usage_error("--time-limit must be >= 0 (and below 1e9)");
+    o.deadline = program_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+  }
   const std::string input = vm["input"].as<std::string>();
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input, margin_of(vm));
+  DP::check_planning_range_2(DP::planning_box_2(pair, o.margin));
   std::cerr << "divsep: planning the disassembly of " << input << " ...\n";
   const DP::Upper_bound_2<K> r = DP::upper_bound_2(pair, o);
   const auto [narrowest, widest] = r.width_range();
@@ -461,6 +579,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     for(const auto& t : r.tried) std::cout << " " << DP::to_string(t.first) << " " << t.second;
     std::cout << ")";
   }
+  for(DP::Grouping g : r.skipped) std::cout << "; " << DP::to_string(g) << " not tried (--time-limit)";
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.seconds << " s)\n"
@@ -540,6 +659,9 @@ int main(int argc, char** argv)
   } catch(const SLB::Invalid_input& e) {
     std::cerr << "divsep: invalid input: " << e.what() << "\n";
     return 1;
+  } catch(const Limit_reached& e) {
+    std::cerr << "divsep: limit reached: " << e.what() << "\n";
+    return 4;
   } catch(const std::length_error& e) {
     std::cerr << "divsep: cannot plan: " << e.what() << "\n";
     return 1;

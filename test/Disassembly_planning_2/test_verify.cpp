@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "../support/plan_verdict.h"
+
 #include "../Separation_lower_bound_2/test_support.h"
 
 #include <sstream>
@@ -47,14 +49,9 @@ Plan slab(std::vector<std::vector<CGAL::Polygon_2<K>>> pieces, std::vector<std::
   return p;
 }
 
-std::string problem(const Plan& p)
-{
-  const DP::Plan_verification v = DP::verify_plan_2(p);
-  CHECK(v.valid == v.problem.empty());
-  return v.problem;
-}
-
 } // namespace
+
+using divsep_test::problem;
 
 TEST_CASE("verifier: valid plans", "[verify]")
 {

@@ -129,7 +129,18 @@ TEST_CASE("parse_exact_number: bad numbers are refused with a message", "[number
   CHECK_THAT(error_of([] { num("1e-99999999999999"); }), Catch::Contains("absurd exponent"));
   CHECK_THAT(error_of([] { num("1e1001"); }), Catch::Contains("out of range"));
   CHECK_THAT(error_of([] { num("1e-1001"); }), Catch::Contains("out of range"));
-  CHECK_THAT(error_of([] { num(std::string(2000, '1')); }), Catch::Contains("longer than"));
+  CHECK_THAT(error_of([] { num(std::string(100001, '1')); }), Catch::Contains("longer than"));
+  // every value within the limits reads back from what the writers make of it
+  for(const char* t : {"1e1000", "-1e-1000", "9.99e999", "1/3", "123456789e-1000"}) {
+    const FT v = num(t);
+    CHECK(num(SLB::to_exact_string(v)) == v);
+    CHECK(num(SLB::to_wkt_number(v)) == v);
+  }
+  FT tiny = 1; // 2^-3000: a finite decimal of 3000 places, beyond the reader's resolution
+  for(int i = 0; i < 3000; ++i) tiny /= 2;
+  REQUIRE(SLB::to_decimal_string(tiny));
+  CHECK_THAT(error_of([&] { num(*SLB::to_decimal_string(tiny)); }), Catch::Contains("out of range"));
+  CHECK(num(SLB::to_wkt_number(tiny)) == tiny);
   CHECK_THAT(error_of([] { num("1/0"); }), Catch::Contains("zero denominator"));
   for(const char* s : {"", "1.2.3", "e5", "1e", "--1", "0x10", "1/", "/2", "1/2/3", ".", "-", "1e+", "12a", "1.5/2"})
     CHECK_FALSE(error_of([&] { num(s); }).empty());

@@ -543,6 +543,86 @@ TEST_CASE("set cover: the time limit returns a proven bound", "[set-cover]")
   if(r.has_lp) CHECK(SC::is_dual_feasible(sets, r.dual));
 }
 
+TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check proves what it checked", "[lower-bound][limits]")
+{
+  const Pair mammoth = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/mammoth.wkt");
+  {
+    SLB::Lower_bound_options o; // a deadline already past: stopped before the candidates
+    o.deadline = std::chrono::steady_clock::now();
+    const auto r = SLB::compute_lower_bound_2(mammoth, o);
+    CHECK_FALSE(r.complete);
+    CHECK(r.stopped_in == "contacts");
+    CHECK(r.lower_bound == 0);
+    CHECK_THAT(SLB::check_lower_bound_2(r), Catch::Contains("nothing is proven"));
+  }
+  {
+    SLB::Lower_bound_options o; // the monitor stops the line walk after ten lines
+    std::size_t calls = 0;
+    double last = -1;
+    bool monotone = true;
+    o.monitor = [&](const char* phase, double f) {
+      if(std::string(phase) != "candidates") return true;
+      monotone = monotone && f >= last && f <= 1;
+      last = f;
+      return ++calls <= 10;
+    };
+    const auto r = SLB::compute_lower_bound_2(mammoth, o);
+    CHECK_FALSE(r.complete);
+    CHECK(r.stopped_in == "candidates");
+    CHECK(calls == 11);
+    CHECK(monotone);
+    CHECK_FALSE(SLB::check_lower_bound_2(r).empty());
+  }
+  {
+    SLB::Lower_bound_options o; // a monitor that never stops changes nothing
+    double last = -1;
+    o.monitor = [&](const char*, double f) { last = f; return true; };
+    const auto r = SLB::compute_lower_bound_2(mammoth, o);
+    CHECK(r.complete);
+    CHECK(last == 1.0);
+    CHECK(r.lower_bound == lower_bound(mammoth).lower_bound);
+  }
+  if(SC::has_lp_solver()) {
+    SLB::Lower_bound_options o;
+    o.cover.always_lp = true;
+    const auto r = SLB::compute_lower_bound_2(mammoth, o);
+    REQUIRE(r.cover.has_lp);
+    const SLB::Lower_bound_check full = SLB::check_lower_bound_2(r, (std::chrono::steady_clock::time_point::max)());
+    CHECK(full.valid);
+    CHECK(full.complete);
+    CHECK(full.bound == r.lower_bound);
+    CHECK(full.contacts_checked == r.contacts.size());
+    // stopped in its second part: the LP dual and the independent contacts are what it proves
+    std::set<std::size_t> rests_on(r.cover.independent.begin(), r.cover.independent.end());
+    for(std::size_t c = 0; c < r.contacts.size(); ++c)
+      if(r.cover.dual[c] != 0) rests_on.insert(c);
+    REQUIRE(rests_on.size() < r.contacts.size());
+    const auto partial = SLB::internal::check_lower_bound_until(r, [](int part) { return part == 2; });
+    CHECK(partial.valid);
+    CHECK_FALSE(partial.complete);
+    CHECK(partial.contacts_checked == rests_on.size());
+    CHECK(partial.bound == (std::min)(r.lower_bound, (std::max)(r.cover.lp_bound, r.cover.independent.size())));
+    // a wrong membership on a contact the bound rests on is found even so; one elsewhere is not
+    // looked at (the bound does not depend on it), but the full check finds it
+    const std::size_t on = *rests_on.begin();
+    std::size_t off = 0;
+    while(rests_on.count(off)) ++off;
+    std::size_t s = 0;
+    while(std::find(r.cover.cover.begin(), r.cover.cover.end(), s) != r.cover.cover.end()) ++s; // not a cover set
+    for(std::size_t c : {on, off}) {
+      auto bad = r;
+      bad.maximal_sets[s][c] = !bad.maximal_sets[s][c];
+      const auto v = SLB::internal::check_lower_bound_until(bad, [](int part) { return part == 2; });
+      CHECK(v.valid == (c == off));
+      CHECK_FALSE(SLB::check_lower_bound_2(bad).empty());
+    }
+    // stopped in its first part: nothing is proven
+    const auto none = SLB::internal::check_lower_bound_until(r, [](int) { return true; });
+    CHECK_FALSE(none.valid);
+    CHECK_THAT(none.problem, Catch::Contains("time limit"));
+  }
+}
+
 TEST_CASE("certificates: the checker accepts real results and rejects tampered ones", "[lower-bound][certificate]")
 {
   const Pair p = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/cavity.wkt");

@@ -156,7 +156,7 @@ Cell_grid_2<K> cell_grid_exact(const CGAL::Polygon_2<K>& a, const std::vector<CG
     for(long i = 0; i < n && !any; ++i) any = touched[g.index(i, j)] != 0;
     if(!any) continue;
     const FT &yb = ys[static_cast<std::size_t>(j)], &yt = ys[static_cast<std::size_t>(j + 1)];
-    const double dyb = CGAL::to_double(yb) - 1e-9 * (1 + std::fabs(CGAL::to_double(yb))), dyt = CGAL::to_double(yt) + 1e-9 * (1 + std::fabs(CGAL::to_double(yt)));
+    const double dyb = CGAL::to_interval(yb).first, dyt = CGAL::to_interval(yt).second; // enclosures
     std::vector<const Tagged*> in_row;
     std::vector<Ring> banded;
     for(const auto& t : rings) {

@@ -27,6 +27,8 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +56,31 @@ CGAL::Iso_rectangle_2<K> planning_box_2(const Separation_lower_bound_2::Interloc
   const FT half = (CGAL::max)(b.x1 - b.x0, b.y1 - b.y0) * (FT(1) + FT(2) * margin) / FT(2);
   const FT cx = (b.x0 + b.x1) / FT(2), cy = (b.y0 + b.y1) / FT(2);
   return CGAL::Iso_rectangle_2<K>(Point(cx - half, cy - half), Point(cx + half, cy + half));
+}
+
+/// The largest coordinate magnitude the planner accepts, 2^500 (about 3.3e150): CGAL 5.5's
+/// Boolean set operations, which the planner uses, crash on Epeck coordinates whose squares
+/// overflow a double (seen from about 1e160 on). The reader and the verifier have no such limit.
+inline double max_planning_coordinate() { return std::ldexp(1.0, 500); }
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+Refuses a planning box (`planning_box_2()`) that reaches beyond `max_planning_coordinate()`.
+\throws Invalid_input with a one-line message saying how far it reaches.
+*/
+template <class K>
+void check_planning_range_2(const CGAL::Iso_rectangle_2<K>& box)
+{
+  const typename K::FT limit(max_planning_coordinate());
+  for(const typename K::FT& c : {box.xmin(), box.ymin(), box.xmax(), box.ymax()})
+    if(CGAL::abs(c) > limit) {
+      std::ostringstream reach;
+      const double d = CGAL::to_double(CGAL::abs(c));
+      if(std::isfinite(d)) reach << "about " << std::setprecision(3) << d;
+      else reach << "beyond 1.8e308";
+      throw Separation_lower_bound_2::Invalid_input("the planner supports coordinates up to 2^500 (about 3.3e150) in magnitude, its box included; this instance's box reaches " +
+                                                   reach.str());
+    }
 }
 
 /*!
@@ -125,6 +152,9 @@ struct Upper_bound_options
   std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)
   std::size_t max_grid_cells = 250000;  ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
+  /// With `Grouping::best`, no further grouping is tried after this time (the plan without
+  /// grouping is always made; `Upper_bound_2::skipped` lists the groupings left out). Default: none.
+  std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)();
 };
 
 /*!
@@ -170,6 +200,7 @@ struct Upper_bound_2
   std::size_t first_component = 0;             ///< the plan's pieces from here on are the grid components
   std::size_t pieces_without_grouping = 0;     ///< with grouping: the pieces of the plan without grouping
   std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first), after merging
+  std::vector<Grouping> skipped; ///< groupings of `best` not tried because `Upper_bound_options::deadline` had passed
   std::size_t merges = 0;                      ///< pieces merged into an earlier adjacent one (`merge_pieces_2()`)
   std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
   Plan_verification verification;              ///< of `plan` (not run when the options say so)
@@ -952,7 +983,8 @@ region counts as a piece (`pieces()`), whether or not it shares a plan entry.
 
 Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
 
-\throws Invalid_input if some region of box - A cannot reach the exit, or the margin is negative.
+\throws Invalid_input if some region of box - A cannot reach the exit, the margin is negative,
+or the box reaches beyond `max_planning_coordinate()`.
 \throws std::length_error if the grid would have more than `options.max_components` cells.
 \throws std::logic_error if the plan does not verify (a bug: please report it).
 */
@@ -960,6 +992,7 @@ template <class K>
 Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
                                const Upper_bound_options<K>& options = Upper_bound_options<K>())
 {
+  check_planning_range_2(planning_box_2(pair, options.margin));
   // the plan without grouping first: its grid gives the grouped cells' width, its components
   // the grouped plans' budget (they fall back to no grouping at all where the grid gets too
   // fine, so they exist whenever it does); only the plan kept is verified
@@ -967,8 +1000,13 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   if(options.grouping == Grouping::none) return internal::verified(std::move(none), options);
   std::vector<Upper_bound_2<K>> plans;
   std::vector<std::pair<Grouping, std::size_t>> tried{{Grouping::none, none.pieces()}};
+  std::vector<Grouping> skipped;
   for(Grouping g : {Grouping::paper, Grouping::peel})
     if(options.grouping == g || options.grouping == Grouping::best) {
+      if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= options.deadline) {
+        skipped.push_back(g);
+        continue;
+      }
       try {
         plans.push_back(internal::plan_with(pair, options, g, &none));
         internal::merged(plans.back(), options);
@@ -981,6 +1019,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   tried.front().second = none.pieces();
   if(plans.empty()) {
     none.tried = tried;
+    none.skipped = skipped;
     none.pieces_without_grouping = none.pieces();
     return internal::verified(std::move(none), options);
   }
@@ -994,6 +1033,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   Upper_bound_2<K> kept = plans[best].pieces() <= without || options.grouping != Grouping::best ? std::move(plans[best]) : std::move(none);
   kept.pieces_without_grouping = without;
   kept.tried = std::move(tried);
+  kept.skipped = std::move(skipped);
   kept.seconds.total = seconds;
   return internal::verified(std::move(kept), options);
 }

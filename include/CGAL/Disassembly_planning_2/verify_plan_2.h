@@ -221,10 +221,13 @@ struct Boxed
 class Box_grid
 {
 public:
+  // A region that is not finite, or too thin for the rounding argument of the filtered rows
+  // (extents below 1e-250), gets a single cell: every query then meets every item.
   Box_grid(const CGAL::Bbox_2& region, std::size_t items)
     : m_region(region)
   {
-    const std::size_t side = (std::max)(std::size_t(1), (std::min)(std::size_t(1024), static_cast<std::size_t>(std::sqrt(double(items)))));
+    std::size_t side = (std::max)(std::size_t(1), (std::min)(std::size_t(1024), static_cast<std::size_t>(std::sqrt(double(items)))));
+    if(!well_conditioned(region.xmin(), region.xmax()) || !well_conditioned(region.ymin(), region.ymax())) side = 1;
     m_nx = m_ny = side;
     m_cells.resize(m_nx * m_ny);
   }
@@ -264,9 +267,9 @@ public:
       std::size_t lo = x0, hi = x1;
       if(y != 0 && y + 1 != m_ny && x1 > x0) {
         const auto r = x_range(m_region.ymin() + static_cast<double>(y) * ch - margin, m_region.ymin() + static_cast<double>(y + 1) * ch + margin);
-        if(!(r.first <= r.second)) continue;
-        lo = (std::max)(lo, cell_of(r.first, m_region.xmin(), m_region.xmax(), m_nx));
-        hi = (std::min)(hi, cell_of(r.second, m_region.xmin(), m_region.xmax(), m_nx));
+        if(r.first > r.second) continue; // empty; a NaN end (never expected) keeps the whole row
+        if(!std::isnan(r.first)) lo = (std::max)(lo, cell_of(r.first, m_region.xmin(), m_region.xmax(), m_nx));
+        if(!std::isnan(r.second)) hi = (std::min)(hi, cell_of(r.second, m_region.xmin(), m_region.xmax(), m_nx));
       }
       for(std::size_t x = lo; x <= hi; ++x)
         for(std::size_t id : m_cells[x * m_ny + y]) {
@@ -279,11 +282,19 @@ public:
   }
 
 private:
+  static bool well_conditioned(double lo, double hi)
+  {
+    const double big = (std::numeric_limits<double>::max)() / 4;
+    return lo > -big && hi < big && hi - lo >= 1e-250;
+  }
+
+  // monotone in v (each rounded operation is), clamped to [0, n - 1] before any conversion
   std::size_t cell_of(double v, double lo, double hi, std::size_t n) const
   {
-    if(!(hi > lo)) return 0;
+    if(n == 1 || !(hi > lo)) return 0;
     const double t = (v - lo) / (hi - lo) * static_cast<double>(n);
     if(!(t > 0)) return 0;
+    if(!(t < static_cast<double>(n))) return n - 1;
     return (std::min)(n - 1, static_cast<std::size_t>(t));
   }
 
@@ -396,10 +407,23 @@ Plan_verification verify_plan_exact(const Plan_2<K>& plan)
       if(hit != static_cast<std::size_t>(-1)) return fail(part_name(g) + " overlaps " + part_name(hit));
       grid.insert(g, boxes[g]);
     }
-    // the complement of B inside a frame around everything (the box and the parts are in `region`)
-    const CGAL::Bbox_2 all = region + plan.divisible.outer_boundary().bbox();
-    const typename K::FT x0 = std::floor(all.xmin()) - 1, y0 = std::floor(all.ymin()) - 1, x1 = std::ceil(all.xmax()) + 1,
-                         y1 = std::ceil(all.ymax()) + 1;
+    // the complement of B inside a frame around everything: the box, B and the parts, one unit
+    // beyond their exact extremes
+    typename K::FT x0 = box.xmin(), y0 = box.ymin(), x1 = box.xmax(), y1 = box.ymax();
+    auto extend = [&](const Point& q) {
+      if(q.x() < x0) x0 = q.x();
+      if(x1 < q.x()) x1 = q.x();
+      if(q.y() < y0) y0 = q.y();
+      if(y1 < q.y()) y1 = q.y();
+    };
+    for(const Point& q : plan.divisible.outer_boundary().vertices()) extend(q);
+    for(const auto& piece_parts : parts)
+      for(const Convex& p : piece_parts)
+        for(const Point& q : p) extend(q);
+    x0 -= 1;
+    y0 -= 1;
+    x1 += 1;
+    y1 += 1;
     std::vector<std::vector<Point>> rings{{Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)},
                                           {plan.divisible.outer_boundary().vertices_begin(), plan.divisible.outer_boundary().vertices_end()}};
     for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) rings.push_back({h->vertices_begin(), h->vertices_end()});

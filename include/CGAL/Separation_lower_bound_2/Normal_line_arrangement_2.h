@@ -17,9 +17,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <numeric>
@@ -409,6 +411,15 @@ public:
   }
 
   std::size_t number_of_lines() const { return m_lines; }
+
+  /// Stops every later walk at `deadline`, checked before each line: the candidates reported
+  /// until then are then incomplete and `stopped()` is true.
+  void set_deadline(std::chrono::steady_clock::time_point deadline) { m_deadline = deadline; }
+  /// Called before each line with the fraction of the walk done (in [0, 1], over all the walk's
+  /// passes); returning false stops the walk as the deadline does (a memory limit, a user's abort).
+  void set_monitor(std::function<bool(double)> monitor) { m_monitor = std::move(monitor); }
+  /// True when the last walk was stopped by the deadline or the monitor: its candidates are incomplete.
+  bool stopped() const { return m_stopped; }
   /// Vertices reported by the last `for_each_candidate()`.
   std::size_t number_of_vertices() const { return m_vertices; }
 
@@ -477,6 +488,9 @@ public:
   void for_each_keyed_candidate(F f, bool maximal_only = false)
   {
     m_vertices = 0;
+    m_stopped = false;
+    m_pass = 0;
+    m_passes = (maximal_only && local_test_applies()) ? 2 : 1;
     m_extra.clear();
     std::vector<Bitset> extra_sets;
     auto collect = [&](const Motion_2<K>& m, const Bitset& b) { m_extra.push_back(m); extra_sets.push_back(b); };
@@ -508,7 +522,7 @@ public:
         ++m_vertices;
         report_vertex(k, key, state, nullptr);
       }, [](std::size_t) {});
-      report_extras(nullptr);
+      if(!m_stopped) report_extras(nullptr);
       return;
     }
     // nodes: the extras, then sense s at the vertex whose two lowest lines have ranks a < b as node
@@ -562,13 +576,15 @@ public:
       closure.compare(first_node + 1, first_set[1], previous_node, previous[0]);
       on_line = false;
     });
+    if(m_stopped) return;
+    ++m_pass;
     const std::vector<char> skipped = closure.skipped();
     walk_lines([&](std::size_t k, std::uint64_t key, bool first_line, const internal::Feasibility_state<K>& state) {
       if(!first_line) return;
       ++m_vertices;
       report_vertex(k, key, state, skipped.data() + node_of(key));
     }, [](std::size_t) {});
-    report_extras(&skipped);
+    if(!m_stopped) report_extras(&skipped);
   }
 
   /// True when, with `maximal_only`, `for_each_keyed_candidate()` reports maximal sets only: no
@@ -607,6 +623,11 @@ private:
     };
     for(std::size_t k = 0; k < nc; ++k) {
       if(m_rep[k] != k) continue; // walk every geometric line once
+      if(std::chrono::steady_clock::now() >= m_deadline ||
+         (m_monitor && !m_monitor((static_cast<double>(m_pass) + static_cast<double>(k) / static_cast<double>(nc)) / static_cast<double>(m_passes)))) {
+        m_stopped = true;
+        return;
+      }
       const auto& base = m_constraints[k];
       crossing.clear();
       unsure.clear();
@@ -707,6 +728,10 @@ private:
   std::vector<std::array<ET, 4>> m_exact;                   // exact p.x, p.y, n.x, n.y of every constraint
   std::vector<std::array<CGAL::Interval_nt<false>, 4>> m_interval; // their enclosures
   std::vector<Motion_2<K>> m_extra;                         // the extra candidates of the last walk
+  std::chrono::steady_clock::time_point m_deadline = (std::chrono::steady_clock::time_point::max)();
+  std::function<bool(double)> m_monitor;
+  mutable bool m_stopped = false;
+  std::size_t m_pass = 0, m_passes = 1; // of the last walk, for the monitor's fraction
 };
 
 /*!

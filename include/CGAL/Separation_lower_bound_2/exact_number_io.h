@@ -32,8 +32,11 @@ struct Number_limits
   /// the digits of its fractional part are accounted for: `1e1000` and
   /// `1e-1000` are accepted, `1e1001` is refused.
   static constexpr long max_decimal_exponent = 1000;
-  /// Largest accepted number of characters of one number token.
-  static constexpr std::size_t max_length = 1000;
+  /// Largest accepted number of characters of one number token: far beyond what the values
+  /// within `max_decimal_exponent` need written out in full (1e1000 is a 1001-digit integer;
+  /// the exact rationals of a plan's constructed points are longer still), so that what divsep
+  /// writes reads back; the work of reading a token is about linear in its length.
+  static constexpr std::size_t max_length = 100000;
 };
 
 namespace internal {
@@ -244,16 +247,34 @@ std::optional<std::string> to_decimal_string(const FT& x)
   }
 }
 
+namespace internal {
+
+// whether parse_exact_number() accepts a decimal written by to_decimal_string() (no exponent,
+// no trailing zeros after the point): its magnitude and resolution within the limits
+inline bool readable_decimal(const std::string& d)
+{
+  if(d.size() > Number_limits::max_length) return false;
+  const std::size_t point = d.find('.');
+  const std::size_t begin = (d[0] == '-') ? 1 : 0;
+  const std::size_t int_digits = (point == std::string::npos ? d.size() : point) - begin;
+  const std::size_t frac_digits = point == std::string::npos ? 0 : d.size() - point - 1;
+  const auto limit = static_cast<std::size_t>(Number_limits::max_decimal_exponent);
+  return int_digits <= limit + 1 && frac_digits <= limit;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgSeparationLowerBound2Ref
-`to_decimal_string(x)` when `x` has a finite decimal expansion, else
-`to_exact_string(x)` (`"n/d"`): the text that `parse_exact_number()` reads
-back to exactly `x`.
+`to_decimal_string(x)` when `x` has a finite decimal expansion that `parse_exact_number()`
+accepts (within `Number_limits`), else `to_exact_string(x)` (`"n/d"`): the text that
+`parse_exact_number()` reads back to exactly `x` (up to `Number_limits::max_length` characters).
 */
 template <class FT>
 std::string to_wkt_number(const FT& x)
 {
-  if(std::optional<std::string> d = to_decimal_string(x)) return *d;
+  if(std::optional<std::string> d = to_decimal_string(x))
+    if(internal::readable_decimal(*d)) return *d;
   return to_exact_string(x);
 }
 

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <chrono>
+#include <functional>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -66,6 +67,16 @@ struct Lower_bound_options
   /// filter, which is then skipped when the local test is complete. Same maximal sets either way.
   bool local_dominance = true;
   Set_cover::Options cover;                          ///< solver and time limit
+  /// The end of the whole computation: the line walk stops between two lines (the other engines
+  /// between their stages), and the cover's time limit is cut to `cover_share` of what is left
+  /// (the rest is for `check_lower_bound_2()`). A run stopped before the cover has no bound
+  /// (`Lower_bound_2::complete` false). Default: none.
+  std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)();
+  double cover_share = 0.6;                          ///< see `deadline`
+  /// Called during the candidate phase (the line walk: before each line) with the phase's name
+  /// and the fraction of it done; returning false stops the run as the deadline does (a memory
+  /// limit, a user's abort). Default: none.
+  std::function<bool(const char*, double)> monitor;
 };
 
 /*!
@@ -97,6 +108,10 @@ struct Lower_bound_2
   std::vector<Bitset> maximal_sets;
   Set_cover::Result cover;               ///< indices into the maximal sets
   std::size_t lower_bound = 0;
+  /// False when `Lower_bound_options::deadline` or the monitor stopped the candidate phase
+  /// (`stopped_in` says where): the family is incomplete, no cover was solved, nothing is proven.
+  bool complete = true;
+  std::string stopped_in;
   double seconds_contacts = 0, seconds_arrangement = 0, seconds_candidates = 0, seconds_cover = 0, seconds_total = 0;
 
   /// The contact ids of maximal set `i`.
@@ -128,7 +143,12 @@ void solve_cover(Lower_bound_2<K>& r, Maximal_family_2<K>&& family, const Lower_
   r.distinct_sets = family.distinct;
   r.maximal_motions = std::move(family.motions);
   r.maximal_sets = std::move(family.sets);
-  r.cover = Set_cover::solve(r.contacts.size(), r.maximal_sets, options.cover);
+  Set_cover::Options cover = options.cover;
+  if(options.deadline != (std::chrono::steady_clock::time_point::max)()) {
+    const double left = std::chrono::duration<double>(options.deadline - t).count();
+    cover.time_limit_seconds = (std::min)(cover.time_limit_seconds, (std::max)(0.0, left * options.cover_share));
+  }
+  r.cover = Set_cover::solve(r.contacts.size(), r.maximal_sets, cover);
   r.lower_bound = r.cover.lower_bound;
   r.seconds_cover = internal::seconds_since(t);
 }
@@ -162,6 +182,16 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   r.contacts = sample_contact_points(pair, options.points_per_edge, options.vertex_model);
   r.seconds_contacts = internal::seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
+  auto stop = [&](const char* where) {
+    r.complete = false;
+    r.stopped_in = where;
+    r.seconds_total = internal::seconds_since(t0);
+    return r;
+  };
+  auto past_deadline = [&](const char* phase) {
+    return std::chrono::steady_clock::now() >= options.deadline || (options.monitor && !options.monitor(phase, 1.0));
+  };
+  if(past_deadline("contacts")) return stop("contacts");
   Maximal_family_2<K> family;
   // engines with an arrangement: its construction is timed apart from the candidates
   auto from_arrangement = [&](const auto& arr) {
@@ -184,6 +214,8 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     }
     default: {
       Normal_line_walk_2<K> walk(r.contacts);
+      walk.set_deadline(options.deadline);
+      if(options.monitor) walk.set_monitor([&](double f) { return options.monitor("candidates", f); });
       r.lines = walk.number_of_lines();
       // non-maximal sets dropped by the walk's local test (for edge and concave contacts, all of
       // them), the others by the dominance filter
@@ -194,8 +226,10 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
       family.candidates = walk.number_of_candidates();
       r.arrangement_vertices = walk.number_of_vertices();
       r.seconds_candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
+      if(walk.stopped()) return stop("candidates");
     }
   }
+  if(past_deadline("candidates")) return stop("candidates");
   solve_cover(r, std::move(family), options);
   r.seconds_total = internal::seconds_since(t0);
   return r;
@@ -203,9 +237,55 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
+The verdict of `check_lower_bound_2()`.
+*/
+struct Lower_bound_check
+{
+  bool valid = false;       ///< the certificate proves `bound`
+  std::string problem;      ///< empty iff valid: the first problem found, or why the check stopped
+  /// The bound the check proves: `Lower_bound_2::lower_bound` when `complete`; else the part of it
+  /// resting on the checked contacts only (the LP dual and the independent contacts).
+  std::size_t bound = 0;
+  /// Every membership of every maximal set was checked. A check stopped by its deadline has
+  /// checked the cover's sets and every set on `contacts_checked` contacts: the support of the LP
+  /// dual and the independent contacts, on which the LP bound and the independent bound rest.
+  bool complete = false;
+  std::size_t contacts_checked = 0;  ///< in every maximal set
+};
 
-Re-checks a lower bound exactly, independently of how it was computed, and
-returns an empty string when it is valid, otherwise the first problem found:
+namespace internal {
+
+// memberships of every maximal set on the contacts `on` (all of them when `on` is empty and
+// `all`), against the reference predicate; false with `problem` set at the first mismatch, or
+// false with `stopped` set at the deadline
+template <class K, class Out_of_time>
+bool check_memberships(const Lower_bound_2<K>& r, const std::vector<std::array<typename K::Point_2, 2>>& ahead,
+                       const std::vector<std::size_t>& on, Out_of_time out_of_time, std::string& problem, bool& stopped)
+{
+  for(std::size_t i = 0; i < r.maximal_sets.size(); ++i) {
+    if((i & 255) == 0 && out_of_time()) {
+      stopped = true;
+      return false;
+    }
+    for(std::size_t c : on)
+      if(r.maximal_sets[i][c] != is_feasible(r.contacts[c], r.maximal_motions[i], ahead[c].data())) {
+        problem = "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
+                  (r.maximal_sets[i][c] ? " is listed but cannot move" : " can move but is not listed");
+        return false;
+      }
+  }
+  return true;
+}
+
+template <class K, class Out_of_time>
+Lower_bound_check check_lower_bound_until(const Lower_bound_2<K>& r, Out_of_time out_of_time);
+
+} // namespace internal
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+Re-checks a lower bound exactly, independently of how it was computed:
 - every maximal set is exactly the set of contacts feasible for its motion
   (`is_feasible()`, the reference predicate);
 - the cover's sets are maximal sets and cover every contact;
@@ -215,47 +295,113 @@ returns an empty string when it is valid, otherwise the first problem found:
   ceil(greedy / H(d)) recomputed, or by the search's finished levels
   (`Set_cover::Result::search_bound`: like optimality, a result of the branch and
   bound, which this function does not re-run).
+
+The memberships are checked on what the LP dual and the independent contacts rest on
+first (the dual's support and those contacts, in every set), then on all the other
+contacts. A check that reaches `deadline` in that second part stops there and proves the
+bound of the first (`Lower_bound_check::complete` false); one that reaches it earlier proves
+nothing (`valid` false, `problem` says so). A result whose candidate phase was stopped
+(`Lower_bound_2::complete` false) proves nothing either.
+*/
+template <class K>
+Lower_bound_check check_lower_bound_2(const Lower_bound_2<K>& r, std::chrono::steady_clock::time_point deadline)
+{
+  return internal::check_lower_bound_until(r, [deadline](int) { return std::chrono::steady_clock::now() >= deadline; });
+}
+
+namespace internal {
+
+// check_lower_bound_2() with `out_of_time(part)` asked every 256 sets of part 1 (the contacts
+// the LP dual and the independent contacts rest on) and part 2 (the others)
+template <class K, class Out_of_time>
+Lower_bound_check check_lower_bound_until(const Lower_bound_2<K>& r, Out_of_time out_of_time)
+{
+  Lower_bound_check v;
+  auto fail = [&](std::string why) {
+    v.valid = false;
+    v.problem = std::move(why);
+    return v;
+  };
+  const std::size_t n = r.contacts.size();
+  if(!r.complete) return fail("the candidate phase was stopped (" + r.stopped_in + "): nothing is proven");
+  if(r.maximal_sets.size() != r.maximal_motions.size()) return fail("maximal sets and motions differ in number");
+  for(std::size_t i = 0; i < r.maximal_sets.size(); ++i)
+    if(r.maximal_sets[i].size() != n) return fail("maximal set " + std::to_string(i) + " has the wrong universe");
+  std::vector<std::array<typename K::Point_2, 2>> ahead(n); // point + normal, once per constraint
+  for(std::size_t c = 0; c < n; ++c)
+    for(std::size_t k = 0; k < r.contacts[c].normals.size() && k < 2; ++k) ahead[c][k] = r.contacts[c].point + r.contacts[c].normals[k];
+  // the cover's sets, in full
+  for(std::size_t s : r.cover.cover) {
+    if(s >= r.maximal_sets.size()) return fail("a cover set is out of range");
+    for(std::size_t c = 0; c < n; ++c)
+      if(r.maximal_sets[s][c] != is_feasible(r.contacts[c], r.maximal_motions[s], ahead[c].data()))
+        return fail("maximal set " + std::to_string(s) + ": contact " + std::to_string(c) +
+                    (r.maximal_sets[s][c] ? " is listed but cannot move" : " can move but is not listed"));
+  }
+  if(!Set_cover::is_cover(n, r.maximal_sets, r.cover.cover)) return fail("the cover does not cover every contact");
+  if(r.lower_bound > r.cover.cover.size()) return fail("the lower bound exceeds the size of a cover");
+  for(std::size_t i : r.cover.independent)
+    if(i >= n) return fail("an independent contact id is out of range");
+  if(r.cover.has_lp && r.cover.dual.size() != n) return fail("the LP dual certificate is not feasible");
+  // first the contacts the LP dual and the independent contacts rest on
+  std::vector<char> first(n, 0);
+  for(std::size_t i : r.cover.independent) first[i] = 1;
+  if(r.cover.has_lp)
+    for(std::size_t c = 0; c < n; ++c)
+      if(r.cover.dual[c] != 0) first[c] = 1;
+  std::vector<std::size_t> on_first, on_rest;
+  for(std::size_t c = 0; c < n; ++c) (first[c] ? on_first : on_rest).push_back(c);
+  bool stopped = false;
+  std::string problem;
+  if(!check_memberships(r, ahead, on_first, [&] { return out_of_time(1); }, problem, stopped))
+    return fail(stopped ? "the time limit stopped the certificate check before the sets were checked on the contacts the bound rests on" : problem);
+  std::size_t partial = 0;
+  if(!r.cover.independent.empty()) {
+    if(!Set_cover::are_independent(r.maximal_sets, r.cover.independent)) return fail("two 'independent' contacts share a maximal set");
+    partial = r.cover.independent.size();
+  }
+  if(r.cover.has_lp) {
+    if(!Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual)) return fail("the LP dual certificate is not feasible");
+    partial = (std::max)(partial, Set_cover::dual_bound(r.cover.dual));
+  }
+  if(!check_memberships(r, ahead, on_rest, [&] { return out_of_time(2); }, problem, stopped)) {
+    if(!stopped) return fail(problem);
+    v.valid = partial > 0;
+    v.bound = (std::min)(partial, r.lower_bound);
+    v.contacts_checked = on_first.size();
+    if(!v.valid) v.problem = "the time limit stopped the certificate check; the contacts checked prove no bound";
+    return v;
+  }
+  v.complete = true;
+  v.contacts_checked = n;
+  v.bound = r.lower_bound;
+  if(r.cover.optimal) {
+    if(r.lower_bound != r.cover.cover.size()) return fail("an optimal cover must give the bound");
+    v.valid = true;
+    return v;
+  }
+  // recomputed from the greedy cover itself, for which Chvatal's bound holds
+  std::size_t justified = (std::max)(partial, Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets));
+  if(r.cover.search_bound > r.cover.cover.size()) return fail("the search's bound exceeds the size of a cover");
+  justified = (std::max)(justified, r.cover.search_bound);
+  if(r.lower_bound > justified)
+    return fail("the lower bound is not justified by the LP dual, independent contacts, greedy / H(d) or the search's levels");
+  v.valid = true;
+  return v;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+`check_lower_bound_2()` without a deadline: an empty string when the certificate is valid,
+otherwise the first problem found.
 */
 template <class K>
 std::string check_lower_bound_2(const Lower_bound_2<K>& r)
 {
-  const std::size_t n = r.contacts.size();
-  if(r.maximal_sets.size() != r.maximal_motions.size()) return "maximal sets and motions differ in number";
-  std::vector<std::array<typename K::Point_2, 2>> ahead(n); // point + normal, once per constraint
-  for(std::size_t c = 0; c < n; ++c)
-    for(std::size_t k = 0; k < r.contacts[c].normals.size() && k < 2; ++k) ahead[c][k] = r.contacts[c].point + r.contacts[c].normals[k];
-  for(std::size_t i = 0; i < r.maximal_sets.size(); ++i) {
-    if(r.maximal_sets[i].size() != n) return "maximal set " + std::to_string(i) + " has the wrong universe";
-    for(std::size_t c = 0; c < n; ++c)
-      if(r.maximal_sets[i][c] != is_feasible(r.contacts[c], r.maximal_motions[i], ahead[c].data()))
-        return "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
-               (r.maximal_sets[i][c] ? " is listed but cannot move" : " can move but is not listed");
-  }
-  if(!Set_cover::is_cover(n, r.maximal_sets, r.cover.cover)) return "the cover does not cover every contact";
-  if(r.lower_bound > r.cover.cover.size()) return "the lower bound exceeds the size of a cover";
-  if(r.cover.optimal) {
-    if(r.lower_bound != r.cover.cover.size()) return "an optimal cover must give the bound";
-    return "";
-  }
-  // recomputed from the greedy cover itself, for which Chvatal's bound holds
-  std::size_t justified = Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets);
-  if(!r.cover.independent.empty()) {
-    for(std::size_t i : r.cover.independent)
-      if(i >= n) return "an independent contact id is out of range";
-    if(!Set_cover::are_independent(r.maximal_sets, r.cover.independent))
-      return "two 'independent' contacts share a maximal set";
-    justified = (std::max)(justified, r.cover.independent.size());
-  }
-  if(r.cover.has_lp) {
-    if(r.cover.dual.size() != n || !Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual))
-      return "the LP dual certificate is not feasible";
-    justified = (std::max)(justified, Set_cover::dual_bound(r.cover.dual));
-  }
-  if(r.cover.search_bound > r.cover.cover.size()) return "the search's bound exceeds the size of a cover";
-  justified = (std::max)(justified, r.cover.search_bound);
-  if(r.lower_bound > justified)
-    return "the lower bound is not justified by the LP dual, independent contacts, greedy / H(d) or the search's levels";
-  return "";
+  const Lower_bound_check v = check_lower_bound_2(r, (std::chrono::steady_clock::time_point::max)());
+  return v.valid ? std::string() : v.problem;
 }
 
 } // namespace Separation_lower_bound_2

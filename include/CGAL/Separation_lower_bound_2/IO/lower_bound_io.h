@@ -55,9 +55,12 @@ std::string motion_set(const Lower_bound_2<K>& r, std::size_t s)
 Writes a lower bound in the stable format "divsep-lower-bound-1" (DESIGN §6),
 with `"lp_dual_certificate"` (the exact dual y, one rational per contact) when an
 LP was solved, and, when `with_maximal_sets`, every maximal set with its motion.
+With `check` (the verdict of `check_lower_bound_2()`) stopped before it was complete,
+`"certificate_check": {"complete": false, "contacts_checked": N}` says so.
 */
 template <class K>
-void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool with_maximal_sets = false)
+void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool with_maximal_sets = false,
+                            const Lower_bound_check* check = nullptr)
 {
   using namespace JSON;
   os << "{\n  \"format\": \"divsep-lower-bound-1\",\n  \"method\": " << quote(r.method)
@@ -78,6 +81,8 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
      << (r.cover.search_bound ? std::to_string(r.cover.search_bound) : "null") << ", \"greedy_over_H\": " << r.cover.greedy_over_H
      << ", \"independent_contacts\": " << r.cover.independent.size() << ", \"greedy_cover\": " << r.cover.greedy_size << "}";
   os << ",\n  \"independent_contacts\": " << ids(r.cover.independent);
+  if(check && !check->complete)
+    os << ",\n  \"certificate_check\": {\"complete\": false, \"contacts_checked\": " << check->contacts_checked << "}";
   if(r.cover.has_lp) {
     os << ",\n  \"lp_dual_certificate\": [";
     for(std::size_t i = 0; i < r.cover.dual.size(); ++i) os << (i ? "," : "") << quote(to_exact_string(r.cover.dual[i]));
