@@ -2,10 +2,10 @@
 # The command line's limits on large random stars: wall time of `divsep lower-bound` against
 # --time-limit (from start to exit, certificate check included), its peak memory, and what it
 # proved; writes benchmark/RESULTS-limits.md.
-#   bash benchmark/run_limits.sh [LIMIT_SECONDS] [EDGES...]      (default 30, 2048 4096)
+#   bash benchmark/run_limits.sh [LIMITS] [EDGES...]   (LIMITS: seconds, comma-separated; default 30,120; EDGES: 2048 4096)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-limit=${1:-30}
+limits=${1:-30,120}
 shift || true
 sizes=("$@")
 ((${#sizes[@]})) || sizes=(2048 4096)
@@ -15,9 +15,9 @@ build_target divsep_cli
 out=benchmark/RESULTS-limits.md
 work=$(mktemp -d)
 {
-  results_header "Limits: divsep lower-bound --time-limit on random stars" "bash benchmark/run_limits.sh $limit ${sizes[*]}"
+  results_header "Limits: divsep lower-bound --time-limit on random stars" "bash benchmark/run_limits.sh $limits ${sizes[*]}"
   echo "Each row: \`lower_bound_benchmark star N 1\` (a random star-shaped polygon with N edges in ice, seed 1), then"
-  echo "\`/usr/bin/time divsep lower-bound STAR.wkt --time-limit $limit --json F\`. Wall and peak memory from /usr/bin/time;"
+  echo "\`/usr/bin/time divsep lower-bound STAR.wkt --time-limit S --json F\`. Wall and peak memory from /usr/bin/time;"
   echo "exit 0: a bound proven and printed (its certificate checked completely or on the contacts it rests on),"
   echo "exit 4: the limit stopped the run before anything was proven."
   echo
@@ -25,17 +25,21 @@ work=$(mktemp -d)
   echo "|---|---|---|---|---|---|"
   for n in "${sizes[@]}"; do
     build/bin/lower_bound_benchmark star "$n" 1 > "$work/star$n.wkt"
+  done
+  for limit in ${limits//,/ }; do
+  for n in "${sizes[@]}"; do
     set +e
     /usr/bin/time -f "%e %M" -o "$work/time$n" build/bin/divsep lower-bound "$work/star$n.wkt" --time-limit "$limit" --json "$work/lb$n.json" > "$work/out$n" 2> "$work/err$n"
     code=$?
     set -e
-    read -r wall kib < "$work/time$n"
+    read -r wall kib < <(tail -1 "$work/time$n")
     if [ "$code" = 0 ]; then
-      what="$(grep '^lower bound:' "$work/out$n"); $(grep '^certificate:' "$work/out$n" | cut -c1-90)"
+      what="$(grep '^lower bound:' "$work/out$n"); $(grep '^certificate:' "$work/out$n" | cut -c1-100); $(grep '^seconds:' "$work/out$n")"
     else
       what="$(grep -v '^divsep: computing' "$work/err$n" | tail -1)"
     fi
     echo "| $n | $limit | $wall | $((kib / 1024)) | $code | ${what//|/\\|} |"
+  done
   done
 } | tee "$out"
 rm -rf "$work"

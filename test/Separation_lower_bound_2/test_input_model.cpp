@@ -136,11 +136,18 @@ TEST_CASE("parse_exact_number: bad numbers are refused with a message", "[number
     CHECK(num(SLB::to_exact_string(v)) == v);
     CHECK(num(SLB::to_wkt_number(v)) == v);
   }
-  FT tiny = 1; // 2^-3000: a finite decimal of 3000 places, beyond the reader's resolution
+  // written out in full, any length up to the limit reads back: 2^-3000 (3000 decimal places),
+  // a 1363-digit integer (found by the fuzzer: n/d took it, its integer form was refused)
+  FT tiny = 1;
   for(int i = 0; i < 3000; ++i) tiny /= 2;
   REQUIRE(SLB::to_decimal_string(tiny));
-  CHECK_THAT(error_of([&] { num(*SLB::to_decimal_string(tiny)); }), Catch::Contains("out of range"));
+  CHECK(num(*SLB::to_decimal_string(tiny)) == tiny);
   CHECK(num(SLB::to_wkt_number(tiny)) == tiny);
+  const FT big = num("78" + std::string(1362, '0') + "/8");
+  CHECK(num(SLB::to_exact_string(big)) == big);
+  CHECK(num(SLB::to_wkt_number(big)) == big);
+  CHECK(num("1" + std::string(1001, '0')) == num("1e1000") * 10); // in full, beyond 1e1000
+  CHECK_THAT(error_of([] { num("10e1000"); }), Catch::Contains("out of range")); // by an exponent, refused
   CHECK_THAT(error_of([] { num("1/0"); }), Catch::Contains("zero denominator"));
   for(const char* s : {"", "1.2.3", "e5", "1e", "--1", "0x10", "1/", "/2", "1/2/3", ".", "-", "1e+", "12a", "1.5/2"})
     CHECK_FALSE(error_of([&] { num(s); }).empty());

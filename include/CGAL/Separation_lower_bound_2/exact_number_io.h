@@ -28,9 +28,10 @@ Limits that protect the exact number reader against absurd input such as
 */
 struct Number_limits
 {
-  /// Largest accepted magnitude of the decimal exponent of a number, after
-  /// the digits of its fractional part are accounted for: `1e1000` and
-  /// `1e-1000` are accepted, `1e1001` is refused.
+  /// Largest accepted magnitude of the decimal exponent of a number in exponent notation, after
+  /// the digits of its fractional part are accounted for: `1e1000` and `1e-1000` are accepted,
+  /// `1e1001` is refused. Numbers written out in full (digits, a point, `n/d`) have only the
+  /// limit of `max_length`, so that every exact value divsep writes reads back.
   static constexpr long max_decimal_exponent = 1000;
   /// Largest accepted number of characters of one number token: far beyond what the values
   /// within `max_decimal_exponent` need written out in full (1e1000 is a 1001-digit integer;
@@ -149,7 +150,8 @@ FT parse_exact_number(std::string_view s)
   if(int_digits.empty() && frac_digits.empty())
     throw Invalid_input("malformed number " + shown);
   long exponent = 0;
-  if(i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+  const bool has_exponent = i < s.size() && (s[i] == 'e' || s[i] == 'E');
+  if(has_exponent) {
     ++i;
     bool exp_negative = false;
     if(i < s.size() && (s[i] == '+' || s[i] == '-')) { exp_negative = (s[i] == '-'); ++i; }
@@ -176,7 +178,8 @@ FT parse_exact_number(std::string_view s)
   // drop trailing zeros into the exponent, so that 1000e-1003 is accepted like 1e-1000
   while(digits.size() > 1 && digits.back() == '0') { digits.pop_back(); ++e; }
   const long magnitude = e + static_cast<long>(digits.size()) - 1; // decimal magnitude of the value
-  if(magnitude > Number_limits::max_decimal_exponent || e < -Number_limits::max_decimal_exponent)
+  // (only an exponent can make a short token a huge number: digits written out cost their length)
+  if(has_exponent && (magnitude > Number_limits::max_decimal_exponent || e < -Number_limits::max_decimal_exponent))
     throw Invalid_input("number " + shown + " is out of range (limit: 10^" +
                         std::to_string(Number_limits::max_decimal_exponent) + " in magnitude and resolution)");
   FT value = internal::integer_from_digits<FT>(digits);
@@ -249,25 +252,16 @@ std::optional<std::string> to_decimal_string(const FT& x)
 
 namespace internal {
 
-// whether parse_exact_number() accepts a decimal written by to_decimal_string() (no exponent,
-// no trailing zeros after the point): its magnitude and resolution within the limits
-inline bool readable_decimal(const std::string& d)
-{
-  if(d.size() > Number_limits::max_length) return false;
-  const std::size_t point = d.find('.');
-  const std::size_t begin = (d[0] == '-') ? 1 : 0;
-  const std::size_t int_digits = (point == std::string::npos ? d.size() : point) - begin;
-  const std::size_t frac_digits = point == std::string::npos ? 0 : d.size() - point - 1;
-  const auto limit = static_cast<std::size_t>(Number_limits::max_decimal_exponent);
-  return int_digits <= limit + 1 && frac_digits <= limit;
-}
+// whether parse_exact_number() accepts a decimal written by to_decimal_string() (no exponent):
+// within the length limit
+inline bool readable_decimal(const std::string& d) { return d.size() <= Number_limits::max_length; }
 
 } // namespace internal
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
-`to_decimal_string(x)` when `x` has a finite decimal expansion that `parse_exact_number()`
-accepts (within `Number_limits`), else `to_exact_string(x)` (`"n/d"`): the text that
+`to_decimal_string(x)` when `x` has a finite decimal expansion of at most
+`Number_limits::max_length` characters, else `to_exact_string(x)` (`"n/d"`): the text that
 `parse_exact_number()` reads back to exactly `x` (up to `Number_limits::max_length` characters).
 */
 template <class FT>
