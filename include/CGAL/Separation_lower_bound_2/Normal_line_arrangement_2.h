@@ -165,7 +165,7 @@ void for_each_rotation_about(const std::vector<Contact_point_2<K>>& contacts, co
 
 // Translations along +-tangent of every distinct normal direction.
 template <class K, class F>
-void for_each_translation_candidate(const std::vector<Contact_point_2<K>>& contacts, F f)
+void for_each_translation_candidate(const std::vector<Contact_point_2<K>>& contacts, F f, const std::function<bool()>& stop = {})
 {
   std::map<typename K::Direction_2, typename K::Vector_2> dirs;
   for(const auto& c : contacts)
@@ -180,6 +180,7 @@ void for_each_translation_candidate(const std::vector<Contact_point_2<K>>& conta
     for(std::size_t j = 0; j < c.normals.size(); ++j) sign.push_back(0);
   Feasibility_state<K> state(contacts, first);
   for(const auto& d : dirs) {
+    if(stop && stop()) return;
     const Motion_2<K> m = Motion_2<K>::translation(d.second);
     std::size_t k = 0;
     for(const auto& c : contacts)
@@ -498,7 +499,11 @@ public:
       for(std::size_t k = 0; k < m_constraints.size(); ++k)
         if(m_rep[k] == k) internal::for_each_rotation_about(m_contacts, m_constraints[k].point, collect);
     const std::size_t first_translation = m_extra.size();
-    internal::for_each_translation_candidate(m_contacts, collect);
+    internal::for_each_translation_candidate(m_contacts, collect, [&] {
+      m_stopped = m_stopped || std::chrono::steady_clock::now() >= m_deadline || (m_monitor && !m_monitor(0.0));
+      return m_stopped;
+    });
+    if(m_stopped) return;
     auto report_extras = [&](const std::vector<char>* skip) {
       for(std::uint32_t e = 0; e < m_extra.size(); ++e) {
         if(skip && (*skip)[e]) continue;

@@ -346,12 +346,17 @@ inline Integer_dual scaled_dual(const std::vector<double>& y, const std::vector<
 // y made feasible element by element: y_i divided by the largest load y(S) of a set S holding i (if
 // above 1), so that every set's load is at most 1 (then `scaled_dual` makes it exact). Far better
 // than dividing all of y by the largest load when only some sets are overloaded. `load`: y(S) per set.
-inline std::vector<double> repaired_dual(const std::vector<double>& y, const std::vector<Bitset>& sets, const std::vector<double>& load)
+// Empty if `deadline` passes first (checked every 4096 sets: the pass reads every membership of
+// the overloaded sets, seconds on families of millions of sets).
+inline std::vector<double> repaired_dual(const std::vector<double>& y, const std::vector<Bitset>& sets, const std::vector<double>& load,
+                                         std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
 {
   std::vector<double> worst(y.size(), 1.0);
-  for(std::size_t s = 0; s < sets.size(); ++s)
+  for(std::size_t s = 0; s < sets.size(); ++s) {
+    if((s & 4095) == 4095 && std::chrono::steady_clock::now() >= deadline) return {};
     if(load[s] > 1)
       for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i)) worst[i] = (std::max)(worst[i], load[s]);
+  }
   std::vector<double> r(y.size());
   for(std::size_t i = 0; i < y.size(); ++i) r[i] = y[i] / worst[i];
   return r;
@@ -398,6 +403,7 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
   {
     std::vector<std::size_t> largest(n, sets.size()), size_of(n, 0);
     for(std::size_t s = 0; s < sets.size(); ++s) {
+      if((s & 4095) == 4095 && std::chrono::steady_clock::now() >= deadline) return false;
       const std::size_t c = sets[s].count();
       for(std::size_t i = sets[s].find_first(); i != Bitset::npos; i = sets[s].find_next(i))
         if(c > size_of[i]) { size_of[i] = c; largest[i] = s; }
@@ -425,11 +431,15 @@ inline bool certified_lp_dual(std::size_t n, const std::vector<Bitset>& sets, In
       }
     }
     if(violated.empty()) break;
-    // not yet feasible: the solution repaired is a certificate, maybe the one returned at the deadline
-    keep_if_better(scaled_dual(repaired_dual(y, sets, load), sets));
     // no new round when the last one would not fit in the time left (GLPK cannot be interrupted)
     const auto now = std::chrono::steady_clock::now();
-    if(now > deadline || deadline - now < now - round_start) return true;
+    const bool last = now > deadline || deadline - now < now - round_start;
+    if(last && have_dual && now > deadline) return true; // past the deadline: the certificate kept so far
+    // not yet feasible: the solution repaired is a certificate, maybe the one returned at the deadline
+    const std::vector<double> repaired = repaired_dual(y, sets, load, deadline);
+    if(repaired.empty()) return have_dual; // the deadline passed during the repair
+    keep_if_better(scaled_dual(repaired, sets));
+    if(last) return true;
     round_start = now;
     if(violated.size() > batch) {
       std::nth_element(violated.begin(), violated.begin() + batch, violated.end(), std::greater<std::pair<double, std::size_t>>());
