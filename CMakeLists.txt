@@ -8,7 +8,8 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(DIVSEP_TOP_LEVEL ON)
 endif()
 
-option(DIVSEP_BUILD_EXAMPLES "Build the examples and the divsep command line" ${DIVSEP_TOP_LEVEL})
+option(DIVSEP_BUILD_TOOLS "Build the divsep command line" ${DIVSEP_TOP_LEVEL})
+option(DIVSEP_BUILD_EXAMPLES "Build the examples" ${DIVSEP_TOP_LEVEL})
 option(DIVSEP_BUILD_TESTS "Build the tests (Catch2 v2)" ${DIVSEP_TOP_LEVEL})
 option(DIVSEP_BUILD_BENCHMARKS "Build the benchmarks" ${DIVSEP_TOP_LEVEL})
 
@@ -68,6 +69,15 @@ target_compile_options(divsep_warnings INTERFACE -Wall -Wextra -Wshadow)
 
 set(DIVSEP_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/examples/data)
 
+# The floating-point baselines of the exactness benchmark, which the tests check too: never part
+# of the library, never installed.
+add_library(divsep_float_baselines INTERFACE)
+target_include_directories(divsep_float_baselines INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/baselines)
+target_link_libraries(divsep_float_baselines INTERFACE divsep)
+
+if(DIVSEP_BUILD_TOOLS OR DIVSEP_BUILD_TESTS)
+  add_subdirectory(tools)
+endif()
 if(DIVSEP_BUILD_EXAMPLES OR DIVSEP_BUILD_TESTS)
   add_subdirectory(examples)
 endif()

@@ -16,7 +16,7 @@
 #include <CGAL/Separation_lower_bound_2/IO/SVG.h>
 #include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
 
-#include "float_baselines.h"
+#include <float_baselines.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -338,12 +338,12 @@ int main(int argc, char** argv)
     SLB::Lower_bound_options o;
     o.cover = cover_options();
     const SLB::Lower_bound_2<K> exact = SLB::compute_lower_bound_2(in.pair, o);
-    const std::string problem = SLB::check_lower_bound_2(exact);
+    const std::string problem = SLB::verify_lower_bound_2(exact).problem;
     if(!problem.empty()) {
       std::cerr << in.name << ": exact certificate does not check: " << problem << "\n";
       return 3;
     }
-    const double exact_s = exact.seconds_total - exact.seconds_contacts;
+    const double exact_s = exact.timings.total - exact.timings.contacts;
     const auto js = run_baselines(exact);
     ++total;
     auto wrong = [&](const B::Judgement& j) {

@@ -13,7 +13,7 @@
 //   lower_bound_benchmark cover-compare F... the minimum cover by our branch and bound and by
 //                                            GLPK's MIP solver (CGAL::GLPK_mixed_integer_program_traits)
 //
-// Every result's certificate is re-checked (check_lower_bound_2) before it is printed.
+// Every result's certificate is re-checked (verify_lower_bound_2) before it is printed.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Separation_lower_bound_2.h>
@@ -58,7 +58,7 @@ SLB::Lower_bound_2<K> run(const SLB::Interlocked_pair_2<K>& pair, SLB::Vertex_mo
   o.points_per_edge = k;
   o.cover.time_limit_seconds = limit;
   SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(pair, o);
-  const std::string problem = SLB::check_lower_bound_2(r);
+  const std::string problem = SLB::verify_lower_bound_2(r).problem;
   if(!problem.empty()) {
     std::cerr << "certificate check failed: " << problem << "\n";
     std::exit(3);
@@ -84,8 +84,8 @@ std::string row(const std::string& name, const SLB::Interlocked_pair_2<K>& pair,
   std::snprintf(buf, sizeof buf, "| %s | %zu | %s | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %.3f | %zu | %zu | %.3f | %s |",
                 name.c_str(), pair.atomic().size(), SLB::to_string(r.vertex_model), r.points_per_edge, r.contacts.size(),
                 r.lines, r.arrangement_vertices, all.distinct_sets, r.maximal_sets.size(), r.lower_bound,
-                r.cover.optimal ? "yes" : "no", r.seconds_total, a.arrangement_vertices, a.maximal_sets.size(),
-                a.seconds_total, same && all.maximal_sets.size() == r.maximal_sets.size() ? "yes" : "NO");
+                r.cover.optimal ? "yes" : "no", r.timings.total, a.arrangement_vertices, a.maximal_sets.size(),
+                a.timings.total, same && all.maximal_sets.size() == r.maximal_sets.size() ? "yes" : "NO");
   return buf;
 }
 
@@ -148,11 +148,11 @@ int scaling(int n, unsigned seed, double limit)
                      : (r.cover.has_lp && r.lower_bound == r.cover.lp_bound) ? (r.cover.lp_converged ? "LP dual" : "LP dual (rounds stopped)")
                      : (r.lower_bound == r.cover.independent.size()) ? "independent contacts" : "greedy/H(d)";
   // the bound was proven once the cover engine had it: everything before the cover, plus its time to the bound
-  const double proven_at = r.seconds_total - r.seconds_cover + r.cover.seconds_to_bound;
+  const double proven_at = r.timings.total - r.timings.cover + r.cover.timings.to_bound;
   std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n", n,
               r.contacts.size(), r.lines, r.arrangement_vertices, r.candidate_motions, r.maximal_sets.size(), r.lower_bound,
-              r.cover.cover.size(), kind, r.cover.timed_out ? "yes" : "no", r.seconds_arrangement + r.seconds_candidates,
-              r.cover.seconds_lp, proven_at, r.seconds_cover, r.seconds_total, peak_mib());
+              r.cover.cover.size(), kind, r.cover.timed_out ? "yes" : "no", r.timings.arrangement + r.timings.candidates,
+              r.cover.timings.lp, proven_at, r.timings.cover, r.timings.total, peak_mib());
   return 0;
 }
 
@@ -209,7 +209,7 @@ int methods(int n, unsigned seed)
     if(i < secs.size()) std::printf(" %.3f |", secs[i]);
     else std::printf(" - |");
   }
-  std::printf(" %zu | %zu | %s | %.3f | %.3f |\n", vertices[0], vertices[3], same ? "yes" : "NO", r.seconds_cover, r.seconds_total);
+  std::printf(" %zu | %zu | %s | %.3f | %.3f |\n", vertices[0], vertices[3], same ? "yes" : "NO", r.timings.cover, r.timings.total);
   return same ? 0 : 3;
 }
 
@@ -248,7 +248,7 @@ int cover_compare(const std::vector<std::string>& files)
     mip_s = buf;
 #endif
     std::printf("| %s | %zu | %zu | %zu%s | %.3f | %s | %s |\n", std::filesystem::path(f).stem().string().c_str(),
-                r.contacts.size(), r.maximal_sets.size(), r.lower_bound, r.cover.optimal ? "" : " (bound)", r.seconds_cover,
+                r.contacts.size(), r.maximal_sets.size(), r.lower_bound, r.cover.optimal ? "" : " (bound)", r.timings.cover,
                 mip.c_str(), mip_s.c_str());
     std::fflush(stdout);
   }

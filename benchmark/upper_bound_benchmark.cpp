@@ -113,7 +113,7 @@ int plan(int argc, char** argv)
     std::size_t full = 0;
     for(const auto& c : r.decomposition.cells) full += c.full;
     const double side = CGAL::to_double(r.plan.box.xmax() - r.plan.box.xmin());
-    const auto& s = r.seconds;
+    const auto& s = r.timings;
     const double planning = s.transit_squares + s.grid + s.components + s.plan;
     const Paper_row row = paper_row(name, pair.atomic().size());
     const std::string paper = std::string(row.components) + " | " + row.seconds;
@@ -150,7 +150,7 @@ int grouping(int argc, char** argv)
       paper_text = std::to_string(paper.pieces()) + " (" + std::to_string(paper.grid_groups) + " in " + std::to_string(paper.grid_rounds.size()) +
                    " rounds + " + std::to_string(paper.components()) + "; " + std::to_string(paper.merges) + " merged)";
       best = (std::min)(best, paper.pieces());
-      paper_s = paper.seconds.total;
+      paper_s = paper.timings.total;
       valid = valid && paper.verification.valid;
     } catch(const std::length_error&) {
     }
@@ -159,12 +159,12 @@ int grouping(int argc, char** argv)
     best = (std::min)(best, peel.pieces());
     valid = valid && peel.verification.valid;
     const auto lb = SLB::compute_lower_bound_2(pair);
-    if(!SLB::check_lower_bound_2(lb).empty()) return 3;
+    if(!SLB::verify_lower_bound_2(lb).valid) return 3;
     const std::string table = paper_row(name, pair.atomic().size()).pieces;
     std::printf("| %s | %zu | %s | %zu (%zu in %zu peels + %zu grouped + %zu; %zu merged) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %.3f | %s |\n", name.c_str(),
                 none.pieces(), paper_text.c_str(), peel.pieces(), peel.peel_regions, peel.peels.size(), peel.grid_groups, peel.components(), peel.merges, best,
                 table.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)", static_cast<double>(best) / static_cast<double>(lb.lower_bound),
-                none.seconds.total, paper_s, peel.seconds.total, valid ? "yes" : "NO");
+                none.timings.total, paper_s, peel.timings.total, valid ? "yes" : "NO");
     std::fflush(stdout);
   }
   return 0;
@@ -189,10 +189,10 @@ int verify(int argc, char** argv)
       for(int s = 0; s < steps; ++s) plan.moves.push_back({id, step});
     }
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const DP::Plan_verification v = DP::verify_plan_2(plan);
+  const DP::Plan_verdict v = DP::verify_plan_2(plan);
   rusage u;
   getrusage(RUSAGE_SELF, &u);
-  std::printf("| %d x %d, %d steps%s | %zu | %zu | %.3f | %.3f | %s | %.0f |\n", w, h, steps, reversed ? ", reversed" : "", v.pieces, v.moves, build, v.seconds,
+  std::printf("| %d x %d, %d steps%s | %zu | %zu | %.3f | %.3f | %s | %.0f |\n", w, h, steps, reversed ? ", reversed" : "", v.pieces, v.moves, build, v.timings.total,
               v.valid ? "yes" : ("NO: " + v.problem).c_str(), static_cast<double>(u.ru_maxrss) / 1024.0);
   return v.valid != reversed ? 0 : 1; // the expected verdict
 }

@@ -37,6 +37,7 @@ endfunction()
 
 divsep_add_test(test_input_model Separation_lower_bound_2/test_input_model.cpp)
 divsep_add_test(test_lower_bound Separation_lower_bound_2/test_lower_bound.cpp)
+target_link_libraries(test_lower_bound PRIVATE divsep_float_baselines)
 divsep_add_test(test_algebraic Separation_lower_bound_2/test_algebraic.cpp)
 divsep_add_test(test_verify Disassembly_planning_2/test_verify.cpp)
 divsep_add_test(test_verify_hostile Disassembly_planning_2/test_verify_hostile.cpp)

@@ -19,12 +19,12 @@ int main(int argc, char** argv)
   try {
     const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(file);
     const DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair); // plans, then verifies (throws if not valid)
-    const DP::Plan_verification check = DP::verify_plan_2(ub.plan); // the certificate alone, once more
+    const DP::Plan_verdict check = DP::verify_plan_2(ub.plan); // the certificate alone, once more
     std::cout << file << ": " << ub.decomposition.cells.size() << " convex polygons, " << ub.transit_squares.size()
               << " transit squares, grid width " << SLB::to_exact_string(ub.grid.width) << "\n"
               << "grouping " << DP::to_string(ub.grouping) << " (" << ub.pieces_without_grouping << " pieces without)\n"
               << "upper bound " << ub.pieces() << " pieces, " << ub.moves() << " moves, valid: " << (check.valid ? "yes" : "no")
-              << " (" << check.seconds << " s)\n";
+              << " (" << check.timings.total << " s)\n";
     return check.valid ? 0 : 1;
   } catch(const SLB::Invalid_input& e) {
     std::cerr << "invalid input: " << e.what() << "\n";

@@ -19,7 +19,7 @@ int main(int argc, char** argv)
     SLB::Lower_bound_options options;
     options.engine = SLB::Candidate_engine::cone_arrangement;
     SLB::Lower_bound_2<K> lb = SLB::compute_lower_bound_2(pair, options);
-    const std::string problem = SLB::check_lower_bound_2(lb);
+    const std::string problem = SLB::verify_lower_bound_2(lb).problem;
     std::cout << file << ": " << SLB::twist_matrix(lb.contacts).size() << " rows, " << lb.lines << " great circles, "
               << lb.arrangement_vertices << " vertices on the sphere; B needs at least " << lb.lower_bound
               << " pieces, certificate " << (problem.empty() ? "valid" : "INVALID: " + problem) << "\n";

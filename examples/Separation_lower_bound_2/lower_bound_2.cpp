@@ -17,7 +17,7 @@ int main(int argc, char** argv)
   try {
     SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(file);
     SLB::Lower_bound_2<K> lb = SLB::compute_lower_bound_2(pair);  // strong model, K = 3, exact cover
-    const std::string problem = SLB::check_lower_bound_2(lb);
+    const std::string problem = SLB::verify_lower_bound_2(lb).problem;
     std::cout << file << ": B needs at least " << lb.lower_bound << " pieces ("
               << (lb.cover.optimal ? "exact minimum cover" : "proven bound") << ", "
               << lb.maximal_sets.size() << " maximal sets, certificate "

@@ -1,19 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // This file is part of divsep, an add-on package for CGAL.
-//
-// Package 2, Disassembly_planning_2 (namespace CGAL::Disassembly_planning_2): the upper bound.
-// It includes package 1 (Separation_lower_bound_2), never the reverse: the planner
-// (upper_bound_2.h), the plan (Plan_2.h), its exact verifier (verify_plan_2.h), the
-// "divsep-plan-1" JSON (IO/plan_io.h), the convex decomposition of box - A
-// (Convex_decomposition_2.h), its transit squares and grid (Transit_square_2.h), and figures
-// (IO/decomposition_svg.h, IO/plan_svg.h).
 
 #ifndef CGAL_DISASSEMBLY_PLANNING_2_H
 #define CGAL_DISASSEMBLY_PLANNING_2_H
 
+/*!
+\file Disassembly_planning_2.h
+Includes the whole of package 2, `Disassembly_planning_2` (it includes package 1,
+`Separation_lower_bound_2`, never the reverse): the plan and its exact verifier, the planner
+`upper_bound_2()` and its stages (the planning box, the convex decomposition of box - A, the
+transit squares and the grid, the cell grid and grouped cells, directional peeling, merging),
+the "divsep-plan-1" JSON and the figures.
+*/
+
+#include <CGAL/Disassembly_planning_2/Cell_grid_2.h>
 #include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
+#include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/Transit_square_2.h>
+#include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/merge_pieces_2.h>
+#include <CGAL/Disassembly_planning_2/planning_box_2.h>
 #include <CGAL/Disassembly_planning_2/upper_bound_2.h>
 #include <CGAL/Disassembly_planning_2/verify_plan_2.h>
 #include <CGAL/Disassembly_planning_2/IO/decomposition_svg.h>

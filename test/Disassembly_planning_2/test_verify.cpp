@@ -7,12 +7,21 @@
 #include <CGAL/Disassembly_planning_2.h>
 #include <CGAL/Separation_lower_bound_2.h>
 
+#include <CGAL/convex_hull_2.h>
+
+// the public headers define no macros for their users (plan_io.h asks Boost for its old bind
+// placeholders for one include only)
+#ifdef BOOST_BIND_GLOBAL_PLACEHOLDERS
+#error "a public header of divsep left BOOST_BIND_GLOBAL_PLACEHOLDERS defined"
+#endif
+
 #include <catch2/catch.hpp>
 
 #include "../support/plan_verdict.h"
 
-#include "../Separation_lower_bound_2/test_support.h"
+#include "../support/lower_bound_support.h"
 
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -128,6 +137,63 @@ TEST_CASE("verifier: B with a hole around A, pieces leaving through the cleared 
   CHECK_THAT(problem(p), Catch::Contains("overlaps"));
 }
 
+// The planners and the verifier have their own geometry (internal/Planning_geometry_2.h and
+// internal/Verification_geometry_2.h), written apart: here they must agree, on seeded convex
+// polygons with small integer corners (touching, overlapping, nested, apart, collinear edges).
+TEST_CASE("geometry: the planners' and the verifier's helpers agree", "[verify][geometry]")
+{
+  namespace PG = DP::internal;
+  namespace VG = DP::internal::verification;
+  typedef std::vector<Point> Ring;
+  std::mt19937 rng(20261218);
+  std::uniform_int_distribution<int> coord(0, 6);
+  auto convex = [&]() {
+    for(;;) {
+      std::vector<Point> pts;
+      for(int k = 0; k < 5; ++k) pts.push_back(Point(coord(rng), coord(rng)));
+      Ring hull;
+      CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+      if(hull.size() >= 3) return hull;
+    }
+  };
+  auto area = [](const std::vector<Ring>& ts) {
+    FT a = 0;
+    for(const auto& t : ts) a += CGAL::abs(CGAL::area(t[0], t[1], t[2]));
+    return a;
+  };
+  std::size_t disjoint = 0, overlapping = 0;
+  for(int trial = 0; trial < 2000; ++trial) {
+    const Ring p = convex(), q = convex();
+    const bool a = PG::interiors_disjoint<K>(p, q), b = VG::interiors_disjoint<K>(p, q);
+    REQUIRE(a == b);
+    (a ? disjoint : overlapping)++;
+    const Vector v(coord(rng) - 3, coord(rng) - 3);
+    const Ring sp = PG::swept_hull<K>(p, v), sv = VG::swept_hull<K>(p, v);
+    REQUIRE(CGAL::Polygon_2<K>(sp.begin(), sp.end()).area() == CGAL::Polygon_2<K>(sv.begin(), sv.end()).area());
+    REQUIRE(PG::interiors_disjoint<K>(sp, q) == VG::interiors_disjoint<K>(sv, q));
+    const PG::Exact_box<K> bp(p);
+    const VG::Exact_box<K> bv(p);
+    REQUIRE((bp.x0 == bv.x0 && bp.y0 == bv.y0 && bp.x1 == bv.x1 && bp.y1 == bv.y1));
+  }
+  CHECK(disjoint > 100);
+  CHECK(overlapping > 100);
+  // the triangles at odd depth: of A, and of a frame around B with B's hole (every bundled shape)
+  for(const auto& name : {"cavity", "dumbbell", "four_notch", "mammoth", "spiral"}) {
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const Ring a(pair.atomic().vertices_begin(), pair.atomic().vertices_end());
+    const Ring b(pair.divisible().outer_boundary().vertices_begin(), pair.divisible().outer_boundary().vertices_end());
+    const auto bb = pair.divisible().bbox();
+    const Ring frame{Point(bb.xmin() - 1, bb.ymin() - 1), Point(bb.xmax() + 1, bb.ymin() - 1), Point(bb.xmax() + 1, bb.ymax() + 1),
+                     Point(bb.xmin() - 1, bb.ymax() + 1)};
+    for(const std::vector<Ring>& rings : {std::vector<Ring>{a}, std::vector<Ring>{frame, b, a}}) {
+      const auto tp = PG::odd_depth_triangles<K>(rings), tv = VG::odd_depth_triangles<K>(rings);
+      CHECK(tp.size() == tv.size());
+      CHECK(area(tp) == area(tv));
+    }
+    CHECK(area(PG::odd_depth_triangles<K>({a})) == CGAL::abs(pair.atomic().area()));
+  }
+}
+
 TEST_CASE("plan JSON: round trip, exact numbers, bad input", "[verify][json]")
 {
   const Plan p = slab({{rect(-1, -3, 2, 0)}, {rect(2, -3, FT(5), -1), rect(2, -1, 5, 0)}}, {{1, Vector(4, 0)}, {0, Vector(FT(-1) / 3, -7)}});
@@ -197,7 +263,7 @@ void check_decomposition(const SLB::Interlocked_pair_2<K>& pair, bool merge)
     for(std::size_t j = i + 1; j < d.cells.size(); ++j) {
       const std::vector<Point> p(d.cells[i].polygon.vertices_begin(), d.cells[i].polygon.vertices_end());
       const std::vector<Point> q(d.cells[j].polygon.vertices_begin(), d.cells[j].polygon.vertices_end());
-      REQUIRE(DP::internal::interiors_disjoint<K>(p, q));
+      REQUIRE(DP::internal::verification::interiors_disjoint<K>(p, q));
     }
   Plan plan;
   plan.atomic = pair.atomic();
@@ -341,7 +407,7 @@ DP::Upper_bound_2<K> checked_upper_bound(const SLB::Interlocked_pair_2<K>& pair,
   o.verify = false;
   o.grouping = DP::Grouping::none; // the grid plan alone (grouped plans: checked_grouped below)
   DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
-  const DP::Plan_verification v = DP::verify_plan_2(ub.plan);
+  const DP::Plan_verdict v = DP::verify_plan_2(ub.plan);
   INFO("verifier: " << v.problem);
   REQUIRE(v.valid);
   CHECK(DP::is_plan_for(ub.plan, pair));
@@ -487,7 +553,7 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   o.verify = false;
   o.grouping = g;
   DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
-  const DP::Plan_verification v = DP::verify_plan_2(ub.plan);
+  const DP::Plan_verdict v = DP::verify_plan_2(ub.plan);
   INFO("verifier: " << v.problem);
   REQUIRE(v.valid);
   CHECK(DP::is_plan_for(ub.plan, pair));

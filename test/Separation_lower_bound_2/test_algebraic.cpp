@@ -11,7 +11,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "test_support.h"
+#include "../support/lower_bound_support.h"
 
 #include <optional>
 #include <random>
@@ -293,11 +293,11 @@ TEST_CASE("algebraic lower bound: both engines, certificates, the split vertex m
 TEST_CASE("algebraic lower bound: the checker rejects a tampered twist certificate", "[algebraic][certificate]")
 {
   auto r = bound(bundled("cavity"), SLB::Candidate_engine::cone_arrangement);
-  REQUIRE(SLB::check_lower_bound_2(r).empty());
+  REQUIRE(SLB::verify_lower_bound_2(r).valid);
   // the motion of a set replaced by the opposite twist: its set is no longer its feasible set
   const std::size_t s = r.cover.cover[0];
   r.maximal_motions[s] = SLB::motion_of_twist<K>(-SLB::twist_of(r.maximal_motions[s]));
-  CHECK_FALSE(SLB::check_lower_bound_2(r).empty());
+  CHECK_FALSE(SLB::verify_lower_bound_2(r).valid);
 }
 
 TEST_CASE("algebraic lower bound: JSON names the method and gives every twist; the sphere figure", "[algebraic][json]")

@@ -10,7 +10,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "test_support.h"
+#include "../support/lower_bound_support.h"
 
 #include <algorithm>
 #include <chrono>
@@ -553,7 +553,7 @@ TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check pro
     CHECK_FALSE(r.complete);
     CHECK(r.stopped_in == "contacts");
     CHECK(r.lower_bound == 0);
-    CHECK_THAT(SLB::check_lower_bound_2(r), Catch::Contains("nothing is proven"));
+    CHECK_THAT(SLB::verify_lower_bound_2(r).problem, Catch::Contains("nothing is proven"));
   }
   {
     SLB::Lower_bound_options o; // the monitor stops the line walk after ten lines
@@ -571,7 +571,7 @@ TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check pro
     CHECK(r.stopped_in == "candidates");
     CHECK(calls == 11);
     CHECK(monotone);
-    CHECK_FALSE(SLB::check_lower_bound_2(r).empty());
+    CHECK_FALSE(SLB::verify_lower_bound_2(r).valid);
   }
   {
     SLB::Lower_bound_options o; // a monitor that never stops changes nothing
@@ -587,9 +587,10 @@ TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check pro
     o.cover.always_lp = true;
     const auto r = SLB::compute_lower_bound_2(mammoth, o);
     REQUIRE(r.cover.has_lp);
-    const SLB::Lower_bound_check full = SLB::check_lower_bound_2(r, (std::chrono::steady_clock::time_point::max)());
+    const SLB::Lower_bound_verdict full = SLB::verify_lower_bound_2(r, (std::chrono::steady_clock::time_point::max)());
     CHECK(full.valid);
     CHECK(full.complete);
+    CHECK_FALSE(full.stopped);
     CHECK(full.bound == r.lower_bound);
     CHECK(full.contacts_checked == r.contacts.size());
     // stopped in its second part: the LP dual and the independent contacts are what it proves
@@ -597,9 +598,10 @@ TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check pro
     for(std::size_t c = 0; c < r.contacts.size(); ++c)
       if(r.cover.dual[c] != 0) rests_on.insert(c);
     REQUIRE(rests_on.size() < r.contacts.size());
-    const auto partial = SLB::internal::check_lower_bound_until(r, [](int part) { return part == 2; });
+    const auto partial = SLB::internal::verify_lower_bound_until(r, [](int part) { return part == 2; });
     CHECK(partial.valid);
     CHECK_FALSE(partial.complete);
+    CHECK(partial.stopped);
     CHECK(partial.contacts_checked == rests_on.size());
     CHECK(partial.bound == (std::min)(r.lower_bound, (std::max)(r.cover.lp_bound, r.cover.independent.size())));
     // a wrong membership on a contact the bound rests on is found even so; one elsewhere is not
@@ -612,13 +614,14 @@ TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check pro
     for(std::size_t c : {on, off}) {
       auto bad = r;
       bad.maximal_sets[s][c] = !bad.maximal_sets[s][c];
-      const auto v = SLB::internal::check_lower_bound_until(bad, [](int part) { return part == 2; });
+      const auto v = SLB::internal::verify_lower_bound_until(bad, [](int part) { return part == 2; });
       CHECK(v.valid == (c == off));
-      CHECK_FALSE(SLB::check_lower_bound_2(bad).empty());
+      CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
     }
     // stopped in its first part: nothing is proven
-    const auto none = SLB::internal::check_lower_bound_until(r, [](int) { return true; });
+    const auto none = SLB::internal::verify_lower_bound_until(r, [](int) { return true; });
     CHECK_FALSE(none.valid);
+    CHECK(none.stopped);
     CHECK_THAT(none.problem, Catch::Contains("time limit"));
   }
 }
@@ -627,19 +630,19 @@ TEST_CASE("certificates: the checker accepts real results and rejects tampered o
 {
   const Pair p = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/cavity.wkt");
   const auto r = lower_bound(p);
-  REQUIRE(SLB::check_lower_bound_2(r).empty());
+  REQUIRE(SLB::verify_lower_bound_2(r).valid);
   {
     auto bad = r; // a contact listed that cannot move
     const std::size_t s = bad.cover.cover[0];
     std::size_t c = 0;
     while(bad.maximal_sets[s][c]) ++c;
     bad.maximal_sets[s][c] = true;
-    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("cannot move"));
+    CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("cannot move"));
   }
   {
     auto bad = r; // a cover that misses contacts
     bad.cover.cover.pop_back();
-    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("does not cover"));
+    CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("does not cover"));
   }
   {
     auto bad = r; // an unproven bound
@@ -647,34 +650,34 @@ TEST_CASE("certificates: the checker accepts real results and rejects tampered o
     bad.cover.has_lp = false;
     bad.cover.independent.clear();
     bad.lower_bound = r.cover.cover.size();
-    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not justified"));
+    CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("not justified"));
     bad.cover.search_bound = bad.lower_bound; // ... unless the search's levels proved it
-    CHECK(SLB::check_lower_bound_2(bad).empty());
+    CHECK(SLB::verify_lower_bound_2(bad).valid);
     bad.cover.search_bound = r.cover.cover.size() + 1; // a search bound above a cover
-    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("search's bound exceeds"));
+    CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("search's bound exceeds"));
   }
   if(SC::has_lp_solver()) {
     SLB::Lower_bound_options o;
     o.cover.always_lp = true;
     const auto with_lp = SLB::compute_lower_bound_2(p, o);
     REQUIRE(with_lp.cover.has_lp);
-    CHECK(SLB::check_lower_bound_2(with_lp).empty());
+    CHECK(SLB::verify_lower_bound_2(with_lp).valid);
     auto bad = with_lp; // an infeasible dual
     bad.cover.optimal = false;
     for(auto& y : bad.cover.dual) y = 1;
-    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("not feasible"));
+    CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("not feasible"));
   }
   {
     auto bad = r; // "independent" contacts that share a set
     bad.cover.optimal = false;
     const auto ids = bad.ids(bad.cover.cover[0]);
     bad.cover.independent = {ids[0], ids[1]};
-    CHECK_THAT(SLB::check_lower_bound_2(bad), Catch::Contains("share a maximal set"));
+    CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("share a maximal set"));
   }
   {
     auto bad = r; // a motion that does not match its set
     bad.maximal_motions[bad.cover.cover[0]] = SLB::Motion_2<K>::translation(K::Vector_2(0, -1));
-    CHECK_FALSE(SLB::check_lower_bound_2(bad).empty());
+    CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
   }
 }
 
@@ -698,10 +701,10 @@ TEST_CASE("lower-bound JSON carries the certificate", "[lower-bound][json]")
 }
 
 // ---------------------------------------------------------------------------------------------
-// The floating-point baselines of the exactness benchmark (benchmark/float_baselines.h) and
+// The floating-point baselines of the exactness benchmark (benchmark/baselines/float_baselines.h) and
 // their exact judge.
 
-#include "../../benchmark/float_baselines.h"
+#include <float_baselines.h> // the benchmark's baselines (target divsep_float_baselines)
 
 namespace {
 

@@ -4,7 +4,7 @@
 // decimal whenever the reader takes that back; whatever it refuses must be refused with
 // Invalid_input, never a crash or another exception.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Separation_lower_bound_2/exact_number_io.h>
+#include <CGAL/Separation_lower_bound_2/IO/exact_number_io.h>
 
 #include <cstdint>
 #include <cstdlib>

@@ -18,7 +18,7 @@ namespace divsep_fuzz {
 inline void judge(const CGAL::Disassembly_planning_2::Plan_2<CGAL::Epeck>& plan)
 {
   namespace DP = CGAL::Disassembly_planning_2;
-  const DP::Plan_verification v = DP::verify_plan_2(plan), again = DP::verify_plan_2(plan);
+  const DP::Plan_verdict v = DP::verify_plan_2(plan), again = DP::verify_plan_2(plan);
   if(v.valid != v.problem.empty() || v.valid != again.valid || v.problem != again.problem) std::abort();
   if(v.valid && plan.pieces.empty() && plan.divisible.outer_boundary().size() > 0) std::abort();
 }

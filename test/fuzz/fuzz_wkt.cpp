@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the WKT reader, then on small valid instances the contacts and the exact lower
-// bound, whose certificate check_lower_bound_2() must accept. A refused input must be refused
+// bound, whose certificate verify_lower_bound_2().problem must accept. A refused input must be refused
 // with Invalid_input; anything else (a crash, another exception, an invalid certificate) aborts.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Separation_lower_bound_2.h>
@@ -25,7 +25,7 @@ inline int wkt_one_input(const std::uint8_t* data, std::size_t size)
     SLB::Lower_bound_options options;
     options.cover.time_limit_seconds = 5;
     const SLB::Lower_bound_2<K> lb = SLB::compute_lower_bound_2(pair, options);
-    if(!SLB::check_lower_bound_2(lb).empty()) std::abort();
+    if(!SLB::verify_lower_bound_2(lb).valid) std::abort();
     if(lb.lower_bound < 1 && !lb.contacts.empty()) std::abort();
   } catch(const SLB::Invalid_input&) {
   }

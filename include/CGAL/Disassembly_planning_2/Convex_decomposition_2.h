@@ -40,7 +40,7 @@ The result of `convex_decomposition_2()`.
 template <class K>
 struct Convex_decomposition_2
 {
-  std::vector<Convex_cell_2<K>> cells;
+  std::vector<Convex_cell_2<K>> cells; ///< the convex polygons of box - A, full or empty
   std::size_t triangles = 0; ///< triangles of the constrained triangulation, before merging
 };
 
@@ -49,7 +49,7 @@ struct Convex_decomposition_2
 
 Decomposes box - A into convex polygons that respect the boundary of B, given as polygons
 with holes with disjoint interiors (one for an instance; several for what is left of B after
-some pieces have gone) (DESIGN §4.2),
+some pieces have gone) (\ref secDPDecomposition),
 exactly: a constrained Delaunay triangulation of the box, of A and of B's rings (with exact
 intersections: A's and B's boundaries share their contact segments), each triangle classified
 by the position of its centroid (inside A: dropped; inside B: full; otherwise empty), then,

@@ -5,7 +5,7 @@
 #define CGAL_DISASSEMBLY_PLANNING_2_PEELING_2_H
 
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
-#include <CGAL/Disassembly_planning_2/verify_plan_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 
 #include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
@@ -24,7 +24,7 @@ namespace Disassembly_planning_2 {
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-The shadow of A along the direction d (issue 7, "directional peeling"): the points x from which
+The shadow of A along the direction d (directional peeling, \ref secDPPeeling): the points x from which
 the segment x + t d, 0 <= t <= L, meets A, i.e. A swept along -d by L (the Minkowski sum of A
 and the segment from 0 to -L d), as a polygon set. With L d at least the box side in x or y,
 a point of the box outside the shadow leaves the box along d without touching the interior of
@@ -181,6 +181,39 @@ Peel_2<K> peel_2(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_se
     peel.group.push_back(groups);
   }
   return peel;
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The directions tried by the peeling when none are given: the four cardinal ones, the four
+diagonal ones and the eight (2, 1)-like ones between them, then for the edges of A their two
+senses and their two normals (at most `max_from_edges` of these, taken evenly along A: the
+cost of peeling grows with the number of directions); each direction once (parallel vectors of
+the same sense are the same direction, compared exactly).
+*/
+template <class K>
+std::vector<typename K::Vector_2> default_peel_directions(const CGAL::Polygon_2<K>& a, std::size_t max_from_edges = 64)
+{
+  typedef typename K::Vector_2 Vector;
+  const int d[16][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 2}, {-1, 1}, {-2, 1},
+                        {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2}, {0, -1}, {1, -2}, {1, -1}, {2, -1}};
+  std::vector<Vector> ds;
+  auto add = [&](const Vector& v) {
+    if(v == CGAL::NULL_VECTOR) return;
+    for(const Vector& u : ds)
+      if(CGAL::determinant(u, v) == 0 && u * v > 0) return;
+    ds.push_back(v);
+  };
+  for(const auto& v : d) add(Vector(v[0], v[1]));
+  std::vector<Vector> from_edges;
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    const Vector e = a.vertex(static_cast<int>((i + 1) % a.size())) - a.vertex(static_cast<int>(i));
+    for(const Vector& v : {e, -e, Vector(-e.y(), e.x()), Vector(e.y(), -e.x())}) from_edges.push_back(v);
+  }
+  // at most `max_from_edges` of them, evenly along A
+  const std::size_t step = (from_edges.size() + max_from_edges - 1) / (std::max)(std::size_t(1), max_from_edges);
+  for(std::size_t k = 0; k < from_edges.size(); k += (std::max)(std::size_t(1), step)) add(from_edges[k]);
+  return ds;
 }
 
 } // namespace Disassembly_planning_2

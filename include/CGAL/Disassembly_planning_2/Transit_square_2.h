@@ -22,7 +22,7 @@ namespace Disassembly_planning_2 {
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 The transit square of two adjacent convex polygons P (`from`) and Q (`to`) sharing the
-segment `shared` (DESIGN §4.3): the largest square with one side on `shared` that lies in Q
+segment `shared` (\ref secDPTransit): the largest square with one side on `shared` that lies in Q
 and whose mirror image across `shared` lies in P. `square` is that square (in Q), `mirror`
 its mirror (in P); together they form a rectangle inside P and Q. Exact, without square roots:
 in the frame of the segment (its direction d and d rotated by a quarter turn, both of length
@@ -31,12 +31,14 @@ in the frame of the segment (its direction d and d rotated by a quarter turn, bo
 template <class K>
 struct Transit_square_2
 {
-  std::size_t from = 0, to = 0;       ///< cell indices; `to == exit` for the outside of the box
+  std::size_t from = 0;               ///< the cell P the square's mirror lies in
+  std::size_t to = 0;                 ///< the cell Q the square lies in; `exit` for the outside of the box
   typename K::Segment_2 shared;       ///< the common segment, Q on its left
-  std::array<typename K::Point_2, 4> square, mirror; ///< counter-clockwise corners
+  std::array<typename K::Point_2, 4> square; ///< in Q: counter-clockwise corners
+  std::array<typename K::Point_2, 4> mirror; ///< its mirror image in P: counter-clockwise corners
   typename K::FT side_in_segment_units; ///< h: the side is h |d|
   typename K::FT axis_aligned_side;     ///< the side of the largest axis-aligned square inside `square`
-  static constexpr std::size_t exit = static_cast<std::size_t>(-1);
+  static constexpr std::size_t exit = static_cast<std::size_t>(-1); ///< the cell index of the outside of the box
 };
 
 namespace internal {
@@ -117,7 +119,7 @@ std::optional<Transit_square_2<K>> transit_square_2(const CGAL::Polygon_2<K>& p,
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-The transit squares of a convex decomposition (DESIGN §4.3): for every two cells sharing a
+The transit squares of a convex decomposition (\ref secDPTransit): for every two cells sharing a
 segment of positive length, both directions, and for every cell edge on a side of the box, the
 square into the exit. Cells are compared pairwise after a bounding-box test.
 */
@@ -181,7 +183,7 @@ std::vector<Transit_square_2<K>> transit_squares_2(const Convex_decomposition_2<
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-The grid of DESIGN §4.4: the spanning tree of the polygon graph (the cells and the exit,
+The grid (\ref secDPTransit): the spanning tree of the polygon graph (the cells and the exit,
 joined by their transit squares) that maximises its smallest axis-aligned transit square (the
 paper's "remove the smallest edges while connected": Kruskal on the squares, largest first),
 and the grid width w, half of that smallest square. `tree` holds indices into the transit
@@ -190,8 +192,8 @@ squares (one direction per joined pair).
 template <class K>
 struct Grid_2
 {
-  typename K::FT width = 0;
-  std::vector<std::size_t> tree;
+  typename K::FT width = 0;      ///< w, half the tree's smallest axis-aligned transit square
+  std::vector<std::size_t> tree; ///< indices into the transit squares, one per joined pair
 };
 
 /// The grid of `cells` cells with transit squares `ts`; nothing when some cell cannot reach the exit.

@@ -18,7 +18,7 @@ namespace Separation_lower_bound_2 {
 /*!
 \ingroup PkgSeparationLowerBound2Ref
 Local shape of A at a contact point, which decides how the point's normals
-combine (DESIGN §3):
+combine (\ref secSLBContacts):
 - `edge`: one normal n; a motion is feasible iff it does not push the point into A, to first order;
 - `convex`: a convex vertex of A with normals n1, n2; feasible iff feasible for n1 **or** n2;
 - `concave`: a reflex vertex of A with normals n1, n2; feasible iff feasible for n1 **and** n2.
@@ -65,7 +65,7 @@ inline const char* to_string(Vertex_model m)
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
-A sampled point of \f$\partial A \cap \partial B\f$ with its constraint: the
+A sampled point of ∂A ∩ ∂B with its constraint: the
 data the lower-bound arrangements consume. Normals are the exact, unnormalised
 outward normals of A's edges, n = (b.y - a.y, a.x - b.x) for the edge a->b of
 the counter-clockwise A.
@@ -95,7 +95,7 @@ typename K::Vector_2 outward_normal(const CGAL::Polygon_2<K>& a, std::size_t i)
 
 Samples `points_per_segment` = K >= 2 points on every contact segment (both ends
 and K - 2 evenly spaced interior points; the paper uses K = 3), adds every
-isolated contact point, and classifies each (DESIGN §3). A vertex of A is one
+isolated contact point, and classifies each (\ref secSLBContacts). A vertex of A is one
 sample even when it ends two contact segments; it is a convex or concave point
 only when B lies along both of its edges, otherwise an edge point of the edge
 in contact. A vertex between collinear edges is an edge point.

@@ -17,7 +17,7 @@ namespace Separation_lower_bound_2 {
 /*!
 \ingroup PkgSeparationLowerBound2Ref
 
-A one-dimensional part of the contact \f$\partial A \cap \partial B\f$: the
+A one-dimensional part of the contact ∂A ∩ ∂B: the
 maximal sub-segment of one edge of the atomic polygon A along which B lies
 against A. Its endpoints are given by exact parameters along that edge
 (0 at the edge's source vertex, 1 at its target vertex, A counter-clockwise).
@@ -40,22 +40,22 @@ a vertex of B touching an edge of A, or two polygons meeting at a vertex).
 template <class K>
 struct Isolated_contact_2
 {
-  typename K::Point_2 point;
+  typename K::Point_2 point;         ///< where B touches A
   std::size_t edge;                  ///< an edge of A containing the point (for a vertex: the edge it starts)
   std::optional<std::size_t> vertex; ///< the vertex of A at the point, if any
 };
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
-All of \f$\partial A \cap \partial B\f$: contact segments ordered along the
+All of ∂A ∩ ∂B: contact segments ordered along the
 boundary of A, then isolated contact points.
 */
 template <class K>
 struct Contacts_2
 {
-  std::vector<Contact_segment_2<K>> segments;
-  std::vector<Isolated_contact_2<K>> points;
-  bool empty() const { return segments.empty() && points.empty(); }
+  std::vector<Contact_segment_2<K>> segments; ///< ordered along the boundary of A
+  std::vector<Isolated_contact_2<K>> points;  ///< where B touches A at a point only
+  bool empty() const { return segments.empty() && points.empty(); } ///< no contact at all
 };
 
 namespace internal {

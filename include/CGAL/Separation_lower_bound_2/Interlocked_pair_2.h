@@ -41,12 +41,12 @@ template <class K>
 class Interlocked_pair_2
 {
 public:
-  typedef K Kernel;
-  typedef typename K::FT FT;
-  typedef typename K::Point_2 Point_2;
-  typedef typename K::Segment_2 Segment_2;
-  typedef CGAL::Polygon_2<K> Polygon_2;
-  typedef CGAL::Polygon_with_holes_2<K> Polygon_with_holes_2;
+  typedef K Kernel;                                     ///< the kernel
+  typedef typename K::FT FT;                            ///< its field type
+  typedef typename K::Point_2 Point_2;                  ///< its point type
+  typedef typename K::Segment_2 Segment_2;              ///< its segment type
+  typedef CGAL::Polygon_2<K> Polygon_2;                 ///< A's type
+  typedef CGAL::Polygon_with_holes_2<K> Polygon_with_holes_2; ///< B's type
 
   /// The relative margin used when B is not given: the box side is
   /// `(1 + 2 * margin)` times the larger side of A's bounding box.
@@ -102,7 +102,7 @@ public:
   bool has_default_divisible() const { return m_default_divisible; }
   /// The margin used to build the default B (meaningful when `has_default_divisible()`).
   const FT& margin() const { return m_margin; }
-  /// \f$\partial A \cap \partial B\f$: contact segments and isolated contact points.
+  /// ∂A ∩ ∂B: contact segments and isolated contact points.
   const Contacts_2<K>& contacts() const { return m_contacts; }
 
   /// Area of B (outer area minus the holes), exact.

@@ -23,6 +23,7 @@ reported through this type but through `CGAL_precondition`.
 class Invalid_input : public std::runtime_error
 {
 public:
+  /// `message`: one line naming the problem
   explicit Invalid_input(const std::string& message) : std::runtime_error(message) {}
 };
 

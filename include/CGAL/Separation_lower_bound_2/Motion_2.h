@@ -22,21 +22,24 @@ a direction. Exact.
 template <class K>
 struct Motion_2
 {
-  enum Type { ROTATION, TRANSLATION };
-  Type type;
+  /// The kind of motion.
+  enum class Type { rotation, translation };
+  Type type;                      ///< rotation or translation
   typename K::Point_2 center;     ///< rotation centre (rotations)
   int sign;                       ///< +1 counter-clockwise, -1 clockwise (rotations)
   typename K::Vector_2 direction; ///< translation direction (translations)
 
-  static Motion_2 rotation(const typename K::Point_2& c, int s) { return Motion_2{ROTATION, c, s, typename K::Vector_2(0, 0)}; }
-  static Motion_2 translation(const typename K::Vector_2& d) { return Motion_2{TRANSLATION, typename K::Point_2(0, 0), 0, d}; }
-  bool is_rotation() const { return type == ROTATION; }
+  /// the rotation about `c`, counter-clockwise for `s = +1`, clockwise for `s = -1`
+  static Motion_2 rotation(const typename K::Point_2& c, int s) { return Motion_2{Type::rotation, c, s, typename K::Vector_2(0, 0)}; }
+  /// the translation along `d`
+  static Motion_2 translation(const typename K::Vector_2& d) { return Motion_2{Type::translation, typename K::Point_2(0, 0), 0, d}; }
+  bool is_rotation() const { return type == Type::rotation; } ///< a rotation (else a translation)
 };
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
 Sign of the first-order motion of point `p` along the normal `n` under `m`
-(DESIGN §3): for a rotation, `sign * sign(cross(p - c, n))`; for a
+(\ref secSLBMotions): for a rotation, `sign * sign(cross(p - c, n))`; for a
 translation, `sign(n . d)`. The constraint (p, n) is satisfied iff it is >= 0.
 This is the reference definition the certificate checker uses, evaluated by the
 kernel's exact (filtered) predicates, independently of the arrangement code:

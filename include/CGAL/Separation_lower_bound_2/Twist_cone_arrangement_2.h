@@ -8,7 +8,7 @@
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
 #include <CGAL/Separation_lower_bound_2/Motion_2.h>
 #include <CGAL/Separation_lower_bound_2/Normal_line_arrangement_2.h>
-#include <CGAL/Separation_lower_bound_2/exact_number_io.h>
+#include <CGAL/Separation_lower_bound_2/IO/exact_number_io.h>
 
 #include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_geodesic_arc_on_sphere_traits_2.h>
@@ -28,7 +28,7 @@ namespace Separation_lower_bound_2 {
 /*!
 \ingroup PkgSeparationLowerBound2Ref
 
-The row of the constraint (p, n) in the twist view (DESIGN §3, the paper's M = N J):
+The row of the constraint (p, n) in the twist view (\ref secSLBAlgebraic, the paper's M = N J):
 a planar rigid velocity of B is the twist u = (vx, vy, w), under which p moves with
 (vx - w p.y, vy + w p.x), so that n . (velocity of p) = m . u with
 
@@ -159,11 +159,12 @@ template <class K>
 class Twist_cone_arrangement_2
 {
 public:
-  typedef CGAL::Arr_geodesic_arc_on_sphere_traits_2<K> Geodesic_traits;
+  typedef CGAL::Arr_geodesic_arc_on_sphere_traits_2<K> Geodesic_traits; ///< great-circle arcs
   typedef CGAL::Arr_curve_data_traits_2<Geodesic_traits, std::size_t> Traits; ///< data: the circle index
-  typedef CGAL::Arr_spherical_topology_traits_2<Traits> Topology_traits;
-  typedef CGAL::Arrangement_on_surface_2<Traits, Topology_traits> Arrangement;
+  typedef CGAL::Arr_spherical_topology_traits_2<Traits> Topology_traits; ///< the sphere
+  typedef CGAL::Arrangement_on_surface_2<Traits, Topology_traits> Arrangement; ///< the cone arrangement
 
+  /// The arrangement of the great circles of the constraints of `contacts` (which must outlive it).
   explicit Twist_cone_arrangement_2(const std::vector<Contact_point_2<K>>& contacts)
     : m_contacts(contacts), m_rows(contacts), m_first(internal::first_constraints(contacts))
   {
@@ -200,7 +201,7 @@ public:
     m_index = std::move(index);
   }
 
-  const Arrangement& arrangement() const { return m_arr; }
+  const Arrangement& arrangement() const { return m_arr; } ///< the CGAL arrangement on the sphere
   /// Distinct great circles (equal to the number of distinct normal lines).
   std::size_t number_of_circles() const { return m_rows.representative.size(); }
   /// Same as `number_of_circles()`: each circle is a normal line seen on the sphere.

@@ -5,7 +5,7 @@
 #define CGAL_SEPARATION_LOWER_BOUND_2_GENERATE_LEAVES_2_H
 
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
-#include <CGAL/Separation_lower_bound_2/exact_number_io.h>
+#include <CGAL/Separation_lower_bound_2/IO/exact_number_io.h>
 #include <CGAL/Separation_lower_bound_2/internal/ring_checks.h>
 
 #include <CGAL/Polygon_2.h>

@@ -4,6 +4,7 @@
 #ifndef CGAL_SEPARATION_LOWER_BOUND_2_LOWER_BOUND_2_H
 #define CGAL_SEPARATION_LOWER_BOUND_2_LOWER_BOUND_2_H
 
+#include <CGAL/Separation_lower_bound_2/Certificate_verdict.h>
 #include <CGAL/Separation_lower_bound_2/Contact_points_2.h>
 #include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
 #include <CGAL/Separation_lower_bound_2/Motion_2.h>
@@ -42,14 +43,14 @@ inline const char* method_of(Candidate_engine e)
   return (e == Candidate_engine::line_walk || e == Candidate_engine::arrangement) ? "graphical" : "algebraic";
 }
 
-/// `"lines"`, `"arrangement"`, `"cones"` or `"pairs"` (the names of `divsep lower-bound --engine`).
+/// The name of the enumerator: `"line_walk"`, `"arrangement"`, `"cone_arrangement"` or `"null_space"`.
 inline const char* to_string(Candidate_engine e)
 {
   switch(e) {
-    case Candidate_engine::line_walk: return "lines";
+    case Candidate_engine::line_walk: return "line_walk";
     case Candidate_engine::arrangement: return "arrangement";
-    case Candidate_engine::cone_arrangement: return "cones";
-    default: return "pairs";
+    case Candidate_engine::cone_arrangement: return "cone_arrangement";
+    default: return "null_space";
   }
 }
 
@@ -69,7 +70,7 @@ struct Lower_bound_options
   Set_cover::Options cover;                          ///< solver and time limit
   /// The end of the whole computation: the line walk stops between two lines (the other engines
   /// between their stages), and the cover's time limit is cut to `cover_share` of what is left
-  /// (the rest is for `check_lower_bound_2()`). A run stopped before the cover has no bound
+  /// (the rest is for `verify_lower_bound_2()`). A run stopped before the cover has no bound
   /// (`Lower_bound_2::complete` false). Default: none.
   std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)();
   double cover_share = 0.6;                          ///< see `deadline`
@@ -84,7 +85,7 @@ struct Lower_bound_options
 
 A lower bound on the number of pieces B must be cut into, with its certificate:
 the contact points, the maximal feasible sets with one motion each, and the
-cover (chosen sets with their motions). `check_lower_bound_2()` re-validates it.
+cover (chosen sets with their motions). `verify_lower_bound_2()` re-validates it.
 
 The bound is the minimum number of maximal feasible sets covering all contact
 points (`cover.optimal`), or a proven lower bound on that minimum: the certified
@@ -94,25 +95,35 @@ template <class K>
 struct Lower_bound_2
 {
   std::string method = "graphical";     ///< `method_of(engine)`
-  Candidate_engine engine = Candidate_engine::line_walk;
-  Vertex_model vertex_model = Vertex_model::strong;
-  std::size_t points_per_edge = 3;
-  std::vector<Contact_point_2<K>> contacts;
+  Candidate_engine engine = Candidate_engine::line_walk; ///< the engine that enumerated the candidates
+  Vertex_model vertex_model = Vertex_model::strong;      ///< how convex vertices were modelled
+  std::size_t points_per_edge = 3;                       ///< K, points per contact segment
+  std::vector<Contact_point_2<K>> contacts;              ///< the contact points, by id
   std::size_t lines = 0;                 ///< distinct normal lines (= distinct great circles of the cone arrangement)
   std::size_t arrangement_vertices = 0;  ///< vertices of the engine's arrangement (finite vertices in the plane, or on the sphere)
   std::size_t candidate_motions = 0;     ///< candidate motions examined
   /// distinct feasible sets among the candidates given to the dominance filter (with the line
   /// walk's local dominance test, the non-maximal ones are mostly or entirely dropped before)
   std::size_t distinct_sets = 0;
-  std::vector<Motion_2<K>> maximal_motions;
-  std::vector<Bitset> maximal_sets;
+  std::vector<Motion_2<K>> maximal_motions; ///< one motion per maximal set
+  std::vector<Bitset> maximal_sets;         ///< the maximal feasible sets (bit i: contact i)
   Set_cover::Result cover;               ///< indices into the maximal sets
-  std::size_t lower_bound = 0;
+  std::size_t lower_bound = 0;          ///< proven (see `verify_lower_bound_2()`)
   /// False when `Lower_bound_options::deadline` or the monitor stopped the candidate phase
   /// (`stopped_in` says where): the family is incomplete, no cover was solved, nothing is proven.
   bool complete = true;
-  std::string stopped_in;
-  double seconds_contacts = 0, seconds_arrangement = 0, seconds_candidates = 0, seconds_cover = 0, seconds_total = 0;
+  std::string stopped_in;               ///< the phase a stop happened in (`contacts`, `candidates`)
+  /// Wall-clock seconds of the stages (`arrangement`: the engine's arrangement, when it builds one
+  /// apart from the candidates).
+  struct Timings
+  {
+    double contacts = 0;    ///< `sample_contact_points()`
+    double arrangement = 0; ///< the engine's arrangement
+    double candidates = 0;  ///< the candidate motions and the maximal family
+    double cover = 0;       ///< `Set_cover::solve()`
+    double total = 0;       ///< all of it
+  };
+  Timings timings; ///< see `Timings`
 
   /// The contact ids of maximal set `i`.
   std::vector<std::size_t> ids(std::size_t i) const
@@ -150,7 +161,7 @@ void solve_cover(Lower_bound_2<K>& r, Maximal_family_2<K>&& family, const Lower_
   }
   r.cover = Set_cover::solve(r.contacts.size(), r.maximal_sets, cover);
   r.lower_bound = r.cover.lower_bound;
-  r.seconds_cover = internal::seconds_since(t);
+  r.timings.cover = internal::seconds_since(t);
 }
 
 /*!
@@ -166,7 +177,7 @@ sets, reduced to the maximal sets, then minimum set cover.
   null spaces of all pairs of rows (`null_space`).
 
 Both methods give the same maximal sets, hence the same bound and the same kind of
-certificate; `check_lower_bound_2()` validates either.
+certificate; `verify_lower_bound_2()` validates either.
 
 \throws Invalid_input if `options.points_per_edge < 2`.
 */
@@ -180,12 +191,12 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   r.vertex_model = options.vertex_model;
   r.points_per_edge = options.points_per_edge;
   r.contacts = sample_contact_points(pair, options.points_per_edge, options.vertex_model);
-  r.seconds_contacts = internal::seconds_since(t0);
+  r.timings.contacts = internal::seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   auto stop = [&](const char* where) {
     r.complete = false;
     r.stopped_in = where;
-    r.seconds_total = internal::seconds_since(t0);
+    r.timings.total = internal::seconds_since(t0);
     return r;
   };
   auto past_deadline = [&](const char* phase) {
@@ -197,10 +208,10 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   auto from_arrangement = [&](const auto& arr) {
     r.lines = arr.number_of_lines();
     r.arrangement_vertices = arr.number_of_vertices();
-    r.seconds_arrangement = internal::seconds_since(t1);
+    r.timings.arrangement = internal::seconds_since(t1);
     const auto t2 = std::chrono::steady_clock::now();
     family = maximal_family<K>(r.contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
-    r.seconds_candidates = internal::seconds_since(t2);
+    r.timings.candidates = internal::seconds_since(t2);
   };
   switch(options.engine) {
     case Candidate_engine::arrangement: from_arrangement(Normal_line_arrangement_2<K>(r.contacts)); break;
@@ -209,7 +220,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
       r.lines = internal::Twist_rows<K>(r.contacts).representative.size();
       family = maximal_family<K>(r.contacts.size(), [&](auto f) { for_each_null_space_candidate(r.contacts, f); });
       r.arrangement_vertices = family.candidates; // one candidate per null-space direction
-      r.seconds_candidates = internal::seconds_since(t1);
+      r.timings.candidates = internal::seconds_since(t1);
       break;
     }
     default: {
@@ -225,60 +236,153 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
         options.local_dominance && walk.local_test_is_complete());
       family.candidates = walk.number_of_candidates();
       r.arrangement_vertices = walk.number_of_vertices();
-      r.seconds_candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
+      r.timings.candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
       if(walk.stopped()) return stop("candidates");
     }
   }
   if(past_deadline("candidates")) return stop("candidates");
   solve_cover(r, std::move(family), options);
-  r.seconds_total = internal::seconds_since(t0);
+  r.timings.total = internal::seconds_since(t0);
   return r;
 }
 
 /*!
 \ingroup PkgSeparationLowerBound2Ref
-The verdict of `check_lower_bound_2()`.
+The verdict of `verify_lower_bound_2()`. With a deadline the check may stop early: `stopped`
+is then true, and `valid` says whether what was checked still proves a bound (`bound`, with
+`complete` false).
 */
-struct Lower_bound_check
+struct Lower_bound_verdict : Certificate_verdict
 {
-  bool valid = false;       ///< the certificate proves `bound`
-  std::string problem;      ///< empty iff valid: the first problem found, or why the check stopped
   /// The bound the check proves: `Lower_bound_2::lower_bound` when `complete`; else the part of it
   /// resting on the checked contacts only (the LP dual and the independent contacts).
   std::size_t bound = 0;
-  /// Every membership of every maximal set was checked. A check stopped by its deadline has
-  /// checked the cover's sets and every set on `contacts_checked` contacts: the support of the LP
-  /// dual and the independent contacts, on which the LP bound and the independent bound rest.
-  bool complete = false;
-  std::size_t contacts_checked = 0;  ///< in every maximal set
+  /// The contacts on which every maximal set was checked: all of them when `complete`; after a
+  /// stop in the second part, the support of the LP dual and the independent contacts, on which
+  /// the LP bound and the independent bound rest (the cover's sets are checked in full first).
+  std::size_t contacts_checked = 0;
 };
 
 namespace internal {
 
-// memberships of every maximal set on the contacts `on` (all of them when `on` is empty and
-// `all`), against the reference predicate; false with `problem` set at the first mismatch, or
-// false with `stopped` set at the deadline
+// the first mismatch between maximal set i and the reference predicate on contact c, or empty
+template <class K>
+std::string membership_problem(const Lower_bound_2<K>& r, const std::vector<std::array<typename K::Point_2, 2>>& ahead, std::size_t i, std::size_t c)
+{
+  if(r.maximal_sets[i][c] == is_feasible(r.contacts[c], r.maximal_motions[i], ahead[c].data())) return {};
+  return "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
+         (r.maximal_sets[i][c] ? " is listed but cannot move" : " can move but is not listed");
+}
+
+// memberships of the maximal sets `sets` on the contacts `on`, against the reference predicate;
+// the first mismatch in `problem`, or `stopped` at the deadline (asked every 256 sets)
 template <class K, class Out_of_time>
 bool check_memberships(const Lower_bound_2<K>& r, const std::vector<std::array<typename K::Point_2, 2>>& ahead,
-                       const std::vector<std::size_t>& on, Out_of_time out_of_time, std::string& problem, bool& stopped)
+                       const std::vector<std::size_t>& sets, const std::vector<std::size_t>& on, Out_of_time out_of_time,
+                       std::string& problem, bool& stopped)
 {
-  for(std::size_t i = 0; i < r.maximal_sets.size(); ++i) {
-    if((i & 255) == 0 && out_of_time()) {
+  for(std::size_t k = 0; k < sets.size(); ++k) {
+    if((k & 255) == 0 && out_of_time()) {
       stopped = true;
       return false;
     }
-    for(std::size_t c : on)
-      if(r.maximal_sets[i][c] != is_feasible(r.contacts[c], r.maximal_motions[i], ahead[c].data())) {
-        problem = "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
-                  (r.maximal_sets[i][c] ? " is listed but cannot move" : " can move but is not listed");
-        return false;
-      }
+    const std::size_t i = sets[k];
+    for(std::size_t c : on) {
+      problem = membership_problem(r, ahead, i, c);
+      if(!problem.empty()) return false;
+    }
   }
   return true;
 }
 
+// the cover, the ranges and the certificates' shapes; empty, or the first problem
+template <class K>
+std::string structure_problem(const Lower_bound_2<K>& r)
+{
+  const std::size_t n = r.contacts.size();
+  if(!r.complete) return "the candidate phase was stopped (" + r.stopped_in + "): nothing is proven";
+  if(r.maximal_sets.size() != r.maximal_motions.size()) return "maximal sets and motions differ in number";
+  for(std::size_t i = 0; i < r.maximal_sets.size(); ++i)
+    if(r.maximal_sets[i].size() != n) return "maximal set " + std::to_string(i) + " has the wrong universe";
+  for(std::size_t s : r.cover.cover)
+    if(s >= r.maximal_sets.size()) return "a cover set is out of range";
+  return {};
+}
+
+// verify_lower_bound_2() with `out_of_time(part)` asked every 256 sets of part 1 (the contacts
+// the LP dual and the independent contacts rest on) and part 2 (the others); the cover's sets
+// are checked in full before, with no deadline (there are few)
 template <class K, class Out_of_time>
-Lower_bound_check check_lower_bound_until(const Lower_bound_2<K>& r, Out_of_time out_of_time);
+Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_time out_of_time)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  Lower_bound_verdict v;
+  auto done = [&](std::string why) {
+    v.valid = why.empty();
+    v.problem = std::move(why);
+    v.timings.total = internal::seconds_since(t0);
+    return v;
+  };
+  std::string problem = structure_problem(r);
+  if(!problem.empty()) return done(problem);
+  const std::size_t n = r.contacts.size();
+  std::vector<std::array<typename K::Point_2, 2>> ahead(n); // point + normal, once per constraint
+  for(std::size_t c = 0; c < n; ++c)
+    for(std::size_t k = 0; k < r.contacts[c].normals.size() && k < 2; ++k) ahead[c][k] = r.contacts[c].point + r.contacts[c].normals[k];
+  std::vector<std::size_t> all(n);
+  for(std::size_t c = 0; c < n; ++c) all[c] = c;
+  bool stopped = false;
+  if(!check_memberships(r, ahead, r.cover.cover, all, [] { return false; }, problem, stopped)) return done(problem);
+  std::vector<char> in_cover(r.maximal_sets.size(), 0);
+  for(std::size_t s : r.cover.cover) in_cover[s] = 1;
+  std::vector<std::size_t> others; // the maximal sets not in the cover, checked below
+  for(std::size_t s = 0; s < r.maximal_sets.size(); ++s)
+    if(!in_cover[s]) others.push_back(s);
+  if(!Set_cover::is_cover(n, r.maximal_sets, r.cover.cover)) return done("the cover does not cover every contact");
+  if(r.lower_bound > r.cover.cover.size()) return done("the lower bound exceeds the size of a cover");
+  for(std::size_t i : r.cover.independent)
+    if(i >= n) return done("an independent contact id is out of range");
+  if(r.cover.has_lp && r.cover.dual.size() != n) return done("the LP dual certificate is not feasible");
+  // first the contacts the LP dual and the independent contacts rest on
+  std::vector<char> first(n, 0);
+  for(std::size_t i : r.cover.independent) first[i] = 1;
+  if(r.cover.has_lp)
+    for(std::size_t c = 0; c < n; ++c)
+      if(r.cover.dual[c] != 0) first[c] = 1;
+  std::vector<std::size_t> on_first, on_rest;
+  for(std::size_t c = 0; c < n; ++c) (first[c] ? on_first : on_rest).push_back(c);
+  if(!check_memberships(r, ahead, others, on_first, [&] { return out_of_time(1); }, problem, stopped)) {
+    v.stopped = stopped;
+    return done(stopped ? "the time limit stopped the certificate check before the sets were checked on the contacts the bound rests on" : problem);
+  }
+  std::size_t partial = 0;
+  if(!r.cover.independent.empty()) {
+    if(!Set_cover::are_independent(r.maximal_sets, r.cover.independent)) return done("two 'independent' contacts share a maximal set");
+    partial = r.cover.independent.size();
+  }
+  if(r.cover.has_lp) {
+    if(!Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual)) return done("the LP dual certificate is not feasible");
+    partial = (std::max)(partial, Set_cover::dual_bound(r.cover.dual));
+  }
+  if(!check_memberships(r, ahead, others, on_rest, [&] { return out_of_time(2); }, problem, stopped)) {
+    if(!stopped) return done(problem);
+    v.stopped = true;
+    v.bound = (std::min)(partial, r.lower_bound);
+    v.contacts_checked = on_first.size();
+    return done(partial > 0 ? std::string() : "the time limit stopped the certificate check; the contacts checked prove no bound");
+  }
+  v.complete = true;
+  v.contacts_checked = n;
+  v.bound = r.lower_bound;
+  if(r.cover.optimal) return done(r.lower_bound != r.cover.cover.size() ? "an optimal cover must give the bound" : "");
+  // recomputed from the greedy cover itself, for which Chvatal's bound holds
+  std::size_t justified = (std::max)(partial, Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets));
+  if(r.cover.search_bound > r.cover.cover.size()) return done("the search's bound exceeds the size of a cover");
+  justified = (std::max)(justified, r.cover.search_bound);
+  if(r.lower_bound > justified)
+    return done("the lower bound is not justified by the LP dual, independent contacts, greedy / H(d) or the search's levels");
+  return done("");
+}
 
 } // namespace internal
 
@@ -296,112 +400,19 @@ Re-checks a lower bound exactly, independently of how it was computed:
   (`Set_cover::Result::search_bound`: like optimality, a result of the branch and
   bound, which this function does not re-run).
 
-The memberships are checked on what the LP dual and the independent contacts rest on
-first (the dual's support and those contacts, in every set), then on all the other
-contacts. A check that reaches `deadline` in that second part stops there and proves the
-bound of the first (`Lower_bound_check::complete` false); one that reaches it earlier proves
-nothing (`valid` false, `problem` says so). A result whose candidate phase was stopped
+The cover's sets are checked in full first. The memberships of the other sets are then checked
+on what the LP dual and the independent contacts rest on (the dual's support and those
+contacts), then on all the other contacts. A check that reaches `deadline` in that second part
+stops there and proves the bound of the first (`Lower_bound_verdict::complete` false,
+`stopped` true, `valid` true if that bound is positive); one that reaches it earlier proves
+nothing (`valid` false). A result whose candidate phase was stopped
 (`Lower_bound_2::complete` false) proves nothing either.
 */
 template <class K>
-Lower_bound_check check_lower_bound_2(const Lower_bound_2<K>& r, std::chrono::steady_clock::time_point deadline)
+Lower_bound_verdict verify_lower_bound_2(const Lower_bound_2<K>& r,
+                                         std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
 {
-  return internal::check_lower_bound_until(r, [deadline](int) { return std::chrono::steady_clock::now() >= deadline; });
-}
-
-namespace internal {
-
-// check_lower_bound_2() with `out_of_time(part)` asked every 256 sets of part 1 (the contacts
-// the LP dual and the independent contacts rest on) and part 2 (the others)
-template <class K, class Out_of_time>
-Lower_bound_check check_lower_bound_until(const Lower_bound_2<K>& r, Out_of_time out_of_time)
-{
-  Lower_bound_check v;
-  auto fail = [&](std::string why) {
-    v.valid = false;
-    v.problem = std::move(why);
-    return v;
-  };
-  const std::size_t n = r.contacts.size();
-  if(!r.complete) return fail("the candidate phase was stopped (" + r.stopped_in + "): nothing is proven");
-  if(r.maximal_sets.size() != r.maximal_motions.size()) return fail("maximal sets and motions differ in number");
-  for(std::size_t i = 0; i < r.maximal_sets.size(); ++i)
-    if(r.maximal_sets[i].size() != n) return fail("maximal set " + std::to_string(i) + " has the wrong universe");
-  std::vector<std::array<typename K::Point_2, 2>> ahead(n); // point + normal, once per constraint
-  for(std::size_t c = 0; c < n; ++c)
-    for(std::size_t k = 0; k < r.contacts[c].normals.size() && k < 2; ++k) ahead[c][k] = r.contacts[c].point + r.contacts[c].normals[k];
-  // the cover's sets, in full
-  for(std::size_t s : r.cover.cover) {
-    if(s >= r.maximal_sets.size()) return fail("a cover set is out of range");
-    for(std::size_t c = 0; c < n; ++c)
-      if(r.maximal_sets[s][c] != is_feasible(r.contacts[c], r.maximal_motions[s], ahead[c].data()))
-        return fail("maximal set " + std::to_string(s) + ": contact " + std::to_string(c) +
-                    (r.maximal_sets[s][c] ? " is listed but cannot move" : " can move but is not listed"));
-  }
-  if(!Set_cover::is_cover(n, r.maximal_sets, r.cover.cover)) return fail("the cover does not cover every contact");
-  if(r.lower_bound > r.cover.cover.size()) return fail("the lower bound exceeds the size of a cover");
-  for(std::size_t i : r.cover.independent)
-    if(i >= n) return fail("an independent contact id is out of range");
-  if(r.cover.has_lp && r.cover.dual.size() != n) return fail("the LP dual certificate is not feasible");
-  // first the contacts the LP dual and the independent contacts rest on
-  std::vector<char> first(n, 0);
-  for(std::size_t i : r.cover.independent) first[i] = 1;
-  if(r.cover.has_lp)
-    for(std::size_t c = 0; c < n; ++c)
-      if(r.cover.dual[c] != 0) first[c] = 1;
-  std::vector<std::size_t> on_first, on_rest;
-  for(std::size_t c = 0; c < n; ++c) (first[c] ? on_first : on_rest).push_back(c);
-  bool stopped = false;
-  std::string problem;
-  if(!check_memberships(r, ahead, on_first, [&] { return out_of_time(1); }, problem, stopped))
-    return fail(stopped ? "the time limit stopped the certificate check before the sets were checked on the contacts the bound rests on" : problem);
-  std::size_t partial = 0;
-  if(!r.cover.independent.empty()) {
-    if(!Set_cover::are_independent(r.maximal_sets, r.cover.independent)) return fail("two 'independent' contacts share a maximal set");
-    partial = r.cover.independent.size();
-  }
-  if(r.cover.has_lp) {
-    if(!Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual)) return fail("the LP dual certificate is not feasible");
-    partial = (std::max)(partial, Set_cover::dual_bound(r.cover.dual));
-  }
-  if(!check_memberships(r, ahead, on_rest, [&] { return out_of_time(2); }, problem, stopped)) {
-    if(!stopped) return fail(problem);
-    v.valid = partial > 0;
-    v.bound = (std::min)(partial, r.lower_bound);
-    v.contacts_checked = on_first.size();
-    if(!v.valid) v.problem = "the time limit stopped the certificate check; the contacts checked prove no bound";
-    return v;
-  }
-  v.complete = true;
-  v.contacts_checked = n;
-  v.bound = r.lower_bound;
-  if(r.cover.optimal) {
-    if(r.lower_bound != r.cover.cover.size()) return fail("an optimal cover must give the bound");
-    v.valid = true;
-    return v;
-  }
-  // recomputed from the greedy cover itself, for which Chvatal's bound holds
-  std::size_t justified = (std::max)(partial, Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets));
-  if(r.cover.search_bound > r.cover.cover.size()) return fail("the search's bound exceeds the size of a cover");
-  justified = (std::max)(justified, r.cover.search_bound);
-  if(r.lower_bound > justified)
-    return fail("the lower bound is not justified by the LP dual, independent contacts, greedy / H(d) or the search's levels");
-  v.valid = true;
-  return v;
-}
-
-} // namespace internal
-
-/*!
-\ingroup PkgSeparationLowerBound2Ref
-`check_lower_bound_2()` without a deadline: an empty string when the certificate is valid,
-otherwise the first problem found.
-*/
-template <class K>
-std::string check_lower_bound_2(const Lower_bound_2<K>& r)
-{
-  const Lower_bound_check v = check_lower_bound_2(r, (std::chrono::steady_clock::time_point::max)());
-  return v.valid ? std::string() : v.problem;
+  return internal::verify_lower_bound_until(r, [deadline](int) { return std::chrono::steady_clock::now() >= deadline; });
 }
 
 } // namespace Separation_lower_bound_2

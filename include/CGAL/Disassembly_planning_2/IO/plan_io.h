@@ -7,17 +7,25 @@
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Separation_lower_bound_2/IO/JSON.h>
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
-#include <CGAL/Separation_lower_bound_2/exact_number_io.h>
+#include <CGAL/Separation_lower_bound_2/IO/exact_number_io.h>
 
 // Boost 1.74's property_tree includes the deprecated <boost/bind.hpp>, which prints a
-// #pragma message unless the old global placeholders are asked for explicitly
-#ifndef BOOST_BIND_GLOBAL_PLACEHOLDERS
+// #pragma message unless the old global placeholders are asked for explicitly: asked for here,
+// for that include only (the macro does not outlive it)
+#if !defined(BOOST_BIND_HPP_INCLUDED) && !defined(BOOST_BIND_GLOBAL_PLACEHOLDERS)
 #define BOOST_BIND_GLOBAL_PLACEHOLDERS
+#define CGAL_DISASSEMBLY_PLANNING_2_BIND_PLACEHOLDERS_ASKED
 #endif
 #include <boost/property_tree/json_parser.hpp>
+#ifdef CGAL_DISASSEMBLY_PLANNING_2_BIND_PLACEHOLDERS_ASKED
+#undef BOOST_BIND_GLOBAL_PLACEHOLDERS
+#undef CGAL_DISASSEMBLY_PLANNING_2_BIND_PLACEHOLDERS_ASKED
+#endif
 #include <boost/property_tree/ptree.hpp>
 
+#include <charconv>
 #include <cstddef>
+#include <system_error>
 #include <fstream>
 #include <istream>
 #include <ostream>
@@ -68,14 +76,9 @@ CGAL::Polygon_2<K> ring(const pt::ptree& t, const std::string& where)
 inline std::size_t index_of(const pt::ptree& t, const std::string& key, const std::string& where)
 {
   const std::string s = child(t, key, where).data();
-  std::size_t used = 0;
   unsigned long long v = 0;
-  try {
-    v = std::stoull(s, &used);
-  } catch(const std::exception&) {
-    used = 0;
-  }
-  if(s.empty() || used != s.size() || s[0] == '-') throw Invalid_input("plan: " + where + ": \"" + key + "\" is not a non-negative integer");
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v); // digits only, no sign, no overflow
+  if(s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) throw Invalid_input("plan: " + where + ": \"" + key + "\" is not a non-negative integer");
   return static_cast<std::size_t>(v);
 }
 
@@ -91,7 +94,7 @@ void write_ring(std::ostream& os, const CGAL::Polygon_2<K>& p)
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-Reads a plan in the format "divsep-plan-1" (DESIGN §6). Numbers may be JSON strings
+Reads a plan in the format "divsep-plan-1" (\ref secDPFormat). Numbers may be JSON strings
 ("12", "-3/7", "0.1") or JSON numbers; both are read exactly.
 
 \throws Separation_lower_bound_2::Invalid_input naming the first problem: malformed JSON,

@@ -5,7 +5,7 @@
 #define CGAL_SEPARATION_LOWER_BOUND_2_IO_JSON_H
 
 #include <CGAL/Separation_lower_bound_2/Contact_points_2.h>
-#include <CGAL/Separation_lower_bound_2/exact_number_io.h>
+#include <CGAL/Separation_lower_bound_2/IO/exact_number_io.h>
 
 #include <CGAL/Polygon_2.h>
 
@@ -18,7 +18,7 @@ namespace CGAL {
 namespace Separation_lower_bound_2 {
 
 /// \ingroup PkgSeparationLowerBound2Ref
-/// JSON helpers for the stable divsep formats (DESIGN §6): rationals are JSON strings `"n/d"`.
+/// JSON helpers for the stable divsep formats (\ref secSLBFormat, \ref secDPFormat): rationals are JSON strings `"n/d"`.
 namespace JSON {
 
 /// `s` as a JSON string literal.

@@ -43,8 +43,8 @@ public:
     m_height = h * m_scale + 2 * m_pad + m_legend;
   }
 
-  double px(double x) const { return m_pad + (x - m_xmin) * m_scale; }
-  double py(double y) const { return m_legend + m_pad + (m_ymax - y) * m_scale; }
+  double px(double x) const { return m_pad + (x - m_xmin) * m_scale; } ///< the pixel column of world x
+  double py(double y) const { return m_legend + m_pad + (m_ymax - y) * m_scale; } ///< the pixel row of world y
   /// Pixels per world unit.
   double scale() const { return m_scale; }
 
@@ -62,6 +62,7 @@ public:
     m_body << "\"/>\n";
   }
 
+  /// A segment in world coordinates; `extra`: more SVG attributes.
   void line(double x0, double y0, double x1, double y1, const std::string& stroke, double stroke_px,
             const std::string& extra = "")
   {
@@ -97,6 +98,7 @@ public:
            << fmt(ex - head * (ux - 0.5 * uy)) << " " << fmt(ey - head * (uy + 0.5 * ux)) << "\"/>\n";
   }
 
+  /// A disc at world (x, y), its radius in pixels; `title`: a tooltip.
   void circle(double x, double y, double r_px, const std::string& fill, const std::string& stroke = "none",
               const std::string& title = "")
   {
@@ -130,6 +132,7 @@ public:
   /// Raw SVG markup appended to the body.
   std::ostream& raw() { return m_body; }
 
+  /// The whole SVG document.
   void write(std::ostream& os) const
   {
     os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -139,6 +142,7 @@ public:
        << m_body.str() << "</svg>\n";
   }
 
+  /// A coordinate with two decimals.
   static std::string fmt(double v)
   {
     std::ostringstream os;
@@ -148,6 +152,7 @@ public:
     return os.str();
   }
 
+  /// `s` with the XML special characters escaped.
   static std::string escape(const std::string& s)
   {
     std::string r;

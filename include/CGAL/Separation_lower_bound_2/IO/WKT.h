@@ -6,7 +6,7 @@
 
 #include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
-#include <CGAL/Separation_lower_bound_2/exact_number_io.h>
+#include <CGAL/Separation_lower_bound_2/IO/exact_number_io.h>
 
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
@@ -182,7 +182,7 @@ private:
 /*!
 \ingroup PkgSeparationLowerBound2Ref
 
-Reads an interlocked pair from WKT text, exactly (DESIGN §5):
+Reads an interlocked pair from WKT text, exactly (\ref secSLBInput):
 - `POLYGON((...))`: the atomic polygon A; B is the square box around A minus A
   (see `Interlocked_pair_2(const Polygon_2&, const FT&)` for `margin`);
 - `MULTIPOLYGON(((A)), ((B outer), (B hole), ...))`: A, then B with its holes.

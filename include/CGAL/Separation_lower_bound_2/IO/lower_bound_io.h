@@ -50,21 +50,36 @@ std::string motion_set(const Lower_bound_2<K>& r, std::size_t s)
 
 } // namespace JSON
 
+namespace internal {
+
+// the word of "divsep-lower-bound-1" for an engine (its "engine" field)
+inline const char* format_name(Candidate_engine e)
+{
+  switch(e) {
+    case Candidate_engine::line_walk: return "lines";
+    case Candidate_engine::arrangement: return "arrangement";
+    case Candidate_engine::cone_arrangement: return "cones";
+    default: return "pairs";
+  }
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgSeparationLowerBound2Ref
-Writes a lower bound in the stable format "divsep-lower-bound-1" (DESIGN §6),
+Writes a lower bound in the stable format "divsep-lower-bound-1" (\ref secSLBFormat),
 with `"lp_dual_certificate"` (the exact dual y, one rational per contact) when an
 LP was solved, and, when `with_maximal_sets`, every maximal set with its motion.
-With `check` (the verdict of `check_lower_bound_2()`) stopped before it was complete,
+With `check` (the verdict of `verify_lower_bound_2()`) stopped before it was complete,
 `"certificate_check": {"complete": false, "contacts_checked": N}` says so.
 */
 template <class K>
 void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool with_maximal_sets = false,
-                            const Lower_bound_check* check = nullptr)
+                            const Lower_bound_verdict* check = nullptr)
 {
   using namespace JSON;
   os << "{\n  \"format\": \"divsep-lower-bound-1\",\n  \"method\": " << quote(r.method)
-     << ",\n  \"engine\": " << quote(to_string(r.engine))
+     << ",\n  \"engine\": " << quote(internal::format_name(r.engine))
      << ",\n  \"vertex_model\": " << quote(to_string(r.vertex_model)) << ",\n  \"points_per_edge\": " << r.points_per_edge
      << ",\n  \"contacts\": ";
   write_contacts(os, r.contacts);
@@ -93,9 +108,9 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
     for(std::size_t s = 0; s < r.maximal_sets.size(); ++s) os << (s ? "," : "") << "\n    " << motion_set(r, s);
     os << "\n  ]";
   }
-  os << ",\n  \"timing_s\": {\"contacts\": " << r.seconds_contacts << ", \"arrangement\": " << r.seconds_arrangement
-     << ", \"candidates\": " << r.seconds_candidates << ", \"cover\": " << r.seconds_cover << ", \"total\": "
-     << r.seconds_total << "}\n}\n";
+  os << ",\n  \"timing_s\": {\"contacts\": " << r.timings.contacts << ", \"arrangement\": " << r.timings.arrangement
+     << ", \"candidates\": " << r.timings.candidates << ", \"cover\": " << r.timings.cover << ", \"total\": "
+     << r.timings.total << "}\n}\n";
 }
 
 namespace internal {

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // This file is part of divsep, an add-on package for CGAL.
 
-#ifndef CGAL_SEPARATION_LOWER_BOUND_2_EXACT_NUMBER_IO_H
-#define CGAL_SEPARATION_LOWER_BOUND_2_EXACT_NUMBER_IO_H
+#ifndef CGAL_SEPARATION_LOWER_BOUND_2_IO_EXACT_NUMBER_IO_H
+#define CGAL_SEPARATION_LOWER_BOUND_2_IO_EXACT_NUMBER_IO_H
 
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
+#include <CGAL/Separation_lower_bound_2/internal/exact_value.h>
 
 #include <CGAL/Fraction_traits.h>
 #include <CGAL/Lazy_exact_nt.h>
@@ -79,16 +80,6 @@ inline bool iequals(std::string_view a, std::string_view b)
       return false;
   return true;
 }
-
-// The exact value behind a number type: the exact type of a Lazy_exact_nt,
-// the value itself otherwise.
-template <class NT>
-const NT& exact_value(const NT& x) { return x; }
-template <class ET>
-const ET& exact_value(const Lazy_exact_nt<ET>& x) { return x.exact(); }
-
-template <class NT>
-using Exact_value_t = std::decay_t<decltype(exact_value(std::declval<const NT&>()))>;
 
 } // namespace internal
 
@@ -275,4 +266,4 @@ std::string to_wkt_number(const FT& x)
 } // namespace Separation_lower_bound_2
 } // namespace CGAL
 
-#endif // CGAL_SEPARATION_LOWER_BOUND_2_EXACT_NUMBER_IO_H
+#endif // CGAL_SEPARATION_LOWER_BOUND_2_IO_EXACT_NUMBER_IO_H

@@ -1,29 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// divsep: the command line of the divsep CGAL add-on.
-//
-//   divsep info IN.wkt [--svg F] [--json F] [--list] [--points-per-edge K] [--vertex-model strong|paper|split] [--margin M]
-//   divsep lower-bound IN.wkt [--method graphical|algebraic] [--engine lines|arrangement|cones|pairs]
-//                     [--vertex-model strong|paper|split] [--points-per-edge K]
-//                     [--cover exact|lp|greedy] [--time-limit S] [--json F] [--svg F] [--arrangement-svg F]
-//                     [--sphere-svg F]
-//   divsep upper-bound IN.wkt [--grouping none|peel|best] [--json PLAN] [--svg F] [--decomposition-svg F] [--animate F]
-//                     [--box-margin M] [--no-merge]
-//   divsep generate leaves N [--opening DEG] [--depth D] [--output F]
-//   divsep verify IN.wkt PLAN.json
-//
-// Exit codes: 0 success, 1 invalid input (the message names the problem) or an invalid plan
-// (verify), 2 usage error, 3 internal error, 4 a limit stopped the run before anything was proven.
+// divsep: the command line of the divsep CGAL add-on. `divsep --help` and `divsep COMMAND --help`
+// describe every command and option; the manual's page "The divsep command line"
+// (doc/divsep.txt) has the synopsis and the exit codes: 0 success, 1 invalid input or an invalid
+// plan (verify), 2 usage error, 3 internal error, 4 a limit stopped the run before anything was
+// proven.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Disassembly_planning_2.h>
 #include <CGAL/Separation_lower_bound_2.h>
-#include <CGAL/Separation_lower_bound_2/IO/JSON.h>
-#include <CGAL/Separation_lower_bound_2/IO/lower_bound_io.h>
-#include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +47,20 @@ struct Limit_reached : std::runtime_error
 };
 
 typedef std::chrono::steady_clock Clock;
+
+// the words of `lower-bound --engine` (and of its report)
+const std::pair<const char*, SLB::Candidate_engine> engine_words[] = {
+  {"lines", SLB::Candidate_engine::line_walk},
+  {"arrangement", SLB::Candidate_engine::arrangement},
+  {"cones", SLB::Candidate_engine::cone_arrangement},
+  {"pairs", SLB::Candidate_engine::null_space}};
+
+const char* engine_word(SLB::Candidate_engine e)
+{
+  for(const auto& w : engine_words)
+    if(w.second == e) return w.first;
+  return "?";
+}
 const Clock::time_point program_start = Clock::now();
 
 double elapsed() { return std::chrono::duration<double>(Clock::now() - program_start).count(); }
@@ -357,11 +361,9 @@ int command_lower_bound(const std::vector<std::string>& args)
   o.cover.time_limit_seconds = vm["time-limit"].as<double>();
   o.cover.always_lp = vm.count("with-lp") > 0;
   const std::string engine = vm.count("engine") ? vm["engine"].as<std::string>() : (method == "graphical" ? "lines" : "cones");
-  if(engine == "lines") o.engine = SLB::Candidate_engine::line_walk;
-  else if(engine == "arrangement") o.engine = SLB::Candidate_engine::arrangement;
-  else if(engine == "cones") o.engine = SLB::Candidate_engine::cone_arrangement;
-  else if(engine == "pairs") o.engine = SLB::Candidate_engine::null_space;
-  else throw Usage_error("--engine must be lines, arrangement, cones or pairs, not '" + engine + "'");
+  const auto named = std::find_if(std::begin(engine_words), std::end(engine_words), [&](const auto& w) { return engine == w.first; });
+  if(named == std::end(engine_words)) throw Usage_error("--engine must be lines, arrangement, cones or pairs, not '" + engine + "'");
+  o.engine = named->second;
   if(method != SLB::method_of(o.engine))
     throw Usage_error("--engine " + engine + " belongs to the " + SLB::method_of(o.engine) + " method, not to --method " + method);
   if(!(o.cover.time_limit_seconds >= 0) || !(o.cover.time_limit_seconds < 1e9)) throw Usage_error("--time-limit must be >= 0 (and below 1e9)");
@@ -383,10 +385,10 @@ int command_lower_bound(const std::vector<std::string>& args)
                         r.stopped_in + " phase after " + std::to_string(elapsed()) + " s, " + std::to_string(r.contacts.size()) +
                         " contacts: nothing is proven");
   monitor.phase("checking the certificate");
-  const SLB::Lower_bound_check check = SLB::check_lower_bound_2(r, deadline);
+  const SLB::Lower_bound_verdict check = SLB::verify_lower_bound_2(r, deadline);
   monitor.done();
   if(!check.valid) {
-    if(check.problem.rfind("the time limit", 0) == 0) throw Limit_reached(check.problem + " (" + std::to_string(elapsed()) + " s)");
+    if(check.stopped) throw Limit_reached(check.problem + " (" + std::to_string(elapsed()) + " s)");
     std::cerr << "divsep: internal error: the certificate does not check: " << check.problem << "\n";
     return 3;
   }
@@ -396,7 +398,7 @@ int command_lower_bound(const std::vector<std::string>& args)
     r.cover.search_bound = 0;
   }
   std::cout << "instance: " << input << "\n"
-            << "method: " << r.method << " (engine " << SLB::to_string(r.engine) << "), vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
+            << "method: " << r.method << " (engine " << engine_word(r.engine) << "), vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
             << "contact points: " << r.contacts.size() << ", normal lines: " << r.lines
             << ", arrangement vertices: " << r.arrangement_vertices << "\n"
             << "candidate motions: " << r.candidate_motions << ", maximal sets: " << r.maximal_sets.size() << "\n"
@@ -421,8 +423,8 @@ int command_lower_bound(const std::vector<std::string>& args)
     std::cout << "certificate: checked exactly on the " << check.contacts_checked << " contacts the bound rests on (LP dual support, independent contacts) of "
               << r.contacts.size() << "; the time limit stopped the check of the others, so only that bound is claimed\n";
   std::cout
-            << "seconds: " << r.seconds_total << " (contacts " << r.seconds_contacts << ", arrangement " << r.seconds_arrangement
-            << ", candidates " << r.seconds_candidates << ", cover " << r.seconds_cover << ")\n";
+            << "seconds: " << r.timings.total << " (contacts " << r.timings.contacts << ", arrangement " << r.timings.arrangement
+            << ", candidates " << r.timings.candidates << ", cover " << r.timings.cover << ")\n";
   const std::string name = std::filesystem::path(input).filename().string();
   if(vm.count("json")) {
     std::ofstream out = open_output(vm["json"].as<std::string>());
@@ -546,7 +548,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   std::size_t full = 0;
   for(const auto& c : r.decomposition.cells) full += c.full ? 1 : 0;
   auto w_text = [](const FT& w) { return SLB::to_exact_string(w) + " (~" + std::to_string(CGAL::to_double(w)) + ")"; };
-  const auto& s = r.seconds;
+  const auto& s = r.timings;
   std::cout << "instance: " << input << "\n"
             << "convex polygons: " << r.decomposition.cells.size() << " (" << full << " full, from " << r.decomposition.triangles
             << " triangles), transit squares: " << r.transit_squares.size() << " (both ways, and to the exit)\n"
@@ -582,7 +584,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   for(DP::Grouping g : r.skipped) std::cout << "; " << DP::to_string(g) << " not tried (--time-limit)";
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
-            << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.seconds << " s)\n"
+            << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.timings.total << " s)\n"
             << "seconds: peeling " << s.peeling << ", grouping " << s.grouping << ", merging " << s.merging << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
             << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
   const std::string name = std::filesystem::path(input).stem().string();
@@ -628,9 +630,9 @@ int command_verify(const std::vector<std::string>& args)
   const SLB::Interlocked_pair_2<K> pair = SLB::read_interlocked_pair_wkt_file<K>(input);
   const DP::Plan_2<K> plan = DP::read_plan_json_file<K>(plan_file);
   if(!DP::is_plan_for(plan, pair)) throw SLB::Invalid_input("the plan " + plan_file + " is not for " + input + ": its A or B differs");
-  const DP::Plan_verification v = DP::verify_plan_2(plan);
+  const DP::Plan_verdict v = DP::verify_plan_2(plan);
   std::cout << "instance: " << input << "\nplan: " << plan_file << "\npieces: " << v.pieces << ", parts: " << v.parts
-            << ", moves: " << v.moves << "\nvalid: " << (v.valid ? "yes" : "no") << " (" << v.seconds << " s)\n";
+            << ", moves: " << v.moves << "\nvalid: " << (v.valid ? "yes" : "no") << " (" << v.timings.total << " s)\n";
   if(!v.valid) {
     std::cerr << "divsep: the plan is not valid: " << v.problem << "\n";
     return 1;

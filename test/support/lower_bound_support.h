@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers shared by the lower-bound test programs: seeded random polygons, maximal families as
 // sets of contact ids, a lower bound whose certificate is checked on the way.
-#ifndef DIVSEP_TEST_SUPPORT_H
-#define DIVSEP_TEST_SUPPORT_H
+#ifndef DIVSEP_TEST_LOWER_BOUND_SUPPORT_H
+#define DIVSEP_TEST_LOWER_BOUND_SUPPORT_H
 
 #include <CGAL/Separation_lower_bound_2/IO/WKT.h>
 #include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
@@ -90,11 +90,11 @@ template <class K>
 SLB::Lower_bound_2<K> checked_lower_bound(const SLB::Interlocked_pair_2<K>& p, const SLB::Lower_bound_options& o)
 {
   SLB::Lower_bound_2<K> r = SLB::compute_lower_bound_2(p, o);
-  INFO("certificate: " << SLB::check_lower_bound_2(r));
-  CHECK(SLB::check_lower_bound_2(r).empty());
+  INFO("certificate: " << SLB::verify_lower_bound_2(r).problem);
+  CHECK(SLB::verify_lower_bound_2(r).valid);
   return r;
 }
 
 } // namespace divsep_test
 
-#endif // DIVSEP_TEST_SUPPORT_H
+#endif // DIVSEP_TEST_LOWER_BOUND_SUPPORT_H

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_RESULT_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_RESULT_2_H
+
+#include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
+#include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Disassembly_planning_2/Transit_square_2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+How components are grouped into fewer pieces: `none` (the paper's Algorithm 1: one piece per
+grid component), `paper` (the paper's Algorithm 2: grouped whole cells of the paper's grid,
+`grid_grouping_2()` with `Grid_grouping_rule::paper`, Algorithm 1 for what is left), `peel`
+(directional peeling first, then grouped grid cells with multi-step paths for what is left, then
+Algorithm 1), `best` (all three, the plan with the fewest pieces).
+*/
+enum class Grouping { none, paper, peel, best };
+
+/// The name of the enumerator: `"none"`, `"paper"`, `"peel"` or `"best"`.
+inline const char* to_string(Grouping g)
+{
+  switch(g) {
+    case Grouping::none: return "none";
+    case Grouping::paper: return "paper";
+    case Grouping::peel: return "peel";
+    default: return "best";
+  }
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+Options of `upper_bound_2()`.
+*/
+template <class K>
+struct Upper_bound_options
+{
+  Grouping grouping = Grouping::best;  ///< see `Grouping`
+  std::vector<typename K::Vector_2> peel_directions; ///< empty: `default_peel_directions()` of A
+  typename K::FT margin = 0;           ///< of the box, see `planning_box_2()`
+  bool merge = true;                   ///< merge the triangles into larger convex polygons (Hertel-Mehlhorn)
+  bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
+  std::size_t max_components = 400000;  ///< refuse a finer grid (each component takes a few KB)
+  std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)
+  std::size_t max_grid_cells = 250000;  ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
+  std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
+  /// With `Grouping::best`, no further grouping is tried after this time (the plan without
+  /// grouping is always made; `Upper_bound_2::skipped` lists the groupings left out). Default: none.
+  std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)();
+};
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+A grid cell: the square `[o.x + i w, o.x + (i + 1) w] x [o.y + j w, o.y + (j + 1) w]` of a
+grid of width w and origin o (each convex polygon of the plan has its own).
+*/
+struct Grid_cell_2
+{
+  long i = 0; ///< column
+  long j = 0; ///< row
+  bool operator==(const Grid_cell_2& o) const { return i == o.i && j == o.j; } ///< same cell
+  bool operator!=(const Grid_cell_2& o) const { return !(*this == o); }        ///< another cell
+};
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The upper bound of `upper_bound_2()`, with everything that led to it: the peels (if any), the
+decomposition, the transit squares, the grids and the components of the grid plan, the plan
+(the peels' entries first, then one entry per component), and the verifier's verdict.
+*/
+template <class K>
+struct Upper_bound_2
+{
+  Plan_2<K> plan;                              ///< the certificate: pieces and moves ("divsep-plan-1")
+  Convex_decomposition_2<K> decomposition;     ///< box - A in convex polygons, full or empty
+  std::vector<Transit_square_2<K>> transit_squares; ///< of every adjacent pair, both ways, and to the exit
+  Grid_2<K> grid;                              ///< spanning tree and width
+  std::vector<std::size_t> parent_square;      ///< per polygon: its transit square towards the exit (tree edge)
+  std::vector<typename K::FT> polygon_width;   ///< per polygon: the width of its grid (at least 2 `grid.width`)
+  std::vector<typename K::Point_2> polygon_origin; ///< per polygon: the origin of its grid (cell (0, 0) lies in its transit square)
+  std::vector<std::size_t> polygon_order;      ///< the polygons, breadth first from the exit (the order they are emptied)
+  std::vector<std::size_t> component_polygon;  ///< per component (plan piece `first_component` + k): the convex polygon it was cut from
+  std::vector<Grid_cell_2> component_cell;     ///< per component: its grid cell
+  std::size_t components_in_squares = 0;       ///< components inside their polygon's transit square (moved first; 0 with grouped cells)
+  Grouping grouping = Grouping::none;          ///< how the plan was made (`none`, `paper` or `peel`)
+  std::vector<typename K::Vector_2> peels;     ///< the directions of the peels, in order
+  std::vector<std::size_t> peel_region_counts; ///< per peel: its connected regions (pieces)
+  std::size_t peel_regions = 0;                ///< pieces made by peeling (connected regions)
+  typename K::FT cell_width = 0;               ///< the width of the grouped grid cells (0: no grid grouping)
+  std::vector<Grid_round_2> grid_rounds;       ///< the rounds of `grid_grouping_2()` kept
+  std::size_t grid_groups = 0;                 ///< pieces made of grouped grid cells
+  std::size_t grid_cells = 0;                  ///< grid cells they consist of
+  std::size_t first_component = 0;             ///< the plan's pieces from here on are the grid components
+  std::size_t pieces_without_grouping = 0;     ///< with grouping: the pieces of the plan without grouping
+  std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first), after merging
+  std::vector<Grouping> skipped; ///< groupings of `best` not tried because `Upper_bound_options::deadline` had passed
+  std::size_t merges = 0;                      ///< pieces merged into an earlier adjacent one (`merge_pieces_2()`)
+  std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
+  Plan_verdict verification;                   ///< of `plan` (not run when the options say so)
+  /// Wall-clock seconds of the stages.
+  struct Timings
+  {
+    double peeling = 0;         ///< directional peeling
+    double grouping = 0;        ///< grouped grid cells
+    double merging = 0;         ///< `merge_pieces_2()`
+    double decomposition = 0;   ///< `convex_decomposition_2()`
+    double transit_squares = 0; ///< `transit_squares_2()`
+    double grid = 0;            ///< the grid, its tree and the polygons' grids
+    double components = 0;      ///< the components of the grid plan
+    double plan = 0;            ///< the moves of the grid plan
+    double verification = 0;    ///< `verify_plan_2()`
+    double total = 0;           ///< all of it, with every grouping tried
+  };
+  Timings timings; ///< see `Timings`
+
+  /// the smallest and the largest of the polygons' grid widths (0, 0 without polygons)
+  std::pair<typename K::FT, typename K::FT> width_range() const
+  {
+    if(polygon_width.empty()) return {0, 0};
+    const auto mm = std::minmax_element(polygon_width.begin(), polygon_width.end());
+    return {*mm.first, *mm.second};
+  }
+  /// the grid components (pieces of the plan from `first_component` on)
+  std::size_t components() const { return component_cell.size(); }
+  /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
+  std::size_t pieces() const { return peel_regions + grid_groups + components() - merged_regions; }
+  std::size_t moves() const { return plan.moves.size(); } ///< the moves of the plan
+};
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_RESULT_2_H

@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_PLANNING_GEOMETRY_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_PLANNING_GEOMETRY_2_H
+
+// The planners' geometry: convex parts, their sweeps and overlap tests, triangulations. The
+// verifier does not use it (it has its own, Verification_geometry_2.h): a wrong helper here
+// makes a plan that verify_plan_2() rejects, never one it accepts.
+
+#include <CGAL/Bbox_2.h>
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Constrained_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Filtered_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/ch_graham_andrew.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <iterator>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+namespace internal {
+
+/// Eager exact rationals: the planners' sweeps and cell classifications are degenerate all the
+/// time (collinear hull points, grid lines through vertices), which a lazy kernel decides only
+/// exactly, one predicate at a time.
+typedef CGAL::Filtered_kernel<CGAL::Simple_cartesian<CGAL::Exact_rational>> Exact_kernel;
+
+template <class K>
+CGAL::Polygon_2<Exact_kernel> converted(const CGAL::Polygon_2<K>& p)
+{
+  CGAL::Cartesian_converter<K, Exact_kernel> to_exact;
+  std::vector<typename Exact_kernel::Point_2> q;
+  q.reserve(p.size());
+  std::transform(p.vertices_begin(), p.vertices_end(), std::back_inserter(q), to_exact);
+  return CGAL::Polygon_2<Exact_kernel>(q.begin(), q.end());
+}
+
+template <class K>
+CGAL::Polygon_with_holes_2<Exact_kernel> converted(const CGAL::Polygon_with_holes_2<K>& p)
+{
+  CGAL::Polygon_with_holes_2<Exact_kernel> out(converted(p.outer_boundary()));
+  for(auto h = p.holes_begin(); h != p.holes_end(); ++h) out.add_hole(converted(*h));
+  return out;
+}
+
+/// A convex polygon, its vertices counter-clockwise.
+template <class K>
+using Convex = std::vector<typename K::Point_2>;
+
+/// Do the interiors of the convex polygons `p` and `q` miss each other? They do iff the line
+/// of an edge of one of them has the other in its closed right side.
+template <class K>
+bool interiors_disjoint(const Convex<K>& p, const Convex<K>& q)
+{
+  auto an_edge_separates = [](const Convex<K>& r, const Convex<K>& s) {
+    for(std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+      const auto& a = r[j];
+      const auto& b = r[i];
+      if(std::none_of(s.begin(), s.end(), [&](const typename K::Point_2& v) { return CGAL::left_turn(a, b, v); })) return true;
+    }
+    return false;
+  };
+  return an_edge_separates(p, q) || an_edge_separates(q, p);
+}
+
+template <class K>
+CGAL::Bbox_2 bbox_of(const Convex<K>& p)
+{
+  return CGAL::bbox_2(p.begin(), p.end());
+}
+
+/// The region swept by the convex polygon `r` translated by `v`: the convex hull of `r` and
+/// its translate (Graham-Andrew).
+template <class K>
+Convex<K> swept_hull(const Convex<K>& r, const typename K::Vector_2& v)
+{
+  Convex<K> points;
+  points.reserve(2 * r.size());
+  for(const auto& p : r) {
+    points.push_back(p);
+    points.push_back(p + v);
+  }
+  Convex<K> hull;
+  CGAL::ch_graham_andrew(points.begin(), points.end(), std::back_inserter(hull));
+  return hull;
+}
+
+/// The exact bounding box of points: two convex polygons whose boxes' interiors miss each other
+/// have disjoint interiors (the cheap exact answer for pieces side by side).
+template <class K>
+struct Exact_box
+{
+  typename K::FT x0, y0, x1, y1;
+
+  explicit Exact_box(const Convex<K>& p)
+  {
+    const auto xs = std::minmax_element(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
+    const auto ys = std::minmax_element(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.y() < b.y(); });
+    x0 = xs.first->x();
+    x1 = xs.second->x();
+    y0 = ys.first->y();
+    y1 = ys.second->y();
+  }
+};
+
+/// The triangles of the region at odd nesting depth of a set of disjoint rings (the interior of
+/// A for {A}; a polygon with holes for {outer, holes...}), in the order of the constrained
+/// triangulation's finite faces: the parity of the constraints crossed from the infinite face.
+template <class K>
+std::vector<Convex<K>> odd_depth_triangles(const std::vector<std::vector<typename K::Point_2>>& rings)
+{
+  typedef CGAL::Triangulation_vertex_base_2<K> Vb;
+  typedef CGAL::Triangulation_face_base_with_info_2<signed char, K> Fbi; // -1 unseen, else the parity
+  typedef CGAL::Constrained_triangulation_face_base_2<K, Fbi> Fb;
+  typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
+  typedef CGAL::Constrained_triangulation_2<K, Tds> CT;
+  CT ct;
+  for(const auto& r : rings)
+    for(std::size_t i = 0; i < r.size(); ++i) ct.insert_constraint(r[i], r[(i + 1) % r.size()]);
+  for(auto f = ct.all_faces_begin(); f != ct.all_faces_end(); ++f) f->info() = -1;
+  std::vector<typename CT::Face_handle> stack{ct.infinite_face()};
+  ct.infinite_face()->info() = 0;
+  while(!stack.empty()) {
+    const typename CT::Face_handle f = stack.back();
+    stack.pop_back();
+    for(int i = 0; i < 3; ++i) {
+      const typename CT::Face_handle g = f->neighbor(i);
+      if(g->info() != -1) continue;
+      g->info() = static_cast<signed char>(ct.is_constrained(typename CT::Edge(f, i)) ? 1 - f->info() : f->info());
+      stack.push_back(g);
+    }
+  }
+  std::vector<Convex<K>> out;
+  for(auto f = ct.finite_faces_begin(); f != ct.finite_faces_end(); ++f)
+    if(f->info() == 1) out.push_back({f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()});
+  return out;
+}
+
+/// Convex polygons with their boxes: which of them a query polygon's interior meets.
+template <class K>
+class Boxed
+{
+public:
+  void add(Convex<K> p)
+  {
+    m_boxes.push_back(bbox_of<K>(p));
+    m_polygons.push_back(std::move(p));
+  }
+
+  /// Does the interior of `q` meet the interior of one of the polygons?
+  bool meets(const Convex<K>& q) const
+  {
+    const CGAL::Bbox_2 b = bbox_of<K>(q);
+    for(std::size_t i = 0; i < m_polygons.size(); ++i)
+      if(CGAL::do_overlap(b, m_boxes[i]) && !interiors_disjoint<K>(m_polygons[i], q)) return true;
+    return false;
+  }
+
+private:
+  std::vector<Convex<K>> m_polygons;
+  std::vector<CGAL::Bbox_2> m_boxes;
+};
+
+} // namespace internal
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_PLANNING_GEOMETRY_2_H

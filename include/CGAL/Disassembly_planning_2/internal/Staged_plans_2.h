@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_STAGED_PLANS_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_STAGED_PLANS_2_H
+
+// The stages of upper_bound_2(): the peels, the grouped cells and the grid plan, in one plan.
+
+#include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
+#include <CGAL/Disassembly_planning_2/Peeling_2.h>
+#include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Grid_plan_2.h>
+#include <CGAL/Disassembly_planning_2/planning_box_2.h>
+#include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
+
+#include <CGAL/Polygon_set_2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+
+namespace internal {
+
+// After a peel: the plan's sizes, the peels so far, and what is left of B
+template <class K>
+struct Stage_state
+{
+  std::size_t pieces = 0, moves = 0, peels = 0, peel_regions = 0;
+  std::vector<CGAL::Polygon_with_holes_2<K>> left;
+};
+
+// The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; the
+// state after each of them (and before the first)
+template <class K>
+std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
+                                      const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out,
+                                      std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>* cleared = nullptr)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Vector_2 Vector;
+  const auto& box = out.plan.box;
+  const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+  std::vector<Vector> ds, long_ds;
+  std::vector<CGAL::Polygon_set_2<K>> shadows;
+  for(const Vector& d : directions) {
+    const FT m = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
+    if(m == 0) continue;
+    ds.push_back(d);
+    long_ds.push_back(d * (FT(2) * side / m)); // at least twice the side in x or y: out of the box
+    shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
+  }
+  CGAL::Polygon_set_2<K> remaining(pair.divisible());
+  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, {pair.divisible()}}};
+  while(!remaining.is_empty()) {
+    std::size_t best = ds.size();
+    Peel_2<K> chosen;
+    for(std::size_t k = 0; k < ds.size(); ++k) {
+      Peel_2<K> p = peel_2(remaining, shadows[k], ds[k], long_ds[k]);
+      if(p.regions.empty()) continue;
+      // the most area per region (then the most area)
+      const FT score = p.area / FT(static_cast<double>(p.regions.size()));
+      const FT chosen_score = best == ds.size() ? FT(0) : chosen.area / FT(static_cast<double>(chosen.regions.size()));
+      if(best == ds.size() || score > chosen_score || (score == chosen_score && p.area > chosen.area)) {
+        best = k;
+        chosen = std::move(p);
+      }
+    }
+    if(best == ds.size()) break;
+    // one plan entry per group, moved once by L d
+    for(std::size_t r = 0; r < chosen.regions.size();) {
+      std::size_t e = r;
+      Piece_2<K> piece{out.plan.pieces.size(), {}};
+      while(e < chosen.regions.size() && chosen.group[e] == chosen.group[r]) {
+        for(auto& t : triangles_of(chosen.regions[e])) piece.parts.push_back(std::move(t));
+        ++e;
+      }
+      out.plan.moves.push_back({piece.id, chosen.translation});
+      out.plan.pieces.push_back(std::move(piece));
+      r = e;
+    }
+    out.peel_regions += chosen.regions.size();
+    if(cleared) cleared->push_back({chosen.regions, chosen.translation});
+    out.peels.push_back(chosen.direction);
+    out.peel_region_counts.push_back(chosen.regions.size());
+    remaining.intersection(shadows[best]);
+    std::vector<CGAL::Polygon_with_holes_2<K>> left;
+    remaining.polygons_with_holes(std::back_inserter(left));
+    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, std::move(left)});
+  }
+  return steps;
+}
+
+// The grid plan (`Grid_planner`) of `bs`, appended to `out`; empty, or why the grid is too fine
+// for the options' limits
+template <class K>
+std::string grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
+                      const Upper_bound_options<K>& options, Upper_bound_2<K>& out, bool single_grid = false)
+{
+  Grid_planner<K> planner(atomic, bs, options, out, single_grid);
+  return planner.run() ? std::string() : planner.problem();
+}
+
+// Grouped cells (`grid_grouping_2()`) on the single grid of the grid plan of `material`, whose
+// components not inside a moved cell follow as in that plan (less material present can only
+// free their ways), appended to `out` (its peels, if any, already in): the paper's Algorithm 2
+// with its fallback to Algorithm 1. Empty, or why the grid is too fine for the options' limits.
+template <class K>
+std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
+                       const std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>& cleared,
+                       Grid_grouping_rule rule, const Upper_bound_options<K>& options, Upper_bound_2<K>& out)
+{
+  typedef std::chrono::steady_clock Clock;
+  typedef typename K::FT FT;
+  Upper_bound_2<K> alg1;
+  alg1.plan.box = out.plan.box;
+  Upper_bound_options<K> limited = options; // more components than that: more cells than grouped
+  limited.max_components = (std::min)(options.max_components, 2 * options.max_grid_cells);
+  const std::string problem = grid_plan(atomic, material, limited, alg1, true);
+  if(!problem.empty()) return problem;
+  const auto t = Clock::now();
+  // the cells' material in convex parts: the components in them
+  const FT& w = alg1.grid.width;
+  const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
+  const long n = internal::cells_across(box, w);
+  std::vector<std::pair<long, long>> offset; // per polygon: its grid's cells in the single grid
+  for(const auto& o : alg1.polygon_origin)
+    offset.push_back({internal::floor_to_long((o.x() - box.xmin()) / w), internal::floor_to_long((o.y() - box.ymin()) / w)});
+  auto cell_of = [&](std::size_t c) {
+    const auto& o = offset[alg1.component_polygon[c]];
+    return std::make_pair(alg1.component_cell[c].i + o.first, alg1.component_cell[c].j + o.second);
+  };
+  std::vector<std::vector<CGAL::Polygon_2<K>>> parts_by_cell;
+  if(static_cast<double>(n) * static_cast<double>(n) > static_cast<double>(options.max_grid_cells) || !cell_grid_fits(box, w, options.max_grid_cells))
+    return "the single grid has more than " + std::to_string(options.max_grid_cells) + " cells";
+  {
+    parts_by_cell.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+    for(std::size_t c = 0; c < alg1.components(); ++c) {
+      const auto [i, j] = cell_of(c);
+      if(i < 0 || j < 0 || i >= n || j >= n) throw std::logic_error("internal error: a component outside the grid");
+      const auto& piece = alg1.plan.pieces[c].parts;
+      auto& into = parts_by_cell[static_cast<std::size_t>(i) + static_cast<std::size_t>(n) * static_cast<std::size_t>(j)];
+      into.insert(into.end(), piece.begin(), piece.end());
+    }
+  }
+  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, w, rule, out.plan, cleared, options.max_grid_cells, parts_by_cell.empty() ? nullptr : &parts_by_cell, options.grid_candidates);
+  out.timings.grouping = std::chrono::duration<double>(Clock::now() - t).count();
+  out.cell_width = gg.grid.w;
+  out.grid_rounds = gg.rounds;
+  out.grid_groups = gg.regions();
+  out.grid_cells = gg.moved_cells.size();
+  std::vector<unsigned char> moved(gg.grid.size(), 0);
+  for(std::size_t c : gg.moved_cells) moved[c] = 1;
+  // the components left, with their moves (each piece's moves are consecutive in the plan)
+  out.first_component = out.plan.pieces.size();
+  std::vector<std::size_t> new_id(alg1.plan.pieces.size(), static_cast<std::size_t>(-1));
+  for(std::size_t c = 0; c < alg1.components(); ++c) {
+    const std::size_t p = alg1.component_polygon[c];
+    const auto [i, j] = cell_of(c);
+    if(i >= 0 && j >= 0 && i < gg.grid.n && j < gg.grid.n && moved[gg.grid.index(i, j)]) continue;
+    new_id[c] = out.plan.pieces.size();
+    out.plan.pieces.push_back({new_id[c], alg1.plan.pieces[c].parts});
+    out.component_polygon.push_back(p);
+    out.component_cell.push_back(alg1.component_cell[c]);
+  }
+  for(const auto& m : alg1.plan.moves)
+    if(new_id[m.piece] != static_cast<std::size_t>(-1)) out.plan.moves.push_back({new_id[m.piece], m.translation});
+  out.decomposition = std::move(alg1.decomposition);
+  out.transit_squares = std::move(alg1.transit_squares);
+  out.grid = alg1.grid;
+  out.parent_square = std::move(alg1.parent_square);
+  out.polygon_width = std::move(alg1.polygon_width);
+  out.polygon_origin = std::move(alg1.polygon_origin);
+  out.polygon_order = std::move(alg1.polygon_order);
+  const auto& s = alg1.timings;
+  out.timings.decomposition = s.decomposition;
+  out.timings.transit_squares = s.transit_squares;
+  out.timings.grid = s.grid;
+  out.timings.components = s.components;
+  out.timings.plan = s.plan;
+  return {};
+}
+
+// the plan without grouping (`none` null), or grouped (`paper`, `peel`; `none`: the plan
+// without grouping, whose components are the budget of the grid plans after peeling); not
+// verified yet. `problem` tells why there is no plan (the grid too fine for the options' limits):
+// then the plan returned is incomplete.
+template <class K>
+Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options, Grouping mode,
+                           const Upper_bound_2<K>* none, std::string& problem)
+{
+  typedef std::chrono::steady_clock Clock;
+  typedef CGAL::Polygon_with_holes_2<K> PWH;
+  const auto start = Clock::now();
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  Upper_bound_2<K> out;
+  out.plan.atomic = pair.atomic();
+  out.plan.divisible = pair.divisible();
+  out.plan.box = planning_box_2(pair, options.margin);
+  if(mode == Grouping::none || none == nullptr) {
+    problem = grid_plan(pair.atomic(), {pair.divisible()}, options, out);
+    mode = Grouping::none;
+  } else if(mode == Grouping::paper) {
+    problem = grouped_grid_plan<K>(pair.atomic(), {pair.divisible()}, {}, Grid_grouping_rule::paper, options, out);
+  } else {
+    const auto t = Clock::now();
+    std::vector<std::pair<std::vector<PWH>, typename K::Vector_2>> cleared;
+    const std::vector<Stage_state<K>> states =
+      peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out, &cleared);
+    out.timings.peeling = since(t);
+    // the grid plan for what is left; where slivers left by the peels make its grid finer than
+    // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
+    // ones undone), down to none
+    const std::size_t budget = (std::min)(options.max_components, 4 * none->components() + 1000); // room for the estimate by polygon boxes
+    Upper_bound_options<K> limited = options;
+    limited.max_components = budget;
+    const Upper_bound_2<K> peeled = out;
+    for(std::size_t k = states.size(); k-- > 0;) {
+      const Stage_state<K>& st = states[k];
+      out = peeled;
+      out.plan.pieces.resize(st.pieces);
+      out.plan.moves.resize(st.moves);
+      out.peels.resize(st.peels);
+      out.peel_region_counts.resize(st.peels);
+      out.peel_regions = st.peel_regions;
+      out.first_component = out.plan.pieces.size();
+      problem = st.left.empty() ? std::string() : grid_plan(pair.atomic(), st.left, k == 0 ? options : limited, out);
+      if(problem.empty()) break;
+    }
+    if(!problem.empty()) return out; // too fine even without peels
+    // after all the peels: grouped cells with multi-step paths (into the cleared space, then
+    // on as what cleared it), on the single grid of what is left; kept if fewer pieces
+    if(out.peels.size() == peeled.peels.size()) {
+      const std::vector<PWH>& left = states.back().left;
+      if(!left.empty() && out.components() > 1) {
+        Upper_bound_2<K> grouped = peeled;
+        grouped.first_component = grouped.plan.pieces.size();
+        // (when the single grid is too fine, nothing is grouped)
+        if(grouped_grid_plan<K>(pair.atomic(), left, cleared, Grid_grouping_rule::most_per_piece, limited, grouped).empty() &&
+           grouped.pieces() < out.pieces()) {
+          grouped.timings.peeling = out.timings.peeling;
+          out = std::move(grouped);
+        }
+      }
+    }
+  }
+  out.grouping = mode;
+  out.timings.total = since(start);
+  return out;
+}
+
+} // namespace internal
+
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_STAGED_PLANS_2_H

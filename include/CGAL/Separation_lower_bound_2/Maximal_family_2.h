@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_SEPARATION_LOWER_BOUND_2_MAXIMAL_FAMILY_2_H
+#define CGAL_SEPARATION_LOWER_BOUND_2_MAXIMAL_FAMILY_2_H
+
+#include <CGAL/Separation_lower_bound_2/Bitset.h>
+#include <CGAL/Separation_lower_bound_2/Motion_2.h>
+#include <CGAL/Separation_lower_bound_2/internal/bit_operations.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Separation_lower_bound_2 {
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+Candidate feasible sets reduced to the maximal ones: duplicates merged (the first
+motion found is kept), sets contained in another set dropped.
+*/
+template <class K>
+struct Maximal_family_2
+{
+  std::size_t candidates = 0;            ///< candidate motions evaluated
+  std::size_t distinct = 0;              ///< distinct feasible sets among them
+  std::vector<Motion_2<K>> motions;      ///< one motion per maximal set
+  std::vector<Bitset> sets;              ///< the maximal sets, largest first
+};
+
+namespace internal {
+
+template <class K>
+int candidate_slot(const Motion_2<K>& m) { return m.is_rotation() ? (m.sign > 0 ? 0 : 1) : 2; }
+template <class C>
+auto candidate_slot(const C& c) -> decltype(c.slot()) { return c.slot(); }
+
+} // namespace internal
+
+/*!
+Collects the candidates of `enumerate(f)`, which calls `f(const Stored&, const Bitset&)` for
+every candidate, into their maximal family; `motion(stored)` gives the `Motion_2<K>` of the kept
+ones only (so an engine may pass a few-byte key, `Normal_line_walk_2::Candidate`, and construct
+the motions of the maximal sets alone). `Stored` also tells which kind of candidate it is:
+`stored.slot()` or, for `Motion_2<K>`, its kind and sense.
+
+The distinct sets are stored in one flat array of words; a set is dropped when a kept set (largest
+first) contains it: only the kept sets through its rarest element are tried. With
+`enumerated_sets_are_maximal` (the enumeration vouches for it, as
+`Normal_line_walk_2::for_each_keyed_candidate()` with `maximal_only` does when its local test is
+complete), only duplicates are merged.
+*/
+template <class K, class Stored, class Enumerate, class Make_motion>
+Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate enumerate, Make_motion motion,
+                                      bool enumerated_sets_are_maximal = false)
+{
+  Maximal_family_2<K> out;
+  const std::size_t W = (number_of_contacts + 63) / 64; // words per set (Bitset blocks)
+  // the distinct sets, W words each, in chunks of 2^14 sets (a growing vector would need up to
+  // three times the room while it moves)
+  const std::size_t chunk_sets = std::size_t(1) << 14;
+  std::vector<std::vector<std::uint64_t>> pool;
+  std::vector<Stored> stored;
+  auto words = [&](std::size_t i) { return pool[i >> 14].data() + (i & (chunk_sets - 1)) * W; };
+  auto hash = [&](std::size_t i) { return boost::hash_range(words(i), words(i) + W); };
+  auto equal = [&](std::size_t i, std::size_t j) { return std::equal(words(i), words(i) + W, words(j)); };
+  std::unordered_set<std::size_t, decltype(hash), decltype(equal)> index(1024, hash, equal);
+  Bitset last[3]; // the previous set of each kind of motion: neighbours along a line often agree
+  enumerate([&](const Stored& m, const Bitset& b) {
+    ++out.candidates;
+    if(b.none()) return;
+    Bitset& prev = last[internal::candidate_slot(m)];
+    if(prev == b) return; // already in the index
+    prev = b;
+    const std::size_t id = stored.size();
+    if(id % chunk_sets == 0 && pool.size() == id / chunk_sets) pool.emplace_back().reserve(chunk_sets * W);
+    std::vector<std::uint64_t>& chunk = pool.back();
+    boost::to_block_range(b, std::back_inserter(chunk));
+    if(index.insert(id).second) stored.push_back(m);
+    else chunk.resize((id % chunk_sets) * W);
+  });
+  index.clear();
+  const std::size_t count = stored.size();
+  out.distinct = count;
+  std::vector<std::size_t> size(count, 0);
+  for(std::size_t i = 0; i < count; ++i)
+    for(std::size_t w = 0; w < W; ++w) size[i] += static_cast<std::size_t>(internal::bit_count(words(i)[w]));
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+  // a superset of S contains every element of S: only the kept sets through S's rarest element are
+  // tried, their words compared in a copy of the kept sets (in the order kept: fewer cache misses)
+  std::vector<std::vector<std::uint32_t>> kept_with(number_of_contacts);
+  std::vector<std::size_t> kept;
+  std::vector<std::uint64_t> kept_words;
+  for(std::size_t i : order) {
+    if(enumerated_sets_are_maximal) { kept.push_back(i); continue; }
+    const std::uint64_t* s = words(i);
+    std::size_t rare = number_of_contacts;
+    internal::for_each_bit(s, W, [&](std::size_t e) {
+      if(rare == number_of_contacts || kept_with[e].size() < kept_with[rare].size()) rare = e;
+    });
+    bool dominated = false;
+    for(std::uint32_t k : kept_with[rare]) {
+      const std::uint64_t* t = kept_words.data() + std::size_t(k) * W;
+      std::size_t w = 0;
+      while(w < W && (s[w] & ~t[w]) == 0) ++w;
+      if(w == W) { dominated = true; break; }
+    }
+    if(dominated) continue;
+    const std::uint32_t k = static_cast<std::uint32_t>(kept.size());
+    kept.push_back(i);
+    kept_words.insert(kept_words.end(), s, s + W);
+    internal::for_each_bit(s, W, [&](std::size_t e) { kept_with[e].push_back(k); });
+  }
+  for(std::size_t i : kept) {
+    Bitset b(words(i), words(i) + W);
+    b.resize(number_of_contacts);
+    out.sets.push_back(std::move(b));
+    out.motions.push_back(motion(stored[i]));
+  }
+  return out;
+}
+
+/// Collects the candidates of `enumerate(f)`, which calls `f(const Motion_2<K>&, const Bitset&)`,
+/// into their maximal family (`maximal_family_of()` with the motions themselves stored).
+template <class K, class Enumerate>
+Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enumerate)
+{
+  return maximal_family_of<K, Motion_2<K>>(number_of_contacts, enumerate, [](const Motion_2<K>& m) { return m; });
+}
+
+} // namespace Separation_lower_bound_2
+} // namespace CGAL
+
+#endif // CGAL_SEPARATION_LOWER_BOUND_2_MAXIMAL_FAMILY_2_H
