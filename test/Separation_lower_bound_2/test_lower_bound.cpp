@@ -543,6 +543,25 @@ TEST_CASE("set cover: the time limit returns a proven bound", "[set-cover]")
   if(r.has_lp) CHECK(SC::is_dual_feasible(sets, r.dual));
 }
 
+TEST_CASE("set cover: independent elements stop at their deadline with an independent subset", "[set-cover][limits]")
+{
+  std::mt19937 rng(5);
+  const std::size_t n = 300, m = 9000; // more than the 4096 sets between two looks at the clock
+  const std::vector<SLB::Bitset> sets = random_family(rng, n, m, 4);
+  const std::vector<std::size_t> all = SC::independent_elements(n, sets);
+  REQUIRE(all.size() > 1);
+  CHECK(SC::are_independent(sets, all));
+  CHECK(SC::independent_elements(n, sets, (std::chrono::steady_clock::time_point::max)()) == all);
+  const std::vector<std::size_t> none = SC::independent_elements(n, sets, std::chrono::steady_clock::now());
+  CHECK(none.empty()); // stopped while counting
+  // a deadline during the choice: whatever was chosen is independent and among the elements
+  for(int ms : {1, 2, 5, 20}) {
+    const auto part = SC::independent_elements(n, sets, std::chrono::steady_clock::now() + std::chrono::milliseconds(ms));
+    CHECK(SC::are_independent(sets, part));
+    CHECK(part.size() <= all.size());
+  }
+}
+
 TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check proves what it checked", "[lower-bound][limits]")
 {
   const Pair mammoth = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/mammoth.wkt");

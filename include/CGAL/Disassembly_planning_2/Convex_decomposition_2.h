@@ -44,6 +44,168 @@ struct Convex_decomposition_2
   std::size_t triangles = 0; ///< triangles of the constrained triangulation, before merging
 };
 
+namespace internal {
+
+// The triangulation of convex_decomposition_2(): each face with its polygon (none inside A or
+// infinite), the polygons as cycles of vertices, full or empty, merged by union-find.
+template <class K>
+struct Decomposition_triangulation
+{
+  struct Info { std::size_t index = static_cast<std::size_t>(-1); };
+  typedef CGAL::Triangulation_vertex_base_2<K> Vb;
+  typedef CGAL::Triangulation_face_base_with_info_2<Info, K> Fbi;
+  typedef CGAL::Constrained_triangulation_face_base_2<K, Fbi> Fb;
+  typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
+  typedef CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_intersections_tag> CDT;
+  typedef typename CDT::Face_handle Face_handle;
+  typedef typename CDT::Vertex_handle Vertex_handle;
+  typedef typename K::Point_2 Point;
+  static constexpr std::size_t none = static_cast<std::size_t>(-1);
+
+  CDT cdt;
+  std::vector<Face_handle> faces;                  // outside A, in the box
+  std::vector<std::vector<Vertex_handle>> cycles;  // per polygon, counter-clockwise
+  std::vector<bool> full;                          // per polygon: inside B
+  std::vector<std::size_t> parent;                 // union-find over the polygons
+
+  void constrain(const CGAL::Polygon_2<K>& ring)
+  {
+    for(std::size_t i = 0; i < ring.size(); ++i)
+      cdt.insert_constraint(ring.vertex(static_cast<int>(i)), ring.vertex(static_cast<int>((i + 1) % ring.size())));
+  }
+
+  // the constraints: the box, A, B's rings
+  void insert(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs, const CGAL::Iso_rectangle_2<K>& box)
+  {
+    CGAL::Polygon_2<K> frame;
+    for(int i = 0; i < 4; ++i) frame.push_back(box.vertex(i));
+    constrain(frame);
+    constrain(a);
+    for(const auto& b : bs) {
+      constrain(b.outer_boundary());
+      for(auto h = b.holes_begin(); h != b.holes_end(); ++h) constrain(*h);
+    }
+  }
+
+  // the faces outside A, each a polygon to begin with, full when its centroid lies in B (a point
+  // on no ring: the centroid of a constrained triangle)
+  void classify(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs)
+  {
+    auto in_b = [&](const Point& c) {
+      for(const auto& b : bs) {
+        if(b.outer_boundary().bounded_side(c) != CGAL::ON_BOUNDED_SIDE) continue;
+        bool in_hole = false;
+        for(auto h = b.holes_begin(); h != b.holes_end() && !in_hole; ++h) in_hole = h->bounded_side(c) != CGAL::ON_UNBOUNDED_SIDE;
+        if(!in_hole) return true;
+      }
+      return false;
+    };
+    for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      const Point c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+      if(a.bounded_side(c) == CGAL::ON_BOUNDED_SIDE) continue;
+      f->info().index = faces.size();
+      faces.push_back(f);
+      cycles.push_back({f->vertex(0), f->vertex(1), f->vertex(2)}); // counter-clockwise
+      full.push_back(in_b(c));
+    }
+    parent.resize(faces.size());
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+  }
+
+  std::size_t find(std::size_t x)
+  {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+
+  // the unconstrained diagonals, longest first (ties by their endpoints): a deterministic order,
+  // whatever the triangulation's memory layout
+  std::vector<typename CDT::Edge> diagonals() const
+  {
+    std::vector<typename CDT::Edge> out;
+    for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
+      if(!cdt.is_constrained(*e)) out.push_back(*e); // the boundaries of A, B and the box stay
+    auto ends = [](const typename CDT::Edge& e) {
+      Point p = e.first->vertex(CDT::ccw(e.second))->point(), q = e.first->vertex(CDT::cw(e.second))->point();
+      if(CGAL::compare_xy(q, p) == CGAL::SMALLER) std::swap(p, q);
+      return std::make_pair(p, q);
+    };
+    std::sort(out.begin(), out.end(), [&](const typename CDT::Edge& x, const typename CDT::Edge& y) {
+      const auto ex = ends(x), ey = ends(y);
+      const auto lx = CGAL::squared_distance(ex.first, ex.second), ly = CGAL::squared_distance(ey.first, ey.second);
+      if(lx != ly) return lx > ly;
+      if(ex.first != ey.first) return CGAL::compare_xy(ex.first, ey.first) == CGAL::SMALLER;
+      return CGAL::compare_xy(ex.second, ey.second) == CGAL::SMALLER;
+    });
+    return out;
+  }
+
+  // the position of the edge x -> y in the cycle c, or c.size()
+  static std::size_t position(const std::vector<Vertex_handle>& c, Vertex_handle x, Vertex_handle y)
+  {
+    for(std::size_t k = 0; k < c.size(); ++k)
+      if(c[k] == x && c[(k + 1) % c.size()] == y) return k;
+    return c.size();
+  }
+
+  // removes the diagonal between the polygons of its two faces if they are of the same kind
+  // and their union stays convex
+  void try_remove(const typename CDT::Edge& diagonal)
+  {
+    const Face_handle f = diagonal.first, g = f->neighbor(diagonal.second);
+    const std::size_t fi = f->info().index, gi = g->info().index;
+    if(fi == none || gi == none || full[fi] != full[gi]) return;
+    const std::size_t p = find(fi), q = find(gi);
+    if(p == q) return;
+    // the diagonal u -> v as it runs in f (counter-clockwise), hence v -> u in g
+    const Vertex_handle u = f->vertex(CDT::ccw(diagonal.second)), v = f->vertex(CDT::cw(diagonal.second));
+    const auto& P = cycles[p];
+    const auto& Q = cycles[q];
+    const std::size_t pu = position(P, u, v), qv = position(Q, v, u);
+    if(pu == P.size() || qv == Q.size()) return; // not a boundary edge of both (cannot happen)
+    // merged: u, Q after u up to v, then P after v up to u
+    std::vector<Vertex_handle> m;
+    for(std::size_t k = 0; k + 1 < Q.size(); ++k) m.push_back(Q[(qv + 1 + k) % Q.size()]); // u ... (before v)
+    for(std::size_t k = 0; k + 1 < P.size(); ++k) m.push_back(P[(pu + 1 + k) % P.size()]); // v ... (before u)
+    // convex at u and at v (collinear allowed)
+    for(std::size_t k = 0; k < m.size(); ++k) {
+      if(m[k] != u && m[k] != v) continue;
+      const Point& prev = m[(k + m.size() - 1) % m.size()]->point();
+      const Point& next = m[(k + 1) % m.size()]->point();
+      if(CGAL::orientation(prev, m[k]->point(), next) == CGAL::RIGHT_TURN) return;
+    }
+    parent[q] = p;
+    cycles[p] = std::move(m);
+    cycles[q].clear();
+  }
+
+  // the polygons, each from its lexicographically smallest vertex, in the order of their first
+  // vertices (then of their second): deterministic too
+  std::vector<Convex_cell_2<K>> cells()
+  {
+    std::vector<Convex_cell_2<K>> out;
+    for(std::size_t k = 0; k < faces.size(); ++k) {
+      if(find(k) != k) continue;
+      std::size_t first = 0;
+      for(std::size_t v = 1; v < cycles[k].size(); ++v)
+        if(CGAL::compare_xy(cycles[k][v]->point(), cycles[k][first]->point()) == CGAL::SMALLER) first = v;
+      CGAL::Polygon_2<K> poly;
+      for(std::size_t v = 0; v < cycles[k].size(); ++v) poly.push_back(cycles[k][(first + v) % cycles[k].size()]->point());
+      out.push_back({std::move(poly), full[k]});
+    }
+    std::sort(out.begin(), out.end(), [](const Convex_cell_2<K>& x, const Convex_cell_2<K>& y) {
+      for(int i = 0; i < 2; ++i) {
+        const CGAL::Comparison_result c = CGAL::compare_xy(x.polygon.vertex(i), y.polygon.vertex(i));
+        if(c != CGAL::EQUAL) return c == CGAL::SMALLER;
+      }
+      return false;
+    });
+    return out;
+  }
+};
+
+} // namespace internal
+
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 
@@ -63,138 +225,19 @@ template <class K>
 Convex_decomposition_2<K> convex_decomposition_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
                                                  const CGAL::Iso_rectangle_2<K>& box, bool merge = true)
 {
-  typedef typename K::Point_2 Point;
-  struct Info { std::size_t index = static_cast<std::size_t>(-1); }; // the face's polygon; none inside A (or infinite)
-  typedef CGAL::Triangulation_vertex_base_2<K> Vb;
-  typedef CGAL::Triangulation_face_base_with_info_2<Info, K> Fbi;
-  typedef CGAL::Constrained_triangulation_face_base_2<K, Fbi> Fb;
-  typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
-  typedef CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_intersections_tag> CDT;
-  typedef typename CDT::Face_handle Face_handle;
-  typedef typename CDT::Vertex_handle Vertex_handle;
-
-  for(const Point& q : a.vertices())
+  for(const auto& q : a.vertices())
     if(box.has_on_unbounded_side(q)) throw Separation_lower_bound_2::Invalid_input("the box does not contain A and B");
   for(const auto& b : bs)
-    for(const Point& q : b.outer_boundary().vertices())
+    for(const auto& q : b.outer_boundary().vertices())
       if(box.has_on_unbounded_side(q)) throw Separation_lower_bound_2::Invalid_input("the box does not contain A and B");
-  CDT cdt;
-  auto constrain = [&](const CGAL::Polygon_2<K>& ring) {
-    for(std::size_t i = 0; i < ring.size(); ++i)
-      cdt.insert_constraint(ring.vertex(static_cast<int>(i)), ring.vertex(static_cast<int>((i + 1) % ring.size())));
-  };
-  CGAL::Polygon_2<K> frame;
-  for(int i = 0; i < 4; ++i) frame.push_back(box.vertex(i));
-  constrain(frame);
-  constrain(a);
-  for(const auto& b : bs) {
-    constrain(b.outer_boundary());
-    for(auto h = b.holes_begin(); h != b.holes_end(); ++h) constrain(*h);
-  }
-
-  // inside one of B's polygons (a point on no ring: the centroid of a constrained triangle)
-  auto in_b = [&](const Point& c) {
-    for(const auto& b : bs) {
-      if(b.outer_boundary().bounded_side(c) != CGAL::ON_BOUNDED_SIDE) continue;
-      bool in_hole = false;
-      for(auto h = b.holes_begin(); h != b.holes_end() && !in_hole; ++h) in_hole = h->bounded_side(c) != CGAL::ON_UNBOUNDED_SIDE;
-      if(!in_hole) return true;
-    }
-    return false;
-  };
-  // the faces inside the box, each with its kind; a polygon per face to begin with
-  std::vector<Face_handle> faces;
-  std::vector<std::vector<Vertex_handle>> cycles;
-  std::vector<bool> full;
-  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    const Point c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-    if(a.bounded_side(c) == CGAL::ON_BOUNDED_SIDE) continue;
-    f->info().index = faces.size();
-    faces.push_back(f);
-    cycles.push_back({f->vertex(0), f->vertex(1), f->vertex(2)}); // counter-clockwise
-    full.push_back(in_b(c));
-  }
+  internal::Decomposition_triangulation<K> t;
+  t.insert(a, bs, box);
+  t.classify(a, bs);
   Convex_decomposition_2<K> out;
-  out.triangles = faces.size();
-  // union-find over the polygons
-  std::vector<std::size_t> parent(faces.size());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t x) {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  if(merge) {
-    // the diagonals, longest first (ties by their endpoints): a deterministic order, whatever
-    // the triangulation's memory layout
-    std::vector<typename CDT::Edge> diagonals;
-    for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
-      if(!cdt.is_constrained(*e)) diagonals.push_back(*e); // the boundaries of A, B and the box stay
-    auto ends = [](const typename CDT::Edge& e) {
-      Point p = e.first->vertex(CDT::ccw(e.second))->point(), q = e.first->vertex(CDT::cw(e.second))->point();
-      if(CGAL::compare_xy(q, p) == CGAL::SMALLER) std::swap(p, q);
-      return std::make_pair(p, q);
-    };
-    std::sort(diagonals.begin(), diagonals.end(), [&](const typename CDT::Edge& x, const typename CDT::Edge& y) {
-      const auto ex = ends(x), ey = ends(y);
-      const auto lx = CGAL::squared_distance(ex.first, ex.second), ly = CGAL::squared_distance(ey.first, ey.second);
-      if(lx != ly) return lx > ly;
-      if(ex.first != ey.first) return CGAL::compare_xy(ex.first, ey.first) == CGAL::SMALLER;
-      return CGAL::compare_xy(ex.second, ey.second) == CGAL::SMALLER;
-    });
-    for(const auto& diagonal : diagonals) {
-      const auto* e = &diagonal;
-      const Face_handle f = e->first, g = f->neighbor(e->second);
-      const std::size_t fi = f->info().index, gi = g->info().index, none = static_cast<std::size_t>(-1);
-      if(fi == none || gi == none || full[fi] != full[gi]) continue;
-      const std::size_t p = find(fi), q = find(gi);
-      if(p == q) continue;
-      // the diagonal u -> v as it runs in f (counter-clockwise), hence v -> u in g
-      const Vertex_handle u = f->vertex(CDT::ccw(e->second)), v = f->vertex(CDT::cw(e->second));
-      const auto& P = cycles[p];
-      const auto& Q = cycles[q];
-      auto position = [](const std::vector<Vertex_handle>& c, Vertex_handle x, Vertex_handle y) {
-        for(std::size_t k = 0; k < c.size(); ++k)
-          if(c[k] == x && c[(k + 1) % c.size()] == y) return k;
-        return c.size();
-      };
-      const std::size_t pu = position(P, u, v), qv = position(Q, v, u);
-      if(pu == P.size() || qv == Q.size()) continue; // not a boundary edge of both (cannot happen)
-      // merged: u, Q after u up to v, then P after v up to u
-      std::vector<Vertex_handle> m;
-      for(std::size_t k = 0; k + 1 < Q.size(); ++k) m.push_back(Q[(qv + 1 + k) % Q.size()]); // u ... (before v)
-      for(std::size_t k = 0; k + 1 < P.size(); ++k) m.push_back(P[(pu + 1 + k) % P.size()]); // v ... (before u)
-      // convex at u and at v (collinear allowed)
-      bool convex = true;
-      for(std::size_t k = 0; k < m.size() && convex; ++k) {
-        if(m[k] != u && m[k] != v) continue;
-        const Point& prev = m[(k + m.size() - 1) % m.size()]->point();
-        const Point& next = m[(k + 1) % m.size()]->point();
-        convex = CGAL::orientation(prev, m[k]->point(), next) != CGAL::RIGHT_TURN;
-      }
-      if(!convex) continue;
-      parent[q] = p;
-      cycles[p] = std::move(m);
-      cycles[q].clear();
-    }
-  }
-  for(std::size_t k = 0; k < faces.size(); ++k) {
-    if(find(k) != k) continue;
-    // each cycle from its lexicographically smallest vertex
-    std::size_t first = 0;
-    for(std::size_t v = 1; v < cycles[k].size(); ++v)
-      if(CGAL::compare_xy(cycles[k][v]->point(), cycles[k][first]->point()) == CGAL::SMALLER) first = v;
-    CGAL::Polygon_2<K> poly;
-    for(std::size_t v = 0; v < cycles[k].size(); ++v) poly.push_back(cycles[k][(first + v) % cycles[k].size()]->point());
-    out.cells.push_back({std::move(poly), full[k]});
-  }
-  // cells in the order of their first vertices (then of their second): deterministic too
-  std::sort(out.cells.begin(), out.cells.end(), [](const Convex_cell_2<K>& x, const Convex_cell_2<K>& y) {
-    for(int i = 0; i < 2; ++i) {
-      const CGAL::Comparison_result c = CGAL::compare_xy(x.polygon.vertex(i), y.polygon.vertex(i));
-      if(c != CGAL::EQUAL) return c == CGAL::SMALLER;
-    }
-    return false;
-  });
+  out.triangles = t.faces.size();
+  if(merge)
+    for(const auto& diagonal : t.diagonals()) t.try_remove(diagonal);
+  out.cells = t.cells();
   return out;
 }
 

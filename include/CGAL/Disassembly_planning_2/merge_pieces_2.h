@@ -53,6 +53,187 @@ std::size_t regions_of(const std::vector<CGAL::Polygon_2<K>>& parts)
 
 } // namespace internal
 
+namespace internal {
+
+// merge_pieces_2(): the pieces' parts, boxes and moves in eager exact rationals, and the merges
+template <class K>
+class Piece_merger
+{
+public:
+  typedef Exact_kernel EK; // the sweeps in eager exact rationals
+  typedef typename EK::Vector_2 Vector;
+  typedef Convex<EK> Ring;
+
+  explicit Piece_merger(Plan_2<K>& plan) : m_plan(plan), n(plan.pieces.size()), m_made_of(n)
+  {
+    for(std::size_t k = 0; k < n; ++k) m_made_of[k] = {k};
+  }
+
+  // each piece's moves, consecutive and in the pieces' order; false if they are not
+  bool read_moves()
+  {
+    CGAL::Cartesian_converter<K, EK> to_exact;
+    m_moves.assign(n, {});
+    m_index.assign(n, n);
+    for(std::size_t k = 0; k < n; ++k) {
+      if(m_plan.pieces[k].id >= n) return false;
+      m_index[m_plan.pieces[k].id] = k;
+    }
+    std::size_t last = 0;
+    for(const auto& m : m_plan.moves) {
+      if(m.piece >= n || m_index[m.piece] == n || m_index[m.piece] < last) return false;
+      last = m_index[m.piece];
+      m_moves[last].push_back(to_exact(m.translation));
+    }
+    return true;
+  }
+
+  // the parts and their boxes, A's triangles, the regions of each piece, where each piece ends
+  void set_up()
+  {
+    m_parts.assign(n, {});
+    m_boxes.assign(n, {});
+    m_piece_box.assign(n, CGAL::Bbox_2());
+    for(std::size_t k = 0; k < n; ++k)
+      for(const auto& p : m_plan.pieces[k].parts) {
+        const CGAL::Polygon_2<EK> e = converted(p);
+        m_parts[k].push_back(Ring(e.vertices_begin(), e.vertices_end()));
+        m_boxes[k].push_back(bbox_of<EK>(m_parts[k].back()));
+        m_piece_box[k] += m_boxes[k].back();
+      }
+    const CGAL::Polygon_2<EK> ea = converted(m_plan.atomic);
+    for(auto& t : odd_depth_triangles<EK>({Ring(ea.vertices_begin(), ea.vertices_end())})) m_a_triangles.add(std::move(t));
+    m_regions.resize(n);
+    for(std::size_t k = 0; k < n; ++k) m_regions[k] = regions_of(m_plan.pieces[k].parts);
+    m_gone.assign(n, false);
+    m_total.assign(n, CGAL::NULL_VECTOR);
+    for(std::size_t k = 0; k < n; ++k)
+      for(const Vector& v : m_moves[k]) m_total[k] = m_total[k] + v;
+  }
+
+  // greedy, in plan order: every later piece that touches p and can follow it merges into it
+  void merge_all(std::size_t* regions_fewer)
+  {
+    for(std::size_t p = 0; p < n; ++p) {
+      if(m_gone[p]) continue;
+      for(bool grew = true; grew;) {
+        grew = false;
+        for(std::size_t q = p + 1; q < n; ++q) {
+          if(m_gone[q] || !CGAL::do_overlap(m_piece_box[p], m_piece_box[q])) continue;
+          if(!touch(p, q) || !can_follow(p, q)) continue;
+          merge(p, q, regions_fewer);
+          grew = true;
+        }
+      }
+    }
+  }
+
+  // the merged plan into `m_plan`; per piece of it, the pieces it is made of
+  std::vector<std::vector<std::size_t>> result()
+  {
+    std::vector<Piece_2<K>> pieces;
+    std::vector<std::vector<std::size_t>> out_made_of;
+    std::vector<std::size_t> new_id(n, n);
+    for(std::size_t k = 0; k < n; ++k) {
+      if(m_gone[k]) continue;
+      new_id[k] = pieces.size();
+      pieces.push_back({pieces.size(), std::move(m_plan.pieces[k].parts)});
+      out_made_of.push_back(m_made_of[k]);
+    }
+    std::vector<Move_2<K>> kept;
+    for(const auto& m : m_plan.moves)
+      if(!m_gone[m_index[m.piece]]) kept.push_back({new_id[m_index[m.piece]], m.translation});
+    m_plan.pieces = std::move(pieces);
+    m_plan.moves = std::move(kept);
+    return out_made_of;
+  }
+
+  // each piece made of itself (the plan left as it is)
+  const std::vector<std::vector<std::size_t>>& unmerged() const { return m_made_of; }
+
+private:
+  // may q make p's moves at p's time (and end beyond a side of the box with p)?
+  bool can_follow(std::size_t p, std::size_t q) const
+  {
+    Vector offset = CGAL::NULL_VECTOR;
+    for(const Vector& v : m_moves[p]) {
+      for(const Ring& part : m_parts[q]) {
+        Ring at = part;
+        for(auto& x : at) x = x + offset;
+        const Ring sweep = swept_hull<EK>(at, v);
+        if(m_a_triangles.meets(sweep)) return false;
+        const CGAL::Bbox_2 b = bbox_of<EK>(sweep);
+        for(std::size_t r = p + 1; r < n; ++r) {
+          if(r == q || m_gone[r] || !CGAL::do_overlap(b, m_piece_box[r])) continue;
+          for(std::size_t j = 0; j < m_parts[r].size(); ++j)
+            if(CGAL::do_overlap(b, m_boxes[r][j]) && !interiors_disjoint<EK>(sweep, m_parts[r][j])) return false;
+        }
+      }
+      offset = offset + v;
+    }
+    return ends_beyond_the_same_side(p, q, offset);
+  }
+
+  // do p, after all its moves, and q, moved by `offset`, lie beyond one same side of the box?
+  bool ends_beyond_the_same_side(std::size_t p, std::size_t q, const Vector& offset) const
+  {
+    CGAL::Cartesian_converter<K, EK> to_exact;
+    const CGAL::Iso_rectangle_2<EK> box(to_exact(m_plan.box.min()), to_exact(m_plan.box.max()));
+    bool sides[4] = {true, true, true, true}; // x <= xmin, x >= xmax, y <= ymin, y >= ymax
+    for(std::size_t k : {p, q})
+      for(const Ring& part : m_parts[k])
+        for(const auto& x : part) {
+          const auto y = x + (k == q ? offset : CGAL::NULL_VECTOR) + (k == p ? m_total[p] : CGAL::NULL_VECTOR);
+          sides[0] = sides[0] && y.x() <= box.xmin();
+          sides[1] = sides[1] && y.x() >= box.xmax();
+          sides[2] = sides[2] && y.y() <= box.ymin();
+          sides[3] = sides[3] && y.y() >= box.ymax();
+        }
+    return sides[0] || sides[1] || sides[2] || sides[3];
+  }
+
+  // do p and q touch along a segment of positive length (two of their convex parts share one)?
+  bool touch(std::size_t p, std::size_t q) const
+  {
+    for(std::size_t i = 0; i < m_parts[p].size(); ++i)
+      for(std::size_t j = 0; j < m_parts[q].size(); ++j)
+        if(CGAL::do_overlap(m_boxes[p][i], m_boxes[q][j]) && share_a_segment<EK>(m_parts[p][i], m_parts[q][j])) return true;
+    return false;
+  }
+
+  void merge(std::size_t p, std::size_t q, std::size_t* regions_fewer)
+  {
+    std::vector<CGAL::Polygon_2<K>> both = m_plan.pieces[p].parts;
+    both.insert(both.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
+    const std::size_t together = regions_of(both);
+    if(regions_fewer) *regions_fewer += m_regions[p] + m_regions[q] - together;
+    m_plan.pieces[p].parts = std::move(both);
+    for(std::size_t j = 0; j < m_parts[q].size(); ++j) {
+      m_parts[p].push_back(m_parts[q][j]);
+      m_boxes[p].push_back(m_boxes[q][j]);
+    }
+    m_piece_box[p] += m_piece_box[q];
+    m_regions[p] = together;
+    m_made_of[p].insert(m_made_of[p].end(), m_made_of[q].begin(), m_made_of[q].end());
+    m_gone[q] = true;
+  }
+
+  Plan_2<K>& m_plan;
+  const std::size_t n;
+  std::vector<std::vector<std::size_t>> m_made_of;
+  std::vector<std::vector<Vector>> m_moves;  // per piece
+  std::vector<std::size_t> m_index;          // piece id -> position
+  std::vector<std::vector<Ring>> m_parts;    // per piece, in the exact kernel
+  std::vector<std::vector<CGAL::Bbox_2>> m_boxes;
+  std::vector<CGAL::Bbox_2> m_piece_box;
+  Boxed<EK> m_a_triangles;
+  std::vector<std::size_t> m_regions;        // connected regions per piece
+  std::vector<bool> m_gone;                  // merged into an earlier piece
+  std::vector<Vector> m_total;               // the sum of each piece's moves
+};
+
+} // namespace internal
+
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 Merges pieces of `plan` (\ref secDPMerging): a piece Q is merged into an earlier piece P it
@@ -68,123 +249,11 @@ to `regions_fewer`, if given, how many connected regions of material the merges 
 template <class K>
 std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr)
 {
-  typedef internal::Exact_kernel EK; // the sweeps in eager exact rationals
-  typedef typename EK::Vector_2 Vector;
-  typedef internal::Convex<EK> Convex;
-  CGAL::Cartesian_converter<K, EK> to_exact;
-  const std::size_t n = plan.pieces.size();
-  std::vector<std::vector<std::size_t>> made_of(n);
-  for(std::size_t k = 0; k < n; ++k) made_of[k] = {k};
-  // each piece's moves, consecutive and in the pieces' order
-  std::vector<std::vector<Vector>> moves(n);
-  std::vector<std::size_t> index(n, n);
-  for(std::size_t k = 0; k < n; ++k)
-    if(plan.pieces[k].id < n) index[plan.pieces[k].id] = k; else return made_of;
-  std::size_t last = 0;
-  for(const auto& m : plan.moves) {
-    if(m.piece >= n || index[m.piece] == n || index[m.piece] < last) return made_of;
-    last = index[m.piece];
-    moves[last].push_back(to_exact(m.translation));
-  }
-  std::vector<std::vector<Convex>> parts(n);
-  std::vector<std::vector<CGAL::Bbox_2>> boxes(n);
-  std::vector<CGAL::Bbox_2> piece_box(n);
-  for(std::size_t k = 0; k < n; ++k) {
-    for(const auto& p : plan.pieces[k].parts) {
-      const CGAL::Polygon_2<EK> e = internal::converted(p);
-      parts[k].push_back(Convex(e.vertices_begin(), e.vertices_end()));
-      boxes[k].push_back(internal::bbox_of<EK>(parts[k].back()));
-      piece_box[k] += boxes[k].back();
-    }
-  }
-  internal::Boxed<EK> a_triangles;
-  const CGAL::Polygon_2<EK> ea = internal::converted(plan.atomic);
-  for(auto& t : internal::odd_depth_triangles<EK>({Convex(ea.vertices_begin(), ea.vertices_end())})) a_triangles.add(std::move(t));
-  std::vector<std::size_t> regions(n);
-  for(std::size_t k = 0; k < n; ++k) regions[k] = internal::regions_of(plan.pieces[k].parts);
-  std::vector<bool> gone(n, false);
-  std::vector<Vector> total(n, CGAL::NULL_VECTOR);
-  for(std::size_t k = 0; k < n; ++k)
-    for(const Vector& v : moves[k]) total[k] = total[k] + v;
-  // may q make p's moves at p's time (and end beyond a side of the box with p)?
-  auto can_follow = [&](std::size_t p, std::size_t q) {
-    Vector offset = CGAL::NULL_VECTOR;
-    for(const Vector& v : moves[p]) {
-      for(const Convex& part : parts[q]) {
-        Convex at = part;
-        for(auto& x : at) x = x + offset;
-        const Convex sweep = internal::swept_hull<EK>(at, v);
-        if(a_triangles.meets(sweep)) return false;
-        const CGAL::Bbox_2 b = internal::bbox_of<EK>(sweep);
-        for(std::size_t r = p + 1; r < n; ++r) {
-          if(r == q || gone[r] || !CGAL::do_overlap(b, piece_box[r])) continue;
-          for(std::size_t j = 0; j < parts[r].size(); ++j)
-            if(CGAL::do_overlap(b, boxes[r][j]) && !internal::interiors_disjoint<EK>(sweep, parts[r][j])) return false;
-        }
-      }
-      offset = offset + v;
-    }
-    // and it ends beyond the side of the box p ends beyond
-    const CGAL::Iso_rectangle_2<EK> box(to_exact(plan.box.min()), to_exact(plan.box.max()));
-    bool sides[4] = {true, true, true, true}; // x <= xmin, x >= xmax, y <= ymin, y >= ymax
-    for(std::size_t k : {p, q})
-      for(const Convex& part : parts[k])
-        for(const auto& x : part) {
-          const auto y = x + (k == q ? offset : CGAL::NULL_VECTOR) + (k == p ? total[p] : CGAL::NULL_VECTOR);
-          sides[0] = sides[0] && y.x() <= box.xmin();
-          sides[1] = sides[1] && y.x() >= box.xmax();
-          sides[2] = sides[2] && y.y() <= box.ymin();
-          sides[3] = sides[3] && y.y() >= box.ymax();
-        }
-    return sides[0] || sides[1] || sides[2] || sides[3];
-  };
-  // do p and q touch along a segment of positive length (two of their convex parts share one)?
-  auto touch = [&](std::size_t p, std::size_t q) {
-    for(std::size_t i = 0; i < parts[p].size(); ++i)
-      for(std::size_t j = 0; j < parts[q].size(); ++j)
-        if(CGAL::do_overlap(boxes[p][i], boxes[q][j]) && internal::share_a_segment<EK>(parts[p][i], parts[q][j])) return true;
-    return false;
-  };
-  for(std::size_t p = 0; p < n; ++p) {
-    if(gone[p]) continue;
-    for(bool grew = true; grew;) {
-      grew = false;
-      for(std::size_t q = p + 1; q < n; ++q) {
-        if(gone[q] || !CGAL::do_overlap(piece_box[p], piece_box[q])) continue;
-        if(!touch(p, q) || !can_follow(p, q)) continue;
-        std::vector<CGAL::Polygon_2<K>> both = plan.pieces[p].parts;
-        both.insert(both.end(), plan.pieces[q].parts.begin(), plan.pieces[q].parts.end());
-        const std::size_t together = internal::regions_of(both);
-        if(regions_fewer) *regions_fewer += regions[p] + regions[q] - together;
-        plan.pieces[p].parts = std::move(both);
-        for(std::size_t j = 0; j < parts[q].size(); ++j) {
-          parts[p].push_back(parts[q][j]);
-          boxes[p].push_back(boxes[q][j]);
-        }
-        piece_box[p] += piece_box[q];
-        regions[p] = together;
-        made_of[p].insert(made_of[p].end(), made_of[q].begin(), made_of[q].end());
-        gone[q] = true;
-        grew = true;
-      }
-    }
-  }
-  // the merged plan
-  std::vector<Piece_2<K>> pieces;
-  std::vector<std::vector<std::size_t>> out_made_of;
-  std::vector<std::size_t> new_id(n, n);
-  for(std::size_t k = 0; k < n; ++k) {
-    if(gone[k]) continue;
-    new_id[k] = pieces.size();
-    pieces.push_back({pieces.size(), std::move(plan.pieces[k].parts)});
-    out_made_of.push_back(made_of[k]);
-  }
-  std::vector<Move_2<K>> kept;
-  for(const auto& m : plan.moves)
-    if(!gone[index[m.piece]]) kept.push_back({new_id[index[m.piece]], m.translation});
-  plan.pieces = std::move(pieces);
-  plan.moves = std::move(kept);
-  return out_made_of;
+  internal::Piece_merger<K> merger(plan);
+  if(!merger.read_moves()) return merger.unmerged();
+  merger.set_up();
+  merger.merge_all(regions_fewer);
+  return merger.result();
 }
 
 namespace internal {

@@ -172,22 +172,32 @@ inline bool is_dual_feasible(const std::vector<Bitset>& sets, const std::vector<
 }
 
 /// Elements no two of which lie in a common set, chosen greedily (elements in fewest sets first).
-/// Every cover needs a distinct set for each: y = 1 on them is an integral LP dual.
-inline std::vector<std::size_t> independent_elements(std::size_t n, const std::vector<Bitset>& sets)
+/// Every cover needs a distinct set for each: y = 1 on them is an integral LP dual. When
+/// `deadline` passes (checked every 4096 sets), the elements chosen until then are returned:
+/// still independent, maybe fewer.
+inline std::vector<std::size_t> independent_elements(std::size_t n, const std::vector<Bitset>& sets,
+                                                     std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
 {
+  auto out_of_time = [&](std::size_t k) { return (k & 4095) == 4095 && std::chrono::steady_clock::now() >= deadline; };
   std::vector<std::size_t> in_sets(n, 0);
-  for(const Bitset& s : sets)
-    for(std::size_t i = s.find_first(); i != Bitset::npos; i = s.find_next(i)) ++in_sets[i];
+  for(std::size_t k = 0; k < sets.size(); ++k) {
+    if(out_of_time(k)) return {};
+    for(std::size_t i = sets[k].find_first(); i != Bitset::npos; i = sets[k].find_next(i)) ++in_sets[i];
+  }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return in_sets[a] < in_sets[b]; });
   std::vector<std::size_t> chosen;
   Bitset blocked(n);
+  bool stopped = false;
   for(std::size_t i : order) {
     if(blocked[i] || in_sets[i] == 0) continue;
-    chosen.push_back(i);
-    for(const Bitset& s : sets)
-      if(s[i]) blocked |= s;
+    chosen.push_back(i); // independent of the earlier ones: their sets are all in `blocked`
+    for(std::size_t k = 0; k < sets.size() && !stopped; ++k) {
+      stopped = out_of_time(k);
+      if(sets[k][i]) blocked |= sets[k];
+    }
+    if(stopped) break;
   }
   std::sort(chosen.begin(), chosen.end());
   return chosen;
@@ -270,6 +280,8 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
 {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(options.time_limit_seconds));
   Result r;
   r.cover = greedy_cover(n, sets);
   CGAL_precondition(n == 0 || !r.cover.empty());
@@ -277,12 +289,10 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   r.greedy_over_H = greedy_over_H(r.greedy_size, sets);
   r.lower_bound = r.greedy_over_H;
   r.solver = "greedy";
-  r.independent = independent_elements(n, sets);
+  r.independent = independent_elements(n, sets, deadline);
   r.lower_bound = (std::max)(r.lower_bound, r.independent.size());
   r.timings.to_bound = elapsed();
   internal::Integer_dual dual;
-  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(options.time_limit_seconds));
   auto run_lp = [&] {
 #ifdef CGAL_USE_GLPK
     const double t = elapsed();
