@@ -75,6 +75,18 @@ add_library(divsep_float_baselines INTERFACE)
 target_include_directories(divsep_float_baselines INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/baselines)
 target_link_libraries(divsep_float_baselines INTERFACE divsep)
 
+# The manual: `cmake --build build --target doc` (the tests check it builds without a warning).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND AND DIVSEP_TOP_LEVEL)
+  configure_file(doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/doc
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "Building the manual with Doxygen into ${CMAKE_CURRENT_BINARY_DIR}/doc/html (warnings: doc/warnings.log)"
+    VERBATIM)
+endif()
+
 if(DIVSEP_BUILD_TOOLS OR DIVSEP_BUILD_TESTS)
   add_subdirectory(tools)
 endif()
@@ -87,14 +99,4 @@ if(DIVSEP_BUILD_TESTS)
 endif()
 if(DIVSEP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
-endif()
-
-find_package(Doxygen QUIET)
-if(DOXYGEN_FOUND AND DIVSEP_TOP_LEVEL)
-  configure_file(doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
-  add_custom_target(doc
-    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-    COMMENT "Building the reference manual with Doxygen into ${CMAKE_CURRENT_BINARY_DIR}/doc/html"
-    VERBATIM)
 endif()

@@ -68,6 +68,14 @@ add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}
   "-DGENERATOR=${CMAKE_GENERATOR}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}" "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
+# --- the manual: Doxygen without a warning (every public entity documented, every \ref resolved) ---
+if(TARGET doc)
+  add_test(NAME manual_without_warnings COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE}
+    -DDOXYFILE=${PROJECT_BINARY_DIR}/Doxyfile -DLOG=${PROJECT_BINARY_DIR}/doc/warnings.log -DOUT_DIR=${PROJECT_BINARY_DIR}/doc
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/doc/check_doc.cmake)
+  set_tests_properties(manual_without_warnings PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
 # --- the command line: exit codes and messages ---
 set(DIVSEP $<TARGET_FILE:divsep_cli>)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
