@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the WKT reader, then on small valid instances the contacts and the exact lower
-// bound, whose certificate verify_lower_bound_2().problem must accept. A refused input must be refused
+// bound, whose certificate verify_lower_bound_2() must accept. A refused input must be refused
 // with Invalid_input; anything else (a crash, another exception, an invalid certificate) aborts.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Separation_lower_bound_2.h>
