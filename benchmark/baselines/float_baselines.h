@@ -4,7 +4,8 @@
 // judge of what they return.
 //
 //   float_pairwise      the paper's Algorithm 1 in double: normal lines, all pairwise
-//                       intersections, sign tests in double, the same dedupe / domination / cover
+//                       intersections, sign tests in double (the paper's cross product, or
+//                       CGAL::orientation: Float_sign), the same dedupe / domination / cover
 //   float_triangulated  the paper's workaround: the intersection points triangulated (Delaunay,
 //                       inexact kernel), the triangle centroids as rotation centres
 //   the library's own engines instantiated on an inexact kernel (Normal_line_walk_2,
@@ -47,20 +48,54 @@ std::vector<SLB::Contact_point_2<KF>> rounded_contacts(const std::vector<SLB::Co
   return out;
 }
 
-/// float_pairwise: the paper's Algorithm 1 with every construction and predicate in `KF`.
+/// How a rotation's sign test is written in doubles. The two agree in real arithmetic
+/// ((p - c) x (p + n - c) = (p - c) x n) and differ after rounding:
+/// - `cross`: the paper's formula, the sign of w (p - c) x n (the normal component of the velocity
+///   w perp(p - c) at p); the baselines' default;
+/// - `orientation`: `CGAL::orientation(c, p, p + n)`, the form of the library's exact predicate
+///   (`constraint_sign()`), evaluated in doubles. Far from p all its terms cancel: at a centre some
+///   1e16 away (two nearly parallel normal lines) it returns 0, "on the line", for every contact.
+enum class Float_sign { cross, orientation };
+
+/// The sign of the constraint of normal `n` at `p` under `m`, in `KF`, written as `form` says.
 template <class KF>
-SLB::Maximal_family_2<KF> float_pairwise(const std::vector<SLB::Contact_point_2<KF>>& contacts)
+int float_constraint_sign(const typename KF::Point_2& p, const typename KF::Vector_2& n, const SLB::Motion_2<KF>& m, Float_sign form)
 {
-  return SLB::maximal_family<KF>(contacts.size(), [&](auto f) { SLB::for_each_pairwise_candidate(contacts, f); });
+  if(!m.is_rotation() || form == Float_sign::orientation) return SLB::constraint_sign<KF>(p, n, m);
+  const typename KF::FT cross = (p.x() - m.center.x()) * n.y() - (p.y() - m.center.y()) * n.x();
+  return m.sign * static_cast<int>(CGAL::sign(cross));
 }
 
-/// float_triangulated: the pairwise intersection points, Delaunay-triangulated (Epick); both senses
-/// of rotation about every triangle's centroid, plus the translations; sets evaluated in `KF`.
+/// The contacts `m` frees by the tests of `form` (the combination of `SLB::is_feasible()`).
 template <class KF>
-SLB::Maximal_family_2<KF> float_triangulated(const std::vector<SLB::Contact_point_2<KF>>& contacts)
+SLB::Bitset float_feasible_set(const std::vector<SLB::Contact_point_2<KF>>& contacts, const SLB::Motion_2<KF>& m, Float_sign form)
+{
+  SLB::Bitset b(contacts.size());
+  for(std::size_t i = 0; i < contacts.size(); ++i) {
+    const auto& c = contacts[i];
+    const bool s0 = float_constraint_sign<KF>(c.point, c.normals[0], m, form) >= 0;
+    const auto s1 = [&] { return float_constraint_sign<KF>(c.point, c.normals[1], m, form) >= 0; };
+    b[i] = c.kind == SLB::Contact_kind::edge ? s0 : c.kind == SLB::Contact_kind::convex ? (s0 || s1()) : (s0 && s1());
+  }
+  return b;
+}
+
+/// Both senses of rotation about `c`, each with its set by the tests of `form`.
+template <class KF, class F>
+void float_rotations_about(const std::vector<SLB::Contact_point_2<KF>>& contacts, const typename KF::Point_2& c, Float_sign form, F& f)
+{
+  for(int s : {1, -1}) {
+    const SLB::Motion_2<KF> m = SLB::Motion_2<KF>::rotation(c, s);
+    f(m, float_feasible_set(contacts, m, form));
+  }
+}
+
+/// Every crossing of two normal lines, computed in `KF` (two-point lines, `CGAL::intersection`).
+template <class KF>
+std::vector<typename KF::Point_2> float_crossings(const std::vector<SLB::Contact_point_2<KF>>& contacts)
 {
   const auto cons = SLB::normal_constraints(contacts);
-  std::vector<Epick::Point_2> points;
+  std::vector<typename KF::Point_2> points;
   for(std::size_t a = 0; a < cons.size(); ++a)
     for(std::size_t b = a + 1; b < cons.size(); ++b) {
       const typename KF::Line_2 la(cons[a].point, cons[a].point + cons[a].normal);
@@ -68,18 +103,42 @@ SLB::Maximal_family_2<KF> float_triangulated(const std::vector<SLB::Contact_poin
       if(CGAL::parallel(la, lb)) continue;
       const auto inter = CGAL::intersection(la, lb);
       if(!inter) continue;
-      if(const typename KF::Point_2* p = boost::get<typename KF::Point_2>(&*inter))
-        points.emplace_back(CGAL::to_double(p->x()), CGAL::to_double(p->y()));
+      if(const typename KF::Point_2* p = boost::get<typename KF::Point_2>(&*inter)) points.push_back(*p);
     }
+  return points;
+}
+
+/// float_pairwise: the paper's Algorithm 1 with every construction and predicate in `KF`: both
+/// senses of rotation about every crossing of two normal lines (about the contact points if no
+/// two cross), and the translations; sign tests written as `form` says.
+template <class KF>
+SLB::Maximal_family_2<KF> float_pairwise(const std::vector<SLB::Contact_point_2<KF>>& contacts, Float_sign form = Float_sign::cross)
+{
+  return SLB::maximal_family<KF>(contacts.size(), [&](auto f) {
+    const auto points = float_crossings(contacts);
+    for(const auto& c : points) float_rotations_about(contacts, c, form, f);
+    if(points.empty())
+      for(const auto& x : SLB::normal_constraints(contacts)) float_rotations_about(contacts, x.point, form, f);
+    SLB::internal::for_each_translation_candidate(contacts, f);
+  });
+}
+
+/// float_triangulated: the pairwise crossings, Delaunay-triangulated (Epick); both senses of
+/// rotation about every triangle's centroid, plus the translations; sets by the tests of `form`.
+template <class KF>
+SLB::Maximal_family_2<KF> float_triangulated(const std::vector<SLB::Contact_point_2<KF>>& contacts, Float_sign form = Float_sign::cross)
+{
+  std::vector<Epick::Point_2> points;
+  for(const auto& p : float_crossings(contacts)) points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
   return SLB::maximal_family<KF>(contacts.size(), [&](auto f) {
     CGAL::Delaunay_triangulation_2<Epick> dt(points.begin(), points.end());
     std::size_t faces = 0;
     for(auto fh = dt.finite_faces_begin(); fh != dt.finite_faces_end(); ++fh, ++faces) {
       const Epick::Point_2 c = CGAL::centroid(fh->vertex(0)->point(), fh->vertex(1)->point(), fh->vertex(2)->point());
-      SLB::internal::for_each_rotation_about(contacts, typename KF::Point_2(c.x(), c.y()), f);
+      float_rotations_about(contacts, typename KF::Point_2(c.x(), c.y()), form, f);
     }
     if(faces == 0) // fewer than three points, or all collinear: the points themselves
-      for(const auto& p : points) SLB::internal::for_each_rotation_about(contacts, typename KF::Point_2(p.x(), p.y()), f);
+      for(const auto& p : points) float_rotations_about(contacts, typename KF::Point_2(p.x(), p.y()), form, f);
     SLB::internal::for_each_translation_candidate(contacts, f);
   });
 }

@@ -813,3 +813,148 @@ TEST_CASE("float baselines: the judge catches invalid, unsound and missing sets"
     CHECK(judge(f).status == "a contact in no set");
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The adversarial families of the exactness benchmark (benchmark/baselines/adversarial_inputs.h):
+// float_pairwise's bound itself is wrong on them, above the exact one or below it.
+
+#include <adversarial_inputs.h>
+
+namespace {
+
+// A generated member as divsep reads it (through its WKT), its exact bound with the certificate
+// checked, and the algebraic method's family and bound, which must be the same.
+struct Adversarial
+{
+  typedef divsep_baseline::Double_kernel KD;
+  Pair pair;
+  SLB::Lower_bound_2<K> exact;
+  std::vector<SLB::Contact_point_2<KD>> cd;
+  divsep_baseline::Judgement pairwise;
+
+  explicit Adversarial(const CGAL::Polygon_2<K>& a) : pair(through_wkt(a)), exact(checked(pair)), cd(divsep_baseline::rounded_contacts<KD>(exact.contacts))
+  {
+    SLB::Lower_bound_options o;
+    o.engine = SLB::Candidate_engine::cone_arrangement;
+    const auto algebraic = SLB::compute_lower_bound_2(pair, o);
+    CHECK(algebraic.lower_bound == exact.lower_bound);
+    CHECK(as_id_sets(algebraic.maximal_sets) == as_id_sets(exact.maximal_sets));
+    pairwise = divsep_baseline::judge<K>(exact.contacts, exact.maximal_sets, divsep_baseline::float_pairwise<KD>(cd), SC::Options(), 0);
+  }
+
+  static Pair through_wkt(const CGAL::Polygon_2<K>& a)
+  {
+    std::ostringstream os;
+    SLB::write_interlocked_pair_wkt(os, Pair(a));
+    const Pair p = SLB::read_interlocked_pair_wkt<K>(os.str());
+    CHECK(p.atomic() == a);
+    return p;
+  }
+
+  static SLB::Lower_bound_2<K> checked(const Pair& p)
+  {
+    SLB::Lower_bound_2<K> r = lower_bound(p);
+    CHECK(SLB::verify_lower_bound_2(r).valid);
+    CHECK(r.cover.optimal);
+    return r;
+  }
+};
+
+} // namespace
+
+TEST_CASE("float baselines: concurrent slits make float_pairwise's bound too high", "[baseline][adversarial]")
+{
+  std::size_t too_high = 0;
+  for(unsigned seed = 0; seed < 6; ++seed) {
+    INFO("concurrent slits " << seed);
+    std::pair<long, long> qi;
+    const CGAL::Polygon_2<K> a = divsep_baseline::concurrent_slits<K>(seed, &qi);
+    CHECK(a.size() == 12);
+    const Point q(FT(qi.first) / 49, FT(qi.second) / 49);
+    const Adversarial m(a);
+    // the mechanism, exactly: three tips (reflex vertices) whose normal lines pass through q, and
+    // a minimum cover that uses the rotation about q freeing all three
+    SLB::Bitset tips(m.exact.contacts.size());
+    for(const auto& c : m.exact.contacts)
+      for(const auto& n : c.normals)
+        if(c.kind == SLB::Contact_kind::concave && CGAL::collinear(q, c.point, c.point + n)) tips.set(c.id);
+    REQUIRE(tips.count() == 3);
+    bool at_q = false;
+    for(std::size_t s : m.exact.cover.cover)
+      at_q = at_q || (m.exact.maximal_motions[s].is_rotation() && m.exact.maximal_motions[s].center == q && tips.is_subset_of(m.exact.maximal_sets[s]));
+    CHECK(at_q);
+    // no other centre frees the three tips: every exact set holding them is a rotation about q
+    for(std::size_t s = 0; s < m.exact.maximal_sets.size(); ++s)
+      if(tips.is_subset_of(m.exact.maximal_sets[s])) CHECK(m.exact.maximal_motions[s].center == q);
+    CHECK(m.exact.lower_bound == 2);
+    REQUIRE(m.pairwise.status == "ok");
+    CHECK(m.pairwise.lower_bound >= m.exact.lower_bound);
+    if(m.pairwise.lower_bound > m.exact.lower_bound) {
+      ++too_high;
+      // it lost the three-tip set: no float set holds the three tips
+      const auto f = divsep_baseline::float_pairwise<Adversarial::KD>(m.cd);
+      for(const auto& s : f.sets) CHECK(!tips.is_subset_of(s));
+    }
+  }
+  CHECK(too_high >= 2);
+}
+
+TEST_CASE("float baselines: near-concurrent slits make float_pairwise's bound too low", "[baseline][adversarial]")
+{
+  std::size_t too_low = 0;
+  for(unsigned seed = 0; seed < 6; ++seed) {
+    INFO("near-concurrent slits " << seed);
+    std::pair<long, long> qi;
+    divsep_baseline::concurrent_slits<K>(seed, &qi);
+    const Point q(FT(qi.first) / 49, FT(qi.second) / 49);
+    const CGAL::Polygon_2<K> a = divsep_baseline::near_concurrent_slits<K>(seed);
+    const Adversarial m(a);
+    // the third tip's normal line misses q now, and no motion frees the three tips together
+    SLB::Bitset tips(m.exact.contacts.size());
+    std::size_t through_q = 0;
+    for(const auto& c : m.exact.contacts)
+      if(c.kind == SLB::Contact_kind::concave && (c.point == a.vertex(2) || c.point == a.vertex(6) || c.point == a.vertex(10))) {
+        tips.set(c.id);
+        for(const auto& n : c.normals) through_q += CGAL::collinear(q, c.point, c.point + n);
+      }
+    REQUIRE(tips.count() == 3);
+    CHECK(through_q == 2);
+    for(const auto& s : m.exact.maximal_sets) CHECK(!tips.is_subset_of(s));
+    // the doubles cannot see a shift of 1e-20: the rounded contacts are the concurrent polygon's
+    const Adversarial concurrent(divsep_baseline::concurrent_slits<K>(seed));
+    REQUIRE(m.cd.size() == concurrent.cd.size());
+    for(std::size_t i = 0; i < m.cd.size(); ++i) CHECK(m.cd[i].point == concurrent.cd[i].point);
+    REQUIRE(m.pairwise.status == "ok");
+    CHECK(m.pairwise.lower_bound == concurrent.pairwise.lower_bound);
+    if(m.pairwise.lower_bound < m.exact.lower_bound) {
+      ++too_low;
+      CHECK(m.pairwise.unsound_sets > 0); // its three-tip set: no rigid motion frees it
+    }
+  }
+  CHECK(too_low >= 2);
+}
+
+TEST_CASE("float baselines: parallel notches make the orientation form of the test too low", "[baseline][adversarial]")
+{
+  std::size_t too_low = 0;
+  for(unsigned seed = 0; seed < 6; ++seed) {
+    INFO("parallel notches " << seed);
+    const CGAL::Polygon_2<K> a = divsep_baseline::parallel_notches<K>(seed);
+    CHECK(a.size() == 16);
+    // point-symmetric: the walls of opposite notches are exactly parallel
+    for(std::size_t i = 0; i < 8; ++i) CHECK(CGAL::parallel(a.edge(i), a.edge(i + 8)));
+    const Adversarial m(a);
+    // the paper's cross product keeps its far centres' sets sound here; CGAL::orientation in
+    // doubles cancels to 0 at them and accepts sets no rigid motion frees
+    CHECK(m.pairwise.unsound_sets == 0);
+    const auto j = divsep_baseline::judge<K>(m.exact.contacts, m.exact.maximal_sets,
+                                             divsep_baseline::float_pairwise<Adversarial::KD>(m.cd, divsep_baseline::Float_sign::orientation),
+                                             SC::Options(), 0);
+    REQUIRE(j.status == "ok");
+    if(j.lower_bound < m.exact.lower_bound) {
+      ++too_low;
+      CHECK(j.unsound_sets > 0);
+    }
+  }
+  CHECK(too_low >= 2);
+}
