@@ -134,9 +134,9 @@ std::vector<Input> adversarial_inputs()
 {
   std::vector<Input> out;
   for(unsigned seed = 0; seed < family_members; ++seed) {
-    std::pair<long, long> q;
+    Point q;
     const CGAL::Polygon_2<K> a = B::concurrent_slits<K>(seed, &q);
-    out.push_back({"concurrent slits " + std::to_string(seed), "concurrent slits", Pair(a), Point(FT(q.first) / 49, FT(q.second) / 49)});
+    out.push_back({"concurrent slits " + std::to_string(seed), "concurrent slits", Pair(a), q});
   }
   for(unsigned seed = 0; seed < family_members; ++seed)
     out.push_back({"near-concurrent slits " + std::to_string(seed), "near-concurrent slits", Pair(B::near_concurrent_slits<K>(seed))});
@@ -374,19 +374,16 @@ bool write_concurrency_figure(const std::string& file, const Input& in, const SL
     for(std::size_t b = a + 1; b < 3; ++b) {
       const auto& ca = cd[tips[a].first];
       const auto& cb = cd[tips[b].first];
-      // as float_pairwise computes it (Candidate_motions_2.h, for_each_pairwise_candidate)
-      const KD::Line_2 la(ca.point, ca.point + ca.normals[tips[a].second]);
-      const KD::Line_2 lb(cb.point, cb.point + cb.normals[tips[b].second]);
-      const auto inter = CGAL::intersection(la, lb);
-      const KD::Point_2* c = inter ? boost::get<KD::Point_2>(&*inter) : nullptr;
+      // as float_pairwise computes it
+      const auto c = B::float_crossing<KD>(ca.point, ca.normals[tips[a].second], cb.point, cb.normals[tips[b].second]);
       if(!c) return false;
       const Point ce(FT(c->x()), FT(c->y()));
       const SLB::Motion_2<K> m = SLB::Motion_2<K>::rotation(ce, sign);
-      const SLB::Motion_2<KD> mf = SLB::Motion_2<KD>::rotation(*c, sign);
+      const SLB::Bitset freed = B::float_feasible_set(cd, SLB::Motion_2<KD>::rotation(*c, sign), B::Float_sign::cross);
       std::string violated, believed;
       for(std::size_t t = 0; t < 3; ++t) {
         if(!SLB::is_feasible(exact.contacts[tips[t].first], m)) violated += std::string(violated.empty() ? "" : ", ") + names[t];
-        if(!B::float_feasible_set(cd, mf, B::Float_sign::cross)[tips[t].first]) believed += std::string(believed.empty() ? "" : ", ") + names[t];
+        if(!freed[tips[t].first]) believed += std::string(believed.empty() ? "" : ", ") + names[t];
       }
       Centre k{CGAL::to_double(ce.x() - q.x()), CGAL::to_double(ce.y() - q.y()), ""};
       char at[96];
@@ -499,7 +496,7 @@ bool report(const std::vector<Input>& list, const std::string& figure, const std
             << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::vector<std::string>> kernel_rows;
   std::size_t wrong_pairwise = 0, wrong_triangulated = 0, total = 0;
-  std::size_t too_high[2] = {0, 0}, too_low[2] = {0, 0}, bad_cover[2] = {0, 0};
+  std::size_t bad_cover[2] = {0, 0};
   std::vector<std::size_t> kernel_failed(number_of_baselines, 0), kernel_wrong_bound(number_of_baselines, 0),
                            kernel_unsound(number_of_baselines, 0);
   double exact_sum = 0, float_sum = 0;
@@ -520,11 +517,7 @@ bool report(const std::vector<Input>& list, const std::string& figure, const std
     };
     wrong_pairwise += wrong(js[0]);
     wrong_triangulated += wrong(js[1]);
-    for(std::size_t b = 0; b < 2; ++b) {
-      too_high[b] += js[b].status == "ok" && js[b].lower_bound > exact.lower_bound;
-      too_low[b] += js[b].status == "ok" && js[b].lower_bound < exact.lower_bound;
-      bad_cover[b] += js[b].status == "ok" && js[b].invalid_cover > 0;
-    }
+    for(std::size_t b = 0; b < 2; ++b) bad_cover[b] += js[b].status == "ok" && js[b].invalid_cover > 0;
     char buf[1024];
     const B::Judgement& jo = js[orientation_variant];
     std::snprintf(buf, sizeof buf, "| %s | %zu | %zu | %zu | %.3f | %s | %zu | %zu | %zu | %.3f | %s | %zu | %zu | %zu | %.3f | %s | %s | %zu |",
@@ -562,11 +555,17 @@ bool report(const std::vector<Input>& list, const std::string& figure, const std
     }
     if(!figure_written && js[0].status == "ok" && js[0].invalid_sets > 0) figure_written = write_figure(figure, in, exact);
   }
+  Family_count all; // the families' counts summed
+  for(const auto& fc : families)
+    for(std::size_t b = 0; b < 3; ++b) {
+      all.too_high[b] += fc.too_high[b];
+      all.too_low[b] += fc.too_low[b];
+    }
   std::printf("\nInputs: %zu. Wrong somewhere (bound, invalid cover set, unsound or missed sets, or a failure): float_pairwise on "
               "%zu, float_triangulated on %zu. Bound too high (not a lower bound): float_pairwise on %zu, float_triangulated on %zu; "
               "too low: %zu and %zu. A cover set its motion does not free: %zu and %zu inputs. Sum of seconds where "
               "float_pairwise ran: exact %.3f, float_pairwise %.3f (ratio %.2f).\n",
-              total, wrong_pairwise, wrong_triangulated, too_high[0], too_high[1], too_low[0], too_low[1], bad_cover[0],
+              total, wrong_pairwise, wrong_triangulated, all.too_high[0], all.too_high[1], all.too_low[0], all.too_low[1], bad_cover[0],
               bad_cover[1], exact_sum, float_sum, float_sum > 0 ? exact_sum / float_sum : 0.0);
   std::cout << "\n## The library's engines instantiated on inexact kernels\n\n"
             << "Each cell: the bound / invalid maximal sets (claims their reported motion does not satisfy, exactly) / "

@@ -14,14 +14,15 @@
 //                           lines fall just outside one of the wedges, the three-tip set is lost
 //                           and the float cover needs a third piece.
 //   near_concurrent_slits(seed)
-//                           "too low": the same polygon with its third slit shifted by 1e-20 of
-//                           its length sideways (exact decimals), so that its tip's normal line
-//                           passes beside q, on the side where no centre frees the three tips
+//                           "too low": the same polygon with its third slit moved along its
+//                           outer wall by 1e-20 of the wall (exact decimals), so that its tip's
+//                           normal line, perpendicular to that wall, passes beside q, on the side where no centre frees the three tips
 //                           any more: the exact bound rises to 3 (unless another cover of 2
 //                           exists without that set). Rounded to doubles the shift is gone;
 //                           where the doubles found the three-tip set of the concurrent polygon,
 //                           they find it here too, and the float bound stays 2.
-//   parallel_notches(seed)  "too low" with the orientation form of the sign test: a square with two pairs of V-shaped notches, each pair
+//   parallel_notches(seed)  "too low" with the orientation form of the sign test (Float_sign in
+//                           float_baselines.h): a square with two pairs of V-shaped notches, each pair
 //                           point-symmetric (so the walls of opposite notches are exactly
 //                           parallel), with coordinates in tenths. Rounded to doubles, the
 //                           parallel normals stop being parallel: their lines cross far away and
@@ -29,7 +30,8 @@
 //                           that no rigid motion frees; the float cover uses them and comes out
 //                           below the exact bound.
 //
-// Both loop on their random numbers until the polygon is simple, so every seed gives an input.
+// concurrent_slits and parallel_notches draw their random numbers again until the polygon is
+// simple, so every seed gives an input.
 
 #ifndef DIVSEP_BENCHMARK_ADVERSARIAL_INPUTS_H
 #define DIVSEP_BENCHMARK_ADVERSARIAL_INPUTS_H
@@ -37,7 +39,6 @@
 #include <CGAL/Polygon_2.h>
 
 #include <cmath>
-#include <cstdint>
 #include <numeric>
 #include <random>
 #include <utility>
@@ -60,9 +61,9 @@ inline long modulo(long a, long m) { return ((a % m) + m) % m; }
 } // namespace adversarial_internal
 
 /// The `seed`-th member of the "too high" family (see the file comment): 12 vertices, integer
-/// coordinates, counterclockwise; `centre` receives the concurrency point q = (qx, qy) / 49.
+/// coordinates, counterclockwise; `centre` receives the concurrency point q (coordinates n / 49).
 template <class K>
-CGAL::Polygon_2<K> concurrent_slits(unsigned seed, std::pair<long, long>* centre = nullptr)
+CGAL::Polygon_2<K> concurrent_slits(unsigned seed, typename K::Point_2* centre = nullptr)
 {
   namespace I = adversarial_internal;
   typedef typename K::Point_2 Point;
@@ -109,7 +110,7 @@ CGAL::Polygon_2<K> concurrent_slits(unsigned seed, std::pair<long, long>* centre
       a.push_back(Point(mx - I::rounded(slit_width * u.first), my - I::rounded(slit_width * u.second)));
     }
     if(!found || !a.is_simple() || a.orientation() != CGAL::COUNTERCLOCKWISE) continue;
-    if(centre) *centre = {qx, qy};
+    if(centre) *centre = Point(typename K::FT(qx) / typename K::FT(den), typename K::FT(qy) / typename K::FT(den));
     return a;
   }
 }

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -90,21 +91,29 @@ void float_rotations_about(const std::vector<SLB::Contact_point_2<KF>>& contacts
   }
 }
 
-/// Every crossing of two normal lines, computed in `KF` (two-point lines, `CGAL::intersection`).
+/// The crossing of the normal lines p + t n and q + t m, computed in `KF` (two-point lines,
+/// `CGAL::intersection`); nothing if `KF` finds them parallel.
+template <class KF>
+std::optional<typename KF::Point_2> float_crossing(const typename KF::Point_2& p, const typename KF::Vector_2& n,
+                                                   const typename KF::Point_2& q, const typename KF::Vector_2& m)
+{
+  const typename KF::Line_2 la(p, p + n), lb(q, q + m);
+  if(CGAL::parallel(la, lb)) return std::nullopt;
+  const auto inter = CGAL::intersection(la, lb);
+  if(!inter) return std::nullopt;
+  if(const typename KF::Point_2* c = boost::get<typename KF::Point_2>(&*inter)) return *c;
+  return std::nullopt;
+}
+
+/// Every crossing of two normal lines (`float_crossing()`).
 template <class KF>
 std::vector<typename KF::Point_2> float_crossings(const std::vector<SLB::Contact_point_2<KF>>& contacts)
 {
   const auto cons = SLB::normal_constraints(contacts);
   std::vector<typename KF::Point_2> points;
   for(std::size_t a = 0; a < cons.size(); ++a)
-    for(std::size_t b = a + 1; b < cons.size(); ++b) {
-      const typename KF::Line_2 la(cons[a].point, cons[a].point + cons[a].normal);
-      const typename KF::Line_2 lb(cons[b].point, cons[b].point + cons[b].normal);
-      if(CGAL::parallel(la, lb)) continue;
-      const auto inter = CGAL::intersection(la, lb);
-      if(!inter) continue;
-      if(const typename KF::Point_2* p = boost::get<typename KF::Point_2>(&*inter)) points.push_back(*p);
-    }
+    for(std::size_t b = a + 1; b < cons.size(); ++b)
+      if(const auto c = float_crossing<KF>(cons[a].point, cons[a].normal, cons[b].point, cons[b].normal)) points.push_back(*c);
   return points;
 }
 

@@ -830,6 +830,7 @@ struct Adversarial
   Pair pair;
   SLB::Lower_bound_2<K> exact;
   std::vector<SLB::Contact_point_2<KD>> cd;
+  SLB::Maximal_family_2<KD> family; // float_pairwise's
   divsep_baseline::Judgement pairwise;
 
   explicit Adversarial(const CGAL::Polygon_2<K>& a) : pair(through_wkt(a)), exact(checked(pair)), cd(divsep_baseline::rounded_contacts<KD>(exact.contacts))
@@ -839,7 +840,8 @@ struct Adversarial
     const auto algebraic = SLB::compute_lower_bound_2(pair, o);
     CHECK(algebraic.lower_bound == exact.lower_bound);
     CHECK(as_id_sets(algebraic.maximal_sets) == as_id_sets(exact.maximal_sets));
-    pairwise = divsep_baseline::judge<K>(exact.contacts, exact.maximal_sets, divsep_baseline::float_pairwise<KD>(cd), SC::Options(), 0);
+    family = divsep_baseline::float_pairwise<KD>(cd);
+    pairwise = divsep_baseline::judge<K>(exact.contacts, exact.maximal_sets, family, SC::Options(), 0);
   }
 
   static Pair through_wkt(const CGAL::Polygon_2<K>& a)
@@ -867,10 +869,9 @@ TEST_CASE("float baselines: concurrent slits make float_pairwise's bound too hig
   std::size_t too_high = 0;
   for(unsigned seed = 0; seed < 6; ++seed) {
     INFO("concurrent slits " << seed);
-    std::pair<long, long> qi;
-    const CGAL::Polygon_2<K> a = divsep_baseline::concurrent_slits<K>(seed, &qi);
+    Point q;
+    const CGAL::Polygon_2<K> a = divsep_baseline::concurrent_slits<K>(seed, &q);
     CHECK(a.size() == 12);
-    const Point q(FT(qi.first) / 49, FT(qi.second) / 49);
     const Adversarial m(a);
     // the mechanism, exactly: three tips (reflex vertices) whose normal lines pass through q, and
     // a minimum cover that uses the rotation about q freeing all three
@@ -892,8 +893,7 @@ TEST_CASE("float baselines: concurrent slits make float_pairwise's bound too hig
     if(m.pairwise.lower_bound > m.exact.lower_bound) {
       ++too_high;
       // it lost the three-tip set: no float set holds the three tips
-      const auto f = divsep_baseline::float_pairwise<Adversarial::KD>(m.cd);
-      for(const auto& s : f.sets) CHECK(!tips.is_subset_of(s));
+      for(const auto& s : m.family.sets) CHECK(!tips.is_subset_of(s));
     }
   }
   CHECK(too_high >= 2);
@@ -904,9 +904,8 @@ TEST_CASE("float baselines: near-concurrent slits make float_pairwise's bound to
   std::size_t too_low = 0;
   for(unsigned seed = 0; seed < 6; ++seed) {
     INFO("near-concurrent slits " << seed);
-    std::pair<long, long> qi;
-    divsep_baseline::concurrent_slits<K>(seed, &qi);
-    const Point q(FT(qi.first) / 49, FT(qi.second) / 49);
+    Point q;
+    divsep_baseline::concurrent_slits<K>(seed, &q);
     const CGAL::Polygon_2<K> a = divsep_baseline::near_concurrent_slits<K>(seed);
     const Adversarial m(a);
     // the third tip's normal line misses q now, and no motion frees the three tips together
