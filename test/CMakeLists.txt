@@ -149,6 +149,15 @@ divsep_cli_test(lower_bound_engine_of_other_method2 2 -DONE_LINE_STDERR=ON -DSTD
 divsep_cli_test(lower_bound_algebraic_files 0 "-DEXPECT_FILES=${OUT}/alg.json@@${OUT}/sphere.svg"
   -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --method algebraic --json ${OUT}/alg.json --sphere-svg ${OUT}/sphere.svg)
 divsep_cli_test(lower_bound_greedy 0 "-DSTDOUT_MATCH=certificate: checked exactly" -- lower-bound ${DIVSEP_DATA_DIR}/spiral.wkt --cover greedy)
+# the reduction (the same bound without it) and the scope of the certificate check
+divsep_cli_test(lower_bound_reduced 0 "-DSTDOUT_MATCH=reduced: [0-9]+ contacts.*lower bound: 3 .exact minimum cover.*certificate: checked exactly"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt)
+divsep_cli_test(lower_bound_no_reduction 0 "-DSTDOUT_MATCH=maximal sets: [0-9]+.lower bound: 3 .exact minimum cover"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --no-reduction)
+divsep_cli_test(lower_bound_check_bound 0 "-DSTDOUT_MATCH=lower bound: 3 .exact minimum cover.*certificate: checked exactly on the [0-9]+ contacts the bound rests on"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --check bound)
+divsep_cli_test(lower_bound_check_word 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--check must be full, bound or auto"
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --check sometimes)
 divsep_cli_test(lower_bound_files 0
   "-DEXPECT_FILES=${OUT}/lb.json@@${OUT}/lb.svg@@${OUT}/arr.svg"
   -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --json ${OUT}/lb.json --all-sets --svg ${OUT}/lb.svg --arrangement-svg ${OUT}/arr.svg)

@@ -7,6 +7,7 @@
 #include <CGAL/Separation_lower_bound_2.h>
 #include <CGAL/Separation_lower_bound_2/IO/lower_bound_io.h>
 #include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
+#include <CGAL/Separation_lower_bound_2/internal/Filtered_feasibility.h>
 
 #include <catch2/catch.hpp>
 
@@ -604,6 +605,7 @@ TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check pro
   if(SC::has_lp_solver()) {
     SLB::Lower_bound_options o;
     o.cover.always_lp = true;
+    o.cover.reduce = false; // the bound rests on the LP dual and the independent contacts only
     const auto r = SLB::compute_lower_bound_2(mammoth, o);
     REQUIRE(r.cover.has_lp);
     const SLB::Lower_bound_verdict full = SLB::verify_lower_bound_2(r, (std::chrono::steady_clock::time_point::max)());
@@ -697,6 +699,260 @@ TEST_CASE("certificates: the checker accepts real results and rejects tampered o
     auto bad = r; // a motion that does not match its set
     bad.maximal_motions[bad.cover.cover[0]] = SLB::Motion_2<K>::translation(K::Vector_2(0, -1));
     CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The reduction of the set cover (dominated elements and sets) against definitions written out here.
+
+namespace {
+
+// the elements b with no a != b such that every set holding a holds b (and, when a and b are held
+// by the same sets, a < b): the definition, pair by pair
+std::vector<std::size_t> undominated_by_definition(std::size_t n, const std::vector<SLB::Bitset>& sets)
+{
+  auto inside = [&](std::size_t a, std::size_t b) { // every set holding a holds b
+    for(const auto& s : sets)
+      if(s[a] && !s[b]) return false;
+    return true;
+  };
+  std::vector<std::size_t> kept;
+  for(std::size_t b = 0; b < n; ++b) {
+    bool dominated = false;
+    for(std::size_t a = 0; a < n && !dominated; ++a)
+      dominated = a != b && inside(a, b) && (!inside(b, a) || a < b);
+    if(!dominated) kept.push_back(b);
+  }
+  return kept;
+}
+
+// the sets inside no other set, and of equal sets the first: the definition, pair by pair
+std::vector<std::size_t> maximal_by_definition(const std::vector<SLB::Bitset>& sets)
+{
+  std::vector<std::size_t> kept;
+  for(std::size_t i = 0; i < sets.size(); ++i) {
+    bool dominated = false;
+    for(std::size_t j = 0; j < sets.size() && !dominated; ++j)
+      dominated = j != i && sets[i].is_subset_of(sets[j]) && (sets[i] != sets[j] || j < i);
+    if(!dominated) kept.push_back(i);
+  }
+  return kept;
+}
+
+} // namespace
+
+TEST_CASE("set cover reduction: the transposition of 64 x 64 bits", "[set-cover][reduction]")
+{
+  std::mt19937_64 rng(3);
+  for(int trial = 0; trial < 20; ++trial) {
+    std::uint64_t rows[64], t[64];
+    for(auto& x : rows) x = trial == 0 ? 0x8000000000000001ull : rng();
+    std::copy(rows, rows + 64, t);
+    SLB::internal::transpose_64(t);
+    for(int i = 0; i < 64; ++i)
+      for(int j = 0; j < 64; ++j) REQUIRE(((rows[i] >> j) & 1) == ((t[j] >> i) & 1));
+  }
+}
+
+TEST_CASE("set cover reduction: dominated elements and sets match their definitions", "[set-cover][reduction]")
+{
+  std::mt19937 rng(5);
+  for(int trial = 0; trial < 60; ++trial) {
+    // up to 190 elements (three words) and 300 sets (five chunks of 64): every boundary of the
+    // transposed chunks is crossed; twins and nested elements planted
+    const std::size_t n = 1 + (trial * 37) % 190, m = 1 + (trial * 53) % 300;
+    std::bernoulli_distribution in(0.1 + 0.1 * (trial % 8));
+    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+    for(auto& s : sets)
+      for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
+    for(auto& s : sets)
+      for(std::size_t i = 0; i + 3 < n; i += 7) {
+        s[i + 1] = s[i];          // i + 1 held by the same sets as i
+        s[i + 2] = s[i + 2] || s[i]; // i + 2 in every set holding i
+      }
+    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true;
+    if(trial % 4 == 0 && m > 2) sets[m - 1] = sets[0]; // equal sets
+    INFO("trial " << trial << ", n " << n << ", m " << m);
+    CHECK(SC::undominated_elements(n, sets) == undominated_by_definition(n, sets));
+    CHECK(SC::maximal_sets(sets) == maximal_by_definition(sets));
+    const std::vector<std::size_t> some = undominated_by_definition(n, sets);
+    const std::vector<SLB::Bitset> on_some = SC::restricted(sets, some);
+    for(std::size_t s = 0; s < m; ++s)
+      for(std::size_t k = 0; k < some.size(); ++k) REQUIRE(on_some[s][k] == sets[s][some[k]]);
+  }
+  // the deadline: nothing left out
+  std::vector<SLB::Bitset> twins(5000, SLB::Bitset(2));
+  for(auto& s : twins) s.set();
+  CHECK(SC::undominated_elements(2, twins).size() == 1);
+  CHECK(SC::undominated_elements(2, twins, std::chrono::steady_clock::now()).size() == 2);
+}
+
+TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 seeded instances", "[set-cover][reduction]")
+{
+  std::mt19937 rng(11);
+  std::size_t reduced = 0;
+  for(int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 2 + trial % 11, m = 2 + trial % 12;
+    std::bernoulli_distribution in(0.15 + 0.1 * (trial % 6));
+    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+    for(auto& s : sets)
+      for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
+    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+    INFO("trial " << trial);
+    const std::size_t opt = exhaustive_minimum(n, sets);
+    const SC::Reduction red = SC::reduce(n, sets);
+    if(red.rounds > 0) ++reduced;
+    const std::vector<SLB::Bitset>& left = red.rounds > 0 ? red.restricted : sets;
+    CHECK(exhaustive_minimum(red.elements.size(), left) == opt);
+    // at the fixpoint: nothing dominated is left on what is left
+    CHECK(SC::undominated_elements(red.elements.size(), left).size() == red.elements.size());
+    CHECK(SC::maximal_sets(left).size() == left.size());
+    // every element left out is in every kept set holding some kept element (its dominator)
+    for(std::size_t b = 0; b < n; ++b) {
+      if(std::binary_search(red.elements.begin(), red.elements.end(), b)) continue;
+      bool dominated = false;
+      for(std::size_t a : red.elements) {
+        bool inside = true;
+        for(std::size_t s : red.sets) inside = inside && (!sets[s][a] || sets[s][b]);
+        dominated = dominated || inside;
+      }
+      CHECK(dominated);
+    }
+    for(SC::Solver solver : {SC::Solver::exact, SC::Solver::lp}) {
+      for(bool reduce : {true, false}) {
+        SC::Options o;
+        o.solver = solver;
+        o.reduce = reduce;
+        o.quick_search_seconds = trial % 2 ? 0 : 0.25; // odd trials: the LP, then the levels
+        const SC::Result r = SC::solve(n, sets, o);
+        CHECK(SC::is_cover(n, sets, r.cover));
+        CHECK(r.lower_bound <= opt);
+        CHECK(SC::are_independent(sets, r.independent));
+        if(r.has_lp) CHECK(SC::is_dual_feasible(sets, r.dual));
+        if(solver == SC::Solver::exact) {
+          CHECK(r.optimal);
+          CHECK(r.cover.size() == opt);
+        }
+        if(!reduce) CHECK(r.kernel.empty());
+        for(std::size_t i : r.independent)
+          if(!r.kernel.empty()) CHECK(std::binary_search(r.kernel.begin(), r.kernel.end(), i));
+      }
+    }
+    // on a core of the elements (forced here; by default only on families of millions of
+    // memberships): the same minimum, and the bound proven on the core alone
+    SC::Options core;
+    core.core_memberships = 0;
+    core.quick_search_seconds = trial % 2 ? 0 : 0.25;
+    const SC::Result c = SC::solve(n, sets, core);
+    CHECK(c.optimal);
+    CHECK(c.cover.size() == opt);
+    CHECK(SC::is_cover(n, sets, c.cover));
+    CHECK(SC::are_independent(sets, c.independent));
+    if(c.has_lp) CHECK(SC::is_dual_feasible(sets, c.dual));
+    if(!c.kernel.empty()) {
+      CHECK(std::is_sorted(c.kernel.begin(), c.kernel.end()));
+      CHECK(exhaustive_minimum(c.kernel.size(), SC::restricted(sets, c.kernel)) == opt); // the core alone proves it
+    }
+  }
+  CHECK(reduced > 150); // most instances have something to leave out
+}
+
+TEST_CASE("set cover reduction: bundled shapes, the same bound and minimum with and without it", "[lower-bound][reduction]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "mammoth", "four_notch"}) {
+    INFO(name);
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    SLB::Lower_bound_options with, without;
+    without.cover.reduce = false;
+    const auto a = checked_lower_bound(p, with), b = checked_lower_bound(p, without);
+    CHECK(a.cover.optimal);
+    CHECK(b.cover.optimal);
+    CHECK(a.lower_bound == b.lower_bound);
+    CHECK(a.cover.cover.size() == b.cover.cover.size());
+    CHECK(SC::is_cover(a.contacts.size(), a.maximal_sets, a.cover.cover));
+    CHECK(b.cover.kernel.empty());
+    REQUIRE_FALSE(a.cover.kernel.empty()); // every bundled shape has dominated contacts
+    CHECK(a.cover.kernel.size() < a.contacts.size());
+    CHECK(a.cover.reduced_sets <= a.maximal_sets.size());
+    SLB::Lower_bound_options on_core; // the core strategy of very large families, forced
+    on_core.cover.core_memberships = 0;
+    const auto c = checked_lower_bound(p, on_core);
+    CHECK(c.cover.optimal);
+    CHECK(c.lower_bound == b.lower_bound);
+    REQUIRE_FALSE(c.cover.kernel.empty());
+    const auto v = SLB::verify_lower_bound_2(c, (std::chrono::steady_clock::time_point::max)(), SLB::Check_scope::what_the_bound_rests_on);
+    CHECK(v.valid);
+    CHECK(v.bound == c.lower_bound);
+    CHECK_FALSE(v.stopped);
+    CHECK(v.complete == (v.contacts_checked == c.contacts.size()));
+    if(!v.complete) CHECK(v.contacts_checked < c.contacts.size());
+  }
+}
+
+TEST_CASE("certificates: a bound on the reduced instance rests on its contacts", "[lower-bound][certificate][reduction]")
+{
+  const Pair mammoth = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/mammoth.wkt");
+  const auto r = lower_bound(mammoth);
+  REQUIRE(r.cover.optimal);
+  REQUIRE_FALSE(r.cover.kernel.empty());
+  std::set<std::size_t> rests_on(r.cover.kernel.begin(), r.cover.kernel.end());
+  rests_on.insert(r.cover.independent.begin(), r.cover.independent.end());
+  // stopped after the contacts of the reduced instance: the whole bound is proven
+  const auto partial = SLB::internal::verify_lower_bound_until(r, [](int part) { return part == 2; });
+  CHECK(partial.valid);
+  CHECK(partial.stopped);
+  CHECK_FALSE(partial.complete);
+  CHECK(partial.bound == r.lower_bound);
+  CHECK(partial.contacts_checked == rests_on.size());
+  // a wrong membership on one of them is found so; one elsewhere only by the full check
+  std::size_t off = 0;
+  while(rests_on.count(off)) ++off;
+  std::size_t s = 0;
+  while(std::find(r.cover.cover.begin(), r.cover.cover.end(), s) != r.cover.cover.end()) ++s;
+  for(std::size_t c : {*rests_on.begin(), off}) {
+    auto bad = r;
+    bad.maximal_sets[s][c] = !bad.maximal_sets[s][c];
+    CHECK(SLB::internal::verify_lower_bound_until(bad, [](int part) { return part == 2; }).valid == (c == off));
+    CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
+  }
+  auto bad = r; // a contact id out of range
+  bad.cover.kernel.push_back(r.contacts.size());
+  CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("out of range"));
+  std::ostringstream os;
+  SLB::write_lower_bound_json(os, r);
+  CHECK_THAT(os.str(), Catch::Contains("\"reduced\": {\"contacts\": " + std::to_string(r.cover.kernel.size())));
+}
+
+TEST_CASE("certificates: the filtered membership test is is_feasible(), degenerate motions included", "[lower-bound][certificate]")
+{
+  for(const char* name : {"cavity", "mammoth", "four_notch"}) {
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const auto contacts = SLB::sample_contact_points(p, 3, SLB::Vertex_model::strong);
+    const SLB::internal::Filtered_feasibility<K> filtered(contacts);
+    std::vector<std::size_t> all(contacts.size());
+    std::iota(all.begin(), all.end(), std::size_t(0));
+    std::vector<SLB::Motion_2<K>> motions;
+    for(std::size_t c = 0; c < contacts.size(); c += 5) {
+      const auto& x = contacts[c];
+      for(int s : {1, -1}) {
+        motions.push_back(SLB::Motion_2<K>::rotation(x.point, s));                                  // on every normal of x
+        motions.push_back(SLB::Motion_2<K>::rotation(x.point + (FT(7) / FT(3)) * x.normals[0], s));        // on one normal line
+        motions.push_back(SLB::Motion_2<K>::rotation(x.point + K::Vector_2(FT(1) / FT(10), FT(-2) / FT(7)), s));
+      }
+      const K::Vector_2 t(-x.normals[0].y(), x.normals[0].x()); // along the edge: a right angle with its normal
+      motions.push_back(SLB::Motion_2<K>::translation(t));
+      motions.push_back(SLB::Motion_2<K>::translation(-t));
+      motions.push_back(SLB::Motion_2<K>::translation(x.normals[0]));
+    }
+    INFO(name << ": " << motions.size() << " motions");
+    std::size_t mismatches = 0, calls = 0;
+    for(const auto& m : motions)
+      filtered.for_each(m, all, [&](std::size_t k, std::size_t c, bool f) {
+        ++calls;
+        if(k != c || f != SLB::is_feasible(contacts[c], m)) ++mismatches;
+      });
+    CHECK(calls == motions.size() * contacts.size());
+    CHECK(mismatches == 0);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <iterator>
 #include <cstdio>
@@ -337,6 +338,9 @@ int command_lower_bound(const std::vector<std::string>& args)
     ("max-memory", po::value<double>(), "MiB of resident memory for the candidate phase; beyond, the run stops (exit 4)")
     ("quiet,q", "no progress line on stderr (shown only when stderr is a terminal)")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
+    ("no-reduction", "solve the cover as it is, without leaving out dominated contacts and sets first")
+    ("check", po::value<std::string>()->default_value("auto"), "certificate check: full (every membership of every maximal set) | bound "
+                                                               "(the memberships the bound rests on) | auto (full up to 2^27 memberships, else bound)")
     ("engine", po::value<std::string>(), "candidates; graphical: lines (default, line by line) | arrangement (CGAL Arrangement_2); "
                                          "algebraic: cones (default, CGAL arrangement on the sphere) | pairs (the paper's null spaces of row pairs, slow)")
     ("json", po::value<std::string>(), "write the result (format divsep-lower-bound-1)")
@@ -360,6 +364,7 @@ int command_lower_bound(const std::vector<std::string>& args)
   else throw Usage_error("--cover must be exact, lp or greedy, not '" + cover + "'");
   o.cover.time_limit_seconds = vm["time-limit"].as<double>();
   o.cover.always_lp = vm.count("with-lp") > 0;
+  o.cover.reduce = vm.count("no-reduction") == 0;
   const std::string engine = vm.count("engine") ? vm["engine"].as<std::string>() : (method == "graphical" ? "lines" : "cones");
   const auto named = std::find_if(std::begin(engine_words), std::end(engine_words), [&](const auto& w) { return engine == w.first; });
   if(named == std::end(engine_words)) throw Usage_error("--engine must be lines, arrangement, cones or pairs, not '" + engine + "'");
@@ -367,6 +372,8 @@ int command_lower_bound(const std::vector<std::string>& args)
   if(method != SLB::method_of(o.engine))
     throw Usage_error("--engine " + engine + " belongs to the " + SLB::method_of(o.engine) + " method, not to --method " + method);
   if(!(o.cover.time_limit_seconds >= 0) || !(o.cover.time_limit_seconds < 1e9)) throw Usage_error("--time-limit must be >= 0 (and below 1e9)");
+  const std::string check_word = vm["check"].as<std::string>();
+  if(check_word != "full" && check_word != "bound" && check_word != "auto") throw Usage_error("--check must be full, bound or auto, not '" + check_word + "'");
   const double max_memory = vm.count("max-memory") ? vm["max-memory"].as<double>() : 0;
   if(vm.count("max-memory") && !(max_memory > 0)) throw Usage_error("--max-memory must be positive (MiB)");
   const Clock::time_point deadline =
@@ -385,7 +392,9 @@ int command_lower_bound(const std::vector<std::string>& args)
                         r.stopped_in + " phase after " + std::to_string(elapsed()) + " s, " + std::to_string(r.contacts.size()) +
                         " contacts: nothing is proven");
   monitor.phase("checking the certificate");
-  const SLB::Lower_bound_verdict check = SLB::verify_lower_bound_2(r, deadline);
+  const SLB::Check_scope scope = check_word == "full" || (check_word == "auto" && double(r.maximal_sets.size()) * double(r.contacts.size()) <= std::ldexp(1.0, 27))
+                                   ? SLB::Check_scope::everything : SLB::Check_scope::what_the_bound_rests_on;
+  const SLB::Lower_bound_verdict check = SLB::verify_lower_bound_2(r, deadline, scope);
   monitor.done();
   if(!check.valid) {
     if(check.stopped) throw Limit_reached(check.problem + " (" + std::to_string(elapsed()) + " s)");
@@ -394,14 +403,19 @@ int command_lower_bound(const std::vector<std::string>& args)
   }
   if(!check.complete) { // only what the checked contacts prove is claimed
     r.lower_bound = check.bound;
-    r.cover.optimal = false;
-    r.cover.search_bound = 0;
+    if(check.bound < r.cover.cover.size()) r.cover.optimal = false;
+    if(r.cover.search_bound > check.bound) r.cover.search_bound = 0;
   }
   std::cout << "instance: " << input << "\n"
             << "method: " << r.method << " (engine " << engine_word(r.engine) << "), vertex model " << SLB::to_string(r.vertex_model) << ", K = " << r.points_per_edge << "\n"
             << "contact points: " << r.contacts.size() << ", normal lines: " << r.lines
             << ", arrangement vertices: " << r.arrangement_vertices << "\n"
-            << "candidate motions: " << r.candidate_motions << ", maximal sets: " << r.maximal_sets.size() << "\n"
+            << "candidate motions: " << r.candidate_motions << ", maximal sets: " << r.maximal_sets.size() << "\n";
+  if(!r.cover.kernel.empty())
+    std::cout << (r.cover.solver.compare(0, 4, "core") == 0 ? "core: " : "reduced: ") << r.cover.kernel.size()
+              << (r.cover.solver.compare(0, 4, "core") == 0 ? " contacts (the bound rests on them), " : " contacts (the others dominated), ")
+              << r.cover.reduced_sets << " sets, " << r.cover.reduction_rounds << " rounds\n";
+  std::cout
             << "lower bound: " << r.lower_bound << (r.cover.optimal ? " (exact minimum cover" : " (proven bound, cover not proven minimum")
             << ", solver " << r.cover.solver << (r.cover.timed_out ? ", time limit reached" : "") << ")\n"
             << "bounds: exact " << (r.cover.optimal ? std::to_string(r.cover.cover.size()) : "-")
@@ -418,13 +432,17 @@ int command_lower_bound(const std::vector<std::string>& args)
   }
   if(listed < r.cover.cover.size())
     std::cout << "  ... and " << r.cover.cover.size() - listed << " more sets (--json lists them all)\n";
-  if(check.complete) std::cout << "certificate: checked exactly\n";
+  if(check.complete) std::cout << "certificate: checked exactly (" << check.timings.total << " s)\n";
+  else if(!check.stopped)
+    std::cout << "certificate: checked exactly on the " << check.contacts_checked << " contacts the bound rests on (of " << r.contacts.size()
+              << "; the cover's sets on all of them); --check full re-checks every membership\n";
   else
-    std::cout << "certificate: checked exactly on the " << check.contacts_checked << " contacts the bound rests on (LP dual support, independent contacts) of "
+    std::cout << "certificate: checked exactly on the " << check.contacts_checked << " contacts the bound rests on ("
+              << (r.cover.kernel.empty() ? "LP dual support, independent contacts" : "the reduced instance's") << ") of "
               << r.contacts.size() << "; the time limit stopped the check of the others, so only that bound is claimed\n";
   std::cout
             << "seconds: " << r.timings.total << " (contacts " << r.timings.contacts << ", arrangement " << r.timings.arrangement
-            << ", candidates " << r.timings.candidates << ", cover " << r.timings.cover << ")\n";
+            << ", candidates " << r.timings.candidates << ", cover " << r.timings.cover << " of which reduction " << r.cover.timings.reduction << ")\n";
   const std::string name = std::filesystem::path(input).filename().string();
   if(vm.count("json")) {
     std::ofstream out = open_output(vm["json"].as<std::string>());

@@ -99,31 +99,7 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
-  // a superset of S contains every element of S: only the kept sets through S's rarest element are
-  // tried, their words compared in a copy of the kept sets (in the order kept: fewer cache misses)
-  std::vector<std::vector<std::uint32_t>> kept_with(number_of_contacts);
-  std::vector<std::size_t> kept;
-  std::vector<std::uint64_t> kept_words;
-  for(std::size_t i : order) {
-    if(enumerated_sets_are_maximal) { kept.push_back(i); continue; }
-    const std::uint64_t* s = words(i);
-    std::size_t rare = number_of_contacts;
-    internal::for_each_bit(s, W, [&](std::size_t e) {
-      if(rare == number_of_contacts || kept_with[e].size() < kept_with[rare].size()) rare = e;
-    });
-    bool dominated = false;
-    for(std::uint32_t k : kept_with[rare]) {
-      const std::uint64_t* t = kept_words.data() + std::size_t(k) * W;
-      std::size_t w = 0;
-      while(w < W && (s[w] & ~t[w]) == 0) ++w;
-      if(w == W) { dominated = true; break; }
-    }
-    if(dominated) continue;
-    const std::uint32_t k = static_cast<std::uint32_t>(kept.size());
-    kept.push_back(i);
-    kept_words.insert(kept_words.end(), s, s + W);
-    internal::for_each_bit(s, W, [&](std::size_t e) { kept_with[e].push_back(k); });
-  }
+  const std::vector<std::size_t> kept = enumerated_sets_are_maximal ? order : internal::undominated_in_order(number_of_contacts, W, order, words);
   for(std::size_t i : kept) {
     Bitset b(words(i), words(i) + W);
     b.resize(number_of_contacts);

@@ -5,6 +5,7 @@
 #define CGAL_SEPARATION_LOWER_BOUND_2_SET_COVER_H
 
 #include <CGAL/Separation_lower_bound_2/Bitset.h>
+#include <CGAL/Separation_lower_bound_2/Set_cover_reduction.h>
 #include <CGAL/Separation_lower_bound_2/internal/Set_cover_branch_and_bound.h>
 #include <CGAL/Separation_lower_bound_2/internal/Set_cover_lp_dual.h>
 
@@ -16,8 +17,10 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <optional>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -66,6 +69,13 @@ struct Options
   /// good), a far stronger bound there than the root's dual raised by ascent; 0: none (the
   /// manual, \ref secSLBSetCover).
   std::size_t node_lp_depth = 1;
+  /// Reduce the instance first (`reduce()`: dominated elements and sets left out, to a fixpoint),
+  /// then solve what is left: the same minimum, far smaller instances on finely sampled outlines.
+  bool reduce = true;
+  /// With `Solver::exact`, families with more memberships than this are solved on a core of their
+  /// elements (`solve()`): a few elements, the sets restricted to them, more elements added while
+  /// the minimum cover there misses some; the bound then rests on the core alone.
+  std::size_t core_memberships = std::size_t(1) << 26;
 };
 
 /*!
@@ -93,9 +103,16 @@ struct Result
   std::size_t search_bound = 0;
   std::size_t nodes = 0;              ///< branch-and-bound nodes
   std::string solver;                 ///< what produced the cover and the proof
+  /// The elements the bound rests on, increasing: the elements `reduce()` kept, or the core (the
+  /// dual's support, the independent elements and the search are on them); empty when the
+  /// instance was solved whole (`Options::reduce` false, or nothing left out): all elements.
+  std::vector<std::size_t> kernel;
+  std::size_t reduced_sets = 0;       ///< sets left by `reduce()`, or distinct maximal sets on the core (0: neither)
+  std::size_t reduction_rounds = 0;   ///< rounds of `reduce()` that left something out, or of the core
   /// Wall-clock seconds.
   struct Timings
   {
+    double reduction = 0; ///< spent in `reduce()`
     double lp = 0;       ///< spent solving and certifying the LP
     double to_bound = 0; ///< from the start until `lower_bound` had its final value
   };
@@ -260,35 +277,15 @@ inline bool has_lp_solver()
 #endif
 }
 
-/*!
-Solves minimum set cover over `sets` on the universe {0, ..., n-1}.
+inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Options& options);
 
-With `Solver::exact`: the greedy cover, the independent elements and greedy / H(d); a short
-branch and bound (`Options::quick_search_seconds`); if it does not finish, the certified LP
-bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent
-(the sets that dual shows to be in no cover within the node's budget are excluded below the node,
-reduced-cost fixing, and the search branches on the element in the fewest sets left; the
-children of a node partition its covers, and the nodes with up to `Options::node_lp_depth` sets
-chosen solve the LP of what they leave uncovered, or reuse an earlier such LP's dual),
-level by level: level t searches only for covers of at most t sets, from t = the proven lower
-bound up; a level that ends without a cover proves the bound t + 1 (`Result::search_bound`), and
-the last level, t = best - 1, is the search for a better cover. When the time limit stops a level,
-the bound proven so far is returned.
-\pre every element is in some set.
-*/
-inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Options& options = Options())
+namespace internal {
+
+// solve() from a cover of `sets` (`r.cover`) and a proven bound on its minimum (`r.lower_bound`)
+template <class Time_point>
+void solve_from(std::size_t n, const std::vector<Bitset>& sets, const Options& options, Time_point start, Time_point deadline, Result& r)
 {
-  const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(options.time_limit_seconds));
-  Result r;
-  r.cover = greedy_cover(n, sets);
-  CGAL_precondition(n == 0 || !r.cover.empty());
-  r.greedy_size = r.cover.size();
-  r.greedy_over_H = greedy_over_H(r.greedy_size, sets);
-  r.lower_bound = r.greedy_over_H;
-  r.solver = "greedy";
   r.independent = independent_elements(n, sets, deadline);
   r.lower_bound = (std::max)(r.lower_bound, r.independent.size());
   r.timings.to_bound = elapsed();
@@ -321,13 +318,13 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
                                                           : " (optimal by greedy / H(d))";
     r.lower_bound = r.cover.size();
     r.optimal = true;
-    return r;
+    return;
   }
   if(options.solver == Solver::exact) {
     auto seconds_left = [&] { return options.time_limit_seconds - elapsed(); };
     if(seconds_left() <= 0) { // the LP used the time (very large families: the search's set-up costs seconds)
       r.timed_out = true;
-      return r;
+      return;
     }
     // a short search first: most geometric covers are settled by it, without an LP
     const double quick = r.has_lp ? seconds_left() : (std::min)(options.quick_search_seconds, seconds_left());
@@ -378,6 +375,211 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     }
     r.solver = std::string(r.nodes > 0 ? "branch-and-bound" : "greedy") + (r.has_lp ? "+lp" : "");
   }
+}
+
+// The distinct restrictions of `sets` to `elements` (at most 64 * W of them), the inclusion-maximal
+// ones only, each with the first set of the family that has it.
+template <class Time_point>
+std::pair<std::vector<Bitset>, std::vector<std::size_t>> maximal_restrictions(const std::vector<Bitset>& sets, const std::vector<std::size_t>& elements,
+                                                                              Time_point deadline, bool& stopped)
+{
+  const std::size_t k = elements.size();
+  std::unordered_map<Bitset, std::size_t, Bitset_hash> first;
+  std::vector<Bitset> distinct;
+  std::vector<std::size_t> of;
+  Bitset b(k);
+  for(std::size_t s = 0; s < sets.size(); ++s) {
+    if((s & 65535) == 65535 && std::chrono::steady_clock::now() >= deadline) { stopped = true; return {}; }
+    for(std::size_t j = 0; j < k; ++j) b[j] = sets[s][elements[j]];
+    if(b.none()) continue;
+    if(first.emplace(b, distinct.size()).second) {
+      distinct.push_back(b);
+      of.push_back(s);
+    }
+  }
+  std::pair<std::vector<Bitset>, std::vector<std::size_t>> out;
+  for(std::size_t i : maximal_sets(distinct)) {
+    out.first.push_back(std::move(distinct[i]));
+    out.second.push_back(of[i]);
+  }
+  return out;
+}
+
+// solve() on a core of the elements: the minimum cover of the sets restricted to the core bounds the
+// full minimum from below (a cover of everything covers the core); when a minimum cover of the core,
+// its sets taken whole, covers everything, it is a minimum cover. Else the elements it misses (a few
+// of them) join the core, and again. Every round proves its core's bound; the best is kept.
+template <class Time_point>
+void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options& options, Time_point start, Time_point deadline, Result& r)
+{
+  std::vector<std::size_t> degree(n, 0); // in a sample of up to 2^16 sets spread over the family
+  const std::size_t step = (std::max)(std::size_t(1), sets.size() >> 16);
+  for(std::size_t k = 0; k < sets.size(); k += step)
+    for(std::size_t i = sets[k].find_first(); i != Bitset::npos; i = sets[k].find_next(i)) ++degree[i];
+  std::vector<std::size_t> by_degree(n);
+  std::iota(by_degree.begin(), by_degree.end(), std::size_t(0));
+  std::stable_sort(by_degree.begin(), by_degree.end(), [&](std::size_t a, std::size_t b) { return degree[a] < degree[b]; });
+  std::vector<char> in_core(n, 0);
+  std::vector<std::size_t> core;
+  auto add = [&](std::size_t e) { if(!in_core[e]) { in_core[e] = 1; core.push_back(e); } };
+  // the rarest elements first: they are the hardest to cover
+  for(std::size_t i = 0; i < n && core.size() < 2 * r.cover.size(); ++i) add(by_degree[i]);
+  const std::size_t per_round = 4; // at least, then half the core
+  r.solver = "greedy";
+  for(std::size_t round = 1;; ++round) {
+    std::sort(core.begin(), core.end());
+    bool stopped = false;
+    const auto family = maximal_restrictions(sets, core, deadline, stopped);
+    if(stopped) break;
+    Options sub = options;
+    sub.core_memberships = (std::numeric_limits<std::size_t>::max)();
+    sub.time_limit_seconds = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if(sub.time_limit_seconds <= 0) break;
+    const Result q = solve(core.size(), family.first, sub);
+    std::vector<std::size_t> chosen;
+    for(std::size_t i : q.cover) chosen.push_back(family.second[i]);
+    Bitset covered(n);
+    for(std::size_t i : chosen) covered |= sets[i];
+    // what the core proves: its optimum, or the bounds a check can re-justify on it (greedy / H(d)
+    // of the core's sets is not one of them: checkers recompute it on the whole family)
+    const std::size_t proven = q.optimal ? q.cover.size() : (std::max)({q.search_bound, q.has_lp ? q.lp_bound : 0, q.independent.size()});
+    if(proven > r.lower_bound || (proven == r.lower_bound && r.kernel.empty())) { // this core's bound and certificates
+      r.lower_bound = proven;
+      r.kernel = core;
+      r.reduced_sets = family.first.size();
+      r.reduction_rounds = round;
+      r.independent.clear();
+      for(std::size_t i : q.independent) r.independent.push_back(core[i]);
+      r.has_lp = q.has_lp;
+      r.lp_converged = q.lp_converged;
+      r.lp_bound = q.lp_bound;
+      r.dual.clear();
+      if(q.has_lp) {
+        r.dual.assign(n, CGAL::Exact_rational(0));
+        for(std::size_t k = 0; k < q.dual.size(); ++k) r.dual[core[k]] = q.dual[k];
+      }
+      r.search_bound = q.optimal ? q.cover.size() : q.search_bound; // the core's optimum, proven by its search
+      r.solver = "core of " + std::to_string(core.size()) + " elements: " + q.solver;
+      r.timings.to_bound = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    r.nodes += q.nodes;
+    r.timings.lp += q.timings.lp;
+    // the core's cover completed greedily (the set missing most of the rest, again) covers everything
+    std::vector<std::size_t> full = chosen;
+    Bitset missing = ~covered, part(n);
+    while(missing.any() && full.size() + 1 < r.cover.size()) {
+      std::size_t best = sets.size(), most = 0;
+      for(std::size_t i = 0; i < sets.size(); ++i) {
+        part = sets[i];
+        part &= missing;
+        const std::size_t c = part.count();
+        if(c > most) { most = c; best = i; }
+      }
+      full.push_back(best);
+      missing -= sets[best];
+    }
+    if(missing.none() && full.size() < r.cover.size()) r.cover = full;
+    if(r.lower_bound >= r.cover.size()) break;
+    if(!q.optimal || covered.count() == n) break; // the core's search did not finish, or its cover is a minimum of everything
+    std::size_t added = 0;
+    const std::size_t more = (std::max)(per_round, core.size() / 2); // the core grows geometrically: few rounds
+    for(std::size_t i = 0; i < n && added < more; ++i) {
+      const std::size_t e = by_degree[i];
+      if(!covered[e] && !in_core[e]) { add(e); ++added; }
+    }
+    if(std::chrono::steady_clock::now() >= deadline) break;
+  }
+  r.optimal = r.lower_bound >= r.cover.size();
+  if(r.optimal) r.lower_bound = r.cover.size();
+  r.timed_out = !r.optimal;
+}
+
+} // namespace internal
+
+/*!
+Solves minimum set cover over `sets` on the universe {0, ..., n-1}.
+
+First the greedy cover and greedy / H(d); then, with `Options::reduce`, the instance is reduced
+(`reduce()`) and the rest is done on what is left, every answer mapped back to the family
+(`Result::kernel`: the elements kept).
+
+With `Solver::exact`: the independent elements; a short
+branch and bound (`Options::quick_search_seconds`); if it does not finish, the certified LP
+bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent
+(the sets that dual shows to be in no cover within the node's budget are excluded below the node,
+reduced-cost fixing, and the search branches on the element in the fewest sets left; the
+children of a node partition its covers, and the nodes with up to `Options::node_lp_depth` sets
+chosen solve the LP of what they leave uncovered, or reuse an earlier such LP's dual),
+level by level: level t searches only for covers of at most t sets, from t = the proven lower
+bound up; a level that ends without a cover proves the bound t + 1 (`Result::search_bound`), and
+the last level, t = best - 1, is the search for a better cover. When the time limit stops a level,
+the bound proven so far is returned.
+\pre every element is in some set.
+*/
+inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Options& options = Options())
+{
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(options.time_limit_seconds));
+  Result r;
+  r.cover = greedy_cover(n, sets);
+  CGAL_precondition(n == 0 || !r.cover.empty());
+  r.greedy_size = r.cover.size();
+  r.greedy_over_H = greedy_over_H(r.greedy_size, sets);
+  r.lower_bound = r.greedy_over_H;
+  r.solver = "greedy";
+  if(n == 0 || r.lower_bound >= r.cover.size()) {
+    internal::solve_from(n, sets, options, start, deadline, r);
+    return r;
+  }
+  if(options.solver == Solver::exact) {
+    std::size_t memberships = 0;
+    for(const Bitset& s : sets) memberships += s.count();
+    if(memberships > options.core_memberships) {
+      internal::solve_by_core(n, sets, options, start, deadline, r);
+      return r;
+    }
+  }
+  if(!options.reduce) {
+    internal::solve_from(n, sets, options, start, deadline, r);
+    return r;
+  }
+  const auto t = std::chrono::steady_clock::now();
+  Reduction reduction = reduce(n, sets, deadline);
+  r.timings.reduction = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  if(reduction.rounds == 0) {
+    internal::solve_from(n, sets, options, start, deadline, r);
+    return r;
+  }
+  Result q; // on the reduced instance, from its own greedy cover and the family's greedy / H(d)
+  q.cover = greedy_cover(reduction.elements.size(), reduction.restricted);
+  q.lower_bound = r.lower_bound;
+  q.solver = "greedy";
+  internal::solve_from(reduction.elements.size(), reduction.restricted, options, start, deadline, q);
+  if(q.cover.size() <= r.cover.size()) { // a cover of the kept elements by kept sets covers everything
+    r.cover.clear();
+    for(std::size_t i : q.cover) r.cover.push_back(reduction.sets[i]);
+  }
+  r.lower_bound = (std::min)(q.lower_bound, r.cover.size());
+  r.optimal = r.lower_bound == r.cover.size();
+  r.timed_out = q.timed_out && !r.optimal;
+  r.independent.clear();
+  for(std::size_t i : q.independent) r.independent.push_back(reduction.elements[i]);
+  r.has_lp = q.has_lp;
+  r.lp_converged = q.lp_converged;
+  r.lp_bound = q.lp_bound;
+  if(q.has_lp) {
+    r.dual.assign(n, CGAL::Exact_rational(0));
+    for(std::size_t k = 0; k < q.dual.size(); ++k) r.dual[reduction.elements[k]] = q.dual[k];
+  }
+  r.search_bound = q.search_bound;
+  r.nodes = q.nodes;
+  r.solver = q.solver + " (reduced)";
+  r.timings.lp = q.timings.lp;
+  r.timings.to_bound = q.timings.to_bound;
+  r.kernel = std::move(reduction.elements);
+  r.reduced_sets = reduction.sets.size();
+  r.reduction_rounds = reduction.rounds;
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include <CGAL/Separation_lower_bound_2/Normal_line_arrangement_2.h>
 #include <CGAL/Separation_lower_bound_2/Set_cover.h>
 #include <CGAL/Separation_lower_bound_2/Twist_cone_arrangement_2.h>
+#include <CGAL/Separation_lower_bound_2/internal/Filtered_feasibility.h>
 
 #include <array>
 #include <chrono>
@@ -257,29 +258,32 @@ struct Lower_bound_verdict : Certificate_verdict
   /// The bound the check proves: `Lower_bound_2::lower_bound` when `complete`; else the part of it
   /// resting on the checked contacts only (the LP dual and the independent contacts).
   std::size_t bound = 0;
-  /// The contacts on which every maximal set was checked: all of them when `complete`; after a
-  /// stop in the second part, the support of the LP dual and the independent contacts, on which
-  /// the LP bound and the independent bound rest (the cover's sets are checked in full first).
+  /// The contacts on which every maximal set was checked: all of them when `complete`; else the
+  /// contacts the bound rests on (the core or reduced instance, the LP dual's support, the
+  /// independent contacts; the cover's sets are checked in full first).
   std::size_t contacts_checked = 0;
+};
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+What `verify_lower_bound_2()` re-checks of the maximal sets' memberships.
+*/
+enum class Check_scope {
+  everything,             ///< every membership of every maximal set
+  /// the cover's sets on every contact, the other sets on the contacts the bound rests on (the
+  /// core or reduced instance, the LP dual's support, the independent contacts); everything when
+  /// those do not prove the whole bound
+  what_the_bound_rests_on
 };
 
 namespace internal {
 
-// the first mismatch between maximal set i and the reference predicate on contact c, or empty
-template <class K>
-std::string membership_problem(const Lower_bound_2<K>& r, const std::vector<std::array<typename K::Point_2, 2>>& ahead, std::size_t i, std::size_t c)
-{
-  if(r.maximal_sets[i][c] == is_feasible(r.contacts[c], r.maximal_motions[i], ahead[c].data())) return {};
-  return "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
-         (r.maximal_sets[i][c] ? " is listed but cannot move" : " can move but is not listed");
-}
-
-// memberships of the maximal sets `sets` on the contacts `on`, against the reference predicate;
-// the first mismatch in `problem`, or `stopped` at the deadline (asked every 256 sets)
+// memberships of the maximal sets `sets` on the contacts `on`, against the reference predicate
+// (is_feasible(), filtered); the first mismatch in `problem`, or `stopped` at the deadline (asked
+// every 256 sets)
 template <class K, class Out_of_time>
-bool check_memberships(const Lower_bound_2<K>& r, const std::vector<std::array<typename K::Point_2, 2>>& ahead,
-                       const std::vector<std::size_t>& sets, const std::vector<std::size_t>& on, Out_of_time out_of_time,
-                       std::string& problem, bool& stopped)
+bool check_memberships(const Lower_bound_2<K>& r, const Filtered_feasibility<K>& feasible, const std::vector<std::size_t>& sets,
+                       const std::vector<std::size_t>& on, Out_of_time out_of_time, std::string& problem, bool& stopped)
 {
   for(std::size_t k = 0; k < sets.size(); ++k) {
     if((k & 255) == 0 && out_of_time()) {
@@ -287,10 +291,12 @@ bool check_memberships(const Lower_bound_2<K>& r, const std::vector<std::array<t
       return false;
     }
     const std::size_t i = sets[k];
-    for(std::size_t c : on) {
-      problem = membership_problem(r, ahead, i, c);
-      if(!problem.empty()) return false;
-    }
+    feasible.for_each(r.maximal_motions[i], on, [&](std::size_t, std::size_t c, bool can_move) {
+      if(problem.empty() && r.maximal_sets[i][c] != can_move)
+        problem = "maximal set " + std::to_string(i) + ": contact " + std::to_string(c) +
+                  (can_move ? " can move but is not listed" : " is listed but cannot move");
+    });
+    if(!problem.empty()) return false;
   }
   return true;
 }
@@ -313,7 +319,7 @@ std::string structure_problem(const Lower_bound_2<K>& r)
 // the LP dual and the independent contacts rest on) and part 2 (the others); the cover's sets
 // are checked in full before, with no deadline (there are few)
 template <class K, class Out_of_time>
-Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_time out_of_time)
+Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_time out_of_time, Check_scope scope = Check_scope::everything)
 {
   const auto t0 = std::chrono::steady_clock::now();
   Lower_bound_verdict v;
@@ -326,13 +332,11 @@ Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_t
   std::string problem = structure_problem(r);
   if(!problem.empty()) return done(problem);
   const std::size_t n = r.contacts.size();
-  std::vector<std::array<typename K::Point_2, 2>> ahead(n); // point + normal, once per constraint
-  for(std::size_t c = 0; c < n; ++c)
-    for(std::size_t k = 0; k < r.contacts[c].normals.size() && k < 2; ++k) ahead[c][k] = r.contacts[c].point + r.contacts[c].normals[k];
+  const Filtered_feasibility<K> feasible(r.contacts);
   std::vector<std::size_t> all(n);
   for(std::size_t c = 0; c < n; ++c) all[c] = c;
   bool stopped = false;
-  if(!check_memberships(r, ahead, r.cover.cover, all, [] { return false; }, problem, stopped)) return done(problem);
+  if(!check_memberships(r, feasible, r.cover.cover, all, [] { return false; }, problem, stopped)) return done(problem);
   std::vector<char> in_cover(r.maximal_sets.size(), 0);
   for(std::size_t s : r.cover.cover) in_cover[s] = 1;
   std::vector<std::size_t> others; // the maximal sets not in the cover, checked below
@@ -342,16 +346,21 @@ Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_t
   if(r.lower_bound > r.cover.cover.size()) return done("the lower bound exceeds the size of a cover");
   for(std::size_t i : r.cover.independent)
     if(i >= n) return done("an independent contact id is out of range");
+  for(std::size_t i : r.cover.kernel)
+    if(i >= n) return done("a contact id of the reduced instance is out of range");
   if(r.cover.has_lp && r.cover.dual.size() != n) return done("the LP dual certificate is not feasible");
-  // first the contacts the LP dual and the independent contacts rest on
+  // first the contacts the bound rests on: those of the reduced instance (any subset of the
+  // contacts gives a valid bound: its minimum cover is at most the full one), and the LP dual's
+  // support and the independent contacts
   std::vector<char> first(n, 0);
+  for(std::size_t i : r.cover.kernel) first[i] = 1;
   for(std::size_t i : r.cover.independent) first[i] = 1;
   if(r.cover.has_lp)
     for(std::size_t c = 0; c < n; ++c)
       if(r.cover.dual[c] != 0) first[c] = 1;
   std::vector<std::size_t> on_first, on_rest;
   for(std::size_t c = 0; c < n; ++c) (first[c] ? on_first : on_rest).push_back(c);
-  if(!check_memberships(r, ahead, others, on_first, [&] { return out_of_time(1); }, problem, stopped)) {
+  if(!check_memberships(r, feasible, others, on_first, [&] { return out_of_time(1); }, problem, stopped)) {
     v.stopped = stopped;
     return done(stopped ? "the time limit stopped the certificate check before the sets were checked on the contacts the bound rests on" : problem);
   }
@@ -364,7 +373,15 @@ Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_t
     if(!Set_cover::is_dual_feasible(r.maximal_sets, r.cover.dual)) return done("the LP dual certificate is not feasible");
     partial = (std::max)(partial, Set_cover::dual_bound(r.cover.dual));
   }
-  if(!check_memberships(r, ahead, others, on_rest, [&] { return out_of_time(2); }, problem, stopped)) {
+  if(r.cover.search_bound > r.cover.cover.size()) return done("the search's bound exceeds the size of a cover");
+  if(!r.cover.kernel.empty()) // the search ran on the reduced instance: its results rest on its contacts
+    partial = (std::max)(partial, r.cover.optimal ? r.cover.cover.size() : r.cover.search_bound);
+  if(scope == Check_scope::what_the_bound_rests_on && partial >= r.lower_bound && !on_first.empty()) {
+    v.bound = r.lower_bound;
+    v.contacts_checked = on_first.size();
+    return done("");
+  }
+  if(!check_memberships(r, feasible, others, on_rest, [&] { return out_of_time(2); }, problem, stopped)) {
     if(!stopped) return done(problem);
     v.stopped = true;
     v.bound = (std::min)(partial, r.lower_bound);
@@ -377,7 +394,6 @@ Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_t
   if(r.cover.optimal) return done(r.lower_bound != r.cover.cover.size() ? "an optimal cover must give the bound" : "");
   // recomputed from the greedy cover itself, for which Chvatal's bound holds
   std::size_t justified = (std::max)(partial, Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets));
-  if(r.cover.search_bound > r.cover.cover.size()) return done("the search's bound exceeds the size of a cover");
   justified = (std::max)(justified, r.cover.search_bound);
   if(r.lower_bound > justified)
     return done("the lower bound is not justified by the LP dual, independent contacts, greedy / H(d) or the search's levels");
@@ -401,18 +417,23 @@ Re-checks a lower bound exactly, independently of how it was computed:
   bound, which this function does not re-run).
 
 The cover's sets are checked in full first. The memberships of the other sets are then checked
-on what the LP dual and the independent contacts rest on (the dual's support and those
-contacts), then on all the other contacts. A check that reaches `deadline` in that second part
-stops there and proves the bound of the first (`Lower_bound_verdict::complete` false,
+on the contacts the bound rests on: those of the core or reduced instance the search ran on
+(`Set_cover::Result::kernel`; any subset of the contacts gives a valid bound, so the optimum
+or the search's levels proven there need nothing else), the LP dual's support and the
+independent contacts; then on all the other contacts. With `Check_scope::what_the_bound_rests_on`
+the check ends before those others when the first part proves the whole bound
+(`Lower_bound_verdict::complete` false, `stopped` false). A check that reaches `deadline` in that
+second part stops there and proves the bound of the first (`Lower_bound_verdict::complete` false,
 `stopped` true, `valid` true if that bound is positive); one that reaches it earlier proves
 nothing (`valid` false). A result whose candidate phase was stopped
 (`Lower_bound_2::complete` false) proves nothing either.
 */
 template <class K>
 Lower_bound_verdict verify_lower_bound_2(const Lower_bound_2<K>& r,
-                                         std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
+                                         std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
+                                         Check_scope scope = Check_scope::everything)
 {
-  return internal::verify_lower_bound_until(r, [deadline](int) { return std::chrono::steady_clock::now() >= deadline; });
+  return internal::verify_lower_bound_until(r, [deadline](int) { return std::chrono::steady_clock::now() >= deadline; }, scope);
 }
 
 } // namespace Separation_lower_bound_2

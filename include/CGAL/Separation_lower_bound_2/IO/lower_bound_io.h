@@ -96,6 +96,9 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
      << (r.cover.search_bound ? std::to_string(r.cover.search_bound) : "null") << ", \"greedy_over_H\": " << r.cover.greedy_over_H
      << ", \"independent_contacts\": " << r.cover.independent.size() << ", \"greedy_cover\": " << r.cover.greedy_size << "}";
   os << ",\n  \"independent_contacts\": " << ids(r.cover.independent);
+  if(!r.cover.kernel.empty())
+    os << ",\n  \"reduced\": {\"contacts\": " << r.cover.kernel.size() << ", \"sets\": " << r.cover.reduced_sets
+       << ", \"rounds\": " << r.cover.reduction_rounds << ", \"contact_ids\": " << ids(r.cover.kernel) << "}";
   if(check && !check->complete)
     os << ",\n  \"certificate_check\": {\"complete\": false, \"contacts_checked\": " << check->contacts_checked << "}";
   if(r.cover.has_lp) {
@@ -109,7 +112,7 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
     os << "\n  ]";
   }
   os << ",\n  \"timing_s\": {\"contacts\": " << r.timings.contacts << ", \"arrangement\": " << r.timings.arrangement
-     << ", \"candidates\": " << r.timings.candidates << ", \"cover\": " << r.timings.cover << ", \"total\": "
+     << ", \"candidates\": " << r.timings.candidates << ", \"cover\": " << r.timings.cover << ", \"reduction\": " << r.cover.timings.reduction << ", \"total\": "
      << r.timings.total << "}\n}\n";
 }
 

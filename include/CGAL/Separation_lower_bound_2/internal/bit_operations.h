@@ -5,10 +5,11 @@
 #define CGAL_SEPARATION_LOWER_BOUND_2_INTERNAL_BIT_OPERATIONS_H
 
 // Bit counts and a 128-bit product, with the compiler's builtins where it has them (GCC, Clang)
-// and portable code elsewhere.
+// and portable code elsewhere; the sets of a family (word arrays) inside no other set.
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #if !defined(__SIZEOF_INT128__)
 #include <boost/multiprecision/cpp_int.hpp>
@@ -60,6 +61,40 @@ void for_each_bit(const std::uint64_t* words, std::size_t W, F f)
 {
   for(std::size_t w = 0; w < W; ++w)
     for(std::uint64_t x = words[w]; x != 0; x &= x - 1) f(w * 64 + static_cast<std::size_t>(lowest_bit(x)));
+}
+
+// Of sets given as `W` words each (`words(i)`, elements below `n`), visited in `order` (a set can
+// only lie inside one at least as large: larger sets first), those not inside a set kept before;
+// in the order kept. Equal sets: the first visited is kept. A superset of S contains every element
+// of S: only the kept sets through S's rarest element are tried, their words compared in a copy of
+// the kept sets (in the order kept: fewer cache misses).
+template <class Words>
+std::vector<std::size_t> undominated_in_order(std::size_t n, std::size_t W, const std::vector<std::size_t>& order, Words words)
+{
+  std::vector<std::vector<std::uint32_t>> kept_with(n);
+  std::vector<std::size_t> kept;
+  std::vector<std::uint64_t> kept_words;
+  for(std::size_t i : order) {
+    const std::uint64_t* s = words(i);
+    std::size_t rare = n;
+    for_each_bit(s, W, [&](std::size_t e) {
+      if(rare == n || kept_with[e].size() < kept_with[rare].size()) rare = e;
+    });
+    bool dominated = rare == n && !kept.empty(); // an empty set is inside any set
+    if(rare < n)
+      for(std::uint32_t k : kept_with[rare]) {
+        const std::uint64_t* t = kept_words.data() + std::size_t(k) * W;
+        std::size_t w = 0;
+        while(w < W && (s[w] & ~t[w]) == 0) ++w;
+        if(w == W) { dominated = true; break; }
+      }
+    if(dominated) continue;
+    const std::uint32_t k = static_cast<std::uint32_t>(kept.size());
+    kept.push_back(i);
+    kept_words.insert(kept_words.end(), s, s + W);
+    for_each_bit(s, W, [&](std::size_t e) { kept_with[e].push_back(k); });
+  }
+  return kept;
 }
 
 } // namespace internal
