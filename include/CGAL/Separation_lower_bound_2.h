@@ -25,6 +25,7 @@ the Theorem 3 shape generator and the SVG figures.
 #include <CGAL/Separation_lower_bound_2/Normal_line_arrangement_2.h>
 #include <CGAL/Separation_lower_bound_2/Normal_line_walk_2.h>
 #include <CGAL/Separation_lower_bound_2/Set_cover.h>
+#include <CGAL/Separation_lower_bound_2/Set_cover_reduction.h>
 #include <CGAL/Separation_lower_bound_2/Twist_cone_arrangement_2.h>
 #include <CGAL/Separation_lower_bound_2/generate_leaves_2.h>
 #include <CGAL/Separation_lower_bound_2/lower_bound_2.h>

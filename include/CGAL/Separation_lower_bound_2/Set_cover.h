@@ -70,7 +70,7 @@ struct Options
   /// manual, \ref secSLBSetCover).
   std::size_t node_lp_depth = 1;
   /// Reduce the instance first (`reduce()`: dominated elements and sets left out, to a fixpoint),
-  /// then solve what is left: the same minimum, far smaller instances on finely sampled outlines.
+  /// then solve what is left: the same minimum on a smaller instance.
   bool reduce = true;
   /// With `Solver::exact`, families with more memberships than this are solved on a core of their
   /// elements (`solve()`): a few elements, the sets restricted to them, more elements added while
@@ -377,8 +377,8 @@ void solve_from(std::size_t n, const std::vector<Bitset>& sets, const Options& o
   }
 }
 
-// The distinct restrictions of `sets` to `elements` (at most 64 * W of them), the inclusion-maximal
-// ones only, each with the first set of the family that has it.
+// The distinct non-empty restrictions of `sets` to `elements`, the inclusion-maximal ones only,
+// each with the first set of the family that has it; `stopped` (and nothing) at the deadline.
 template <class Time_point>
 std::pair<std::vector<Bitset>, std::vector<std::size_t>> maximal_restrictions(const std::vector<Bitset>& sets, const std::vector<std::size_t>& elements,
                                                                               Time_point deadline, bool& stopped)
@@ -499,9 +499,13 @@ void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options
 /*!
 Solves minimum set cover over `sets` on the universe {0, ..., n-1}.
 
-First the greedy cover and greedy / H(d); then, with `Options::reduce`, the instance is reduced
-(`reduce()`) and the rest is done on what is left, every answer mapped back to the family
-(`Result::kernel`: the elements kept).
+First the greedy cover and greedy / H(d). With `Solver::exact`, a family of more than
+`Options::core_memberships` memberships is then solved on a core of its elements: the minimum
+cover of the sets restricted to the core, the sets taken whole, the elements they miss added to
+the core, again until they cover everything or the time is up (`Result::kernel`: the core the
+bound rests on). Otherwise, with `Options::reduce`, the instance is reduced (`reduce()`) and the
+rest is done on what is left, every answer mapped back to the family (`Result::kernel`: the
+elements kept).
 
 With `Solver::exact`: the independent elements; a short
 branch and bound (`Options::quick_search_seconds`); if it does not finish, the certified LP
