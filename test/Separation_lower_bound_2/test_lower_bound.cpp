@@ -116,6 +116,18 @@ std::vector<SLB::Bitset> random_family(std::mt19937& rng, std::size_t n, std::si
   return sets;
 }
 
+// m sets, each element in each set with probability p, then element i added to set i % m so
+// that the family covers everything
+std::vector<SLB::Bitset> bernoulli_family(std::mt19937& rng, std::size_t n, std::size_t m, double p)
+{
+  std::bernoulli_distribution in(p);
+  std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+  for(auto& s : sets)
+    for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
+  for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true;
+  return sets;
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -244,11 +256,7 @@ TEST_CASE("set cover: the exact solver matches exhaustive search; bounds are val
   std::mt19937 rng(7);
   for(int trial = 0; trial < 200; ++trial) {
     const std::size_t n = 3 + trial % 10, m = 3 + trial % 11;
-    std::bernoulli_distribution in(0.15 + 0.05 * (trial % 5));
-    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
-    for(auto& s : sets)
-      for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
-    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+    const std::vector<SLB::Bitset> sets = bernoulli_family(rng, n, m, 0.15 + 0.05 * (trial % 5));
     const std::size_t opt = exhaustive_minimum(n, sets);
     INFO("trial " << trial);
     for(auto solver : {SC::Solver::exact, SC::Solver::lp, SC::Solver::greedy}) {
@@ -793,11 +801,7 @@ TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 see
   std::size_t reduced = 0;
   for(int trial = 0; trial < 300; ++trial) {
     const std::size_t n = 2 + trial % 11, m = 2 + trial % 12;
-    std::bernoulli_distribution in(0.15 + 0.1 * (trial % 6));
-    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
-    for(auto& s : sets)
-      for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
-    for(std::size_t i = 0; i < n; ++i) sets[i % m][i] = true; // coverable
+    const std::vector<SLB::Bitset> sets = bernoulli_family(rng, n, m, 0.15 + 0.1 * (trial % 6));
     INFO("trial " << trial);
     const std::size_t opt = exhaustive_minimum(n, sets);
     const SC::Reduction red = SC::reduce(n, sets);
