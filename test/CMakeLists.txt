@@ -223,8 +223,10 @@ divsep_cli_test(generate_leaves14 0 "-DEXPECT_FILES=${OUT}/leaves14.wkt" -- gene
 divsep_cli_test(lower_bound_long_cover 0 "-DSTDOUT_MATCH=lower bound: 1[4-9].*  set 10: [^\n]*\n  ... and [0-9]+ more sets .--json lists them all."
   -- lower-bound ${OUT}/leaves14.wkt)
 set_tests_properties(cli_lower_bound_long_cover PROPERTIES DEPENDS cli_generate_leaves14)
-divsep_cli_test(upper_bound_time_limit_zero 0 "-DSTDOUT_MATCH=paper not tried .--time-limit.; peel not tried .--time-limit..*verified: yes"
+divsep_cli_test(upper_bound_time_limit_zero 4 "-DSTDERR_MATCH=limit reached: the time limit stopped the grid plan .after the convex decomposition. .--time-limit."
   -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit 0)
+divsep_cli_test(upper_bound_time_limit_ample 0 "-DSTDOUT_MATCH=grouping: [a-z]+ .pieces: none [0-9]+ paper [0-9]+ peel [0-9]+.\nupper bound: [0-9]+ pieces.*verified: yes"
+  -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit 600)
 divsep_cli_test(upper_bound_bad_time_limit 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=time-limit -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit -3)
 
 # hostile numbers: coordinates beyond a double's range work or are refused in one line

@@ -21,6 +21,8 @@
 
 #include "../support/lower_bound_support.h"
 
+#include <chrono>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -919,5 +921,99 @@ TEST_CASE("merging: never breaks a plan of the planner", "[upper][merge]")
     const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k % 7) : divsep_test::random_histogram(rng, 3 + k % 4);
     INFO(wkt);
     if(const auto pair = divsep_test::random_pair<K>(wkt)) check_merged(*pair);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Limits: a deadline never yields a wrong plan. Every stage stops at it; a planner stopped
+// before a verified plan throws Time_limit_reached, the stages that can stop cleanly (rounds of
+// grouped cells, merges) leave valid plans.
+
+TEST_CASE("limits: the deadline stops the verifier, the planner, the grouped cells and the merging", "[upper][limits]")
+{
+  typedef std::chrono::steady_clock Clock;
+  const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/cavity.wkt");
+  DP::Upper_bound_options<K> o;
+  o.grouping = DP::Grouping::none;
+  o.verify = false;
+  const DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
+  REQUIRE(ub.plan.pieces.size() > 1);
+  // the verifier: without a deadline complete; with one passed, stopped, proving nothing
+  const DP::Plan_verdict whole = DP::verify_plan_2(ub.plan, (Clock::time_point::max)());
+  CHECK(whole.valid);
+  CHECK(whole.complete);
+  CHECK_FALSE(whole.stopped);
+  const DP::Plan_verdict past = DP::verify_plan_2(ub.plan, Clock::now());
+  CHECK_FALSE(past.valid);
+  CHECK(past.stopped);
+  CHECK_FALSE(past.complete);
+  CHECK_THAT(past.problem, Catch::Contains("time limit"));
+  Plan broken = ub.plan; // a violation found before the deadline is still a violation
+  broken.moves.clear();
+  const DP::Plan_verdict never_leaves = DP::verify_plan_2(broken, Clock::now() + std::chrono::hours(1));
+  CHECK_FALSE(never_leaves.valid);
+  CHECK_FALSE(never_leaves.stopped);
+  CHECK_THAT(never_leaves.problem, Catch::Contains("never leaves"));
+  // the planner, with a deadline passed: nothing proven, whatever the grouping
+  for(DP::Grouping g : {DP::Grouping::none, DP::Grouping::paper, DP::Grouping::peel, DP::Grouping::best})
+    for(bool verify : {true, false}) {
+      DP::Upper_bound_options<K> late;
+      late.grouping = g;
+      late.verify = verify;
+      late.deadline = Clock::now();
+      INFO(DP::to_string(g) << (verify ? " verified" : ""));
+      CHECK_THROWS_AS(DP::upper_bound_2(pair, late), DP::Time_limit_reached);
+    }
+  // merging with a deadline passed: nothing merged, the plan as it was
+  Plan unmerged = ub.plan;
+  bool stopped = false;
+  const auto made_of = DP::merge_pieces_2(unmerged, nullptr, Clock::now(), &stopped);
+  CHECK(stopped);
+  CHECK(made_of.size() == ub.plan.pieces.size());
+  CHECK(unmerged.pieces.size() == ub.plan.pieces.size());
+  CHECK(DP::verify_plan_2(unmerged).valid);
+  Plan merged = ub.plan;
+  stopped = false;
+  DP::merge_pieces_2(merged, nullptr, Clock::now() + std::chrono::hours(1), &stopped);
+  CHECK_FALSE(stopped);
+  CHECK(merged.pieces.size() < ub.plan.pieces.size()); // (the cavity's grid plan has pieces to merge)
+  // grouped cells with a deadline passed: no round, the plan untouched
+  const CGAL::Polygon_2<K> u = polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(5, 5), Point(5, 1), Point(1, 1), Point(1, 5), Point(0, 5)});
+  const auto upair = in_square(u, -1, -1, 7, 7);
+  DP::Plan_2<K> plan = empty_plan(upair);
+  const auto gg = DP::grid_grouping_2<K>(u, {upair.divisible()}, FT(1), DP::Grid_grouping_rule::paper, plan, {}, 4000000, nullptr,
+                                      static_cast<std::size_t>(-1), Clock::now());
+  CHECK(gg.stopped);
+  CHECK(gg.rounds.empty());
+  CHECK(plan.pieces.empty());
+  CHECK(plan.moves.empty());
+}
+
+TEST_CASE("limits: whatever the deadline, the planner's answer is a verified plan or Time_limit_reached", "[upper][limits]")
+{
+  typedef std::chrono::steady_clock Clock;
+  for(const char* name : {"cavity", "mammoth"}) {
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    int plans = 0, stops = 0;
+    for(int ms : {2, 20, 100, 300, 1000, 3000, 60000}) {
+      INFO(name << ", " << ms << " ms");
+      DP::Upper_bound_options<K> o;
+      o.deadline = Clock::now() + std::chrono::milliseconds(ms);
+      try {
+        const DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
+        ++plans;
+        CHECK(ub.verification.valid);
+        CHECK(ub.verification.complete);
+        // judged again without the deadline
+        CHECK(DP::verify_plan_2(ub.plan).valid);
+        CHECK(DP::is_plan_for(ub.plan, pair));
+        CHECK(ub.tried.size() + ub.skipped.size() >= 1);
+      } catch(const DP::Time_limit_reached& e) {
+        ++stops;
+        CHECK_THAT(std::string(e.what()), Catch::Contains("the time limit stopped the"));
+      }
+    }
+    CHECK(plans >= 1); // a minute is enough for either
+    CHECK(plans + stops == 7);
   }
 }

@@ -571,6 +571,65 @@ TEST_CASE("set cover: independent elements stop at their deadline with an indepe
   }
 }
 
+TEST_CASE("set cover: the greedy cover stops at its deadline with no cover, and solve() then proves nothing", "[set-cover][limits]")
+{
+  // 5000 singletons: 5000 choices, more than the 4096 between two looks at the clock
+  const std::size_t n = 5000;
+  std::vector<SLB::Bitset> sets(n, SLB::Bitset(n));
+  for(std::size_t i = 0; i < n; ++i) sets[i].set(n - 1 - i);
+  bool stopped = false;
+  const std::vector<std::size_t> full = SC::greedy_cover(n, sets, (std::chrono::steady_clock::time_point::max)(), &stopped);
+  CHECK_FALSE(stopped);
+  CHECK(full.size() == n);
+  CHECK(SC::is_cover(n, sets, full));
+  CHECK(SC::greedy_cover(n, sets, std::chrono::steady_clock::now(), &stopped).empty());
+  CHECK(stopped);
+  SC::Options o;
+  o.time_limit_seconds = 0;
+  const SC::Result r = SC::solve(n, sets, o);
+  CHECK(r.cover.empty());
+  CHECK(r.lower_bound == 0);
+  CHECK(r.timed_out);
+  CHECK_FALSE(r.optimal);
+  o.time_limit_seconds = 60; // and with time, the whole family is the minimum
+  const SC::Result q = SC::solve(n, sets, o);
+  CHECK(q.optimal);
+  CHECK(q.lower_bound == n);
+}
+
+TEST_CASE("maximal family: the dominance filter and the motions stop when asked, the family marked incomplete", "[limits]")
+{
+  // 6000 distinct sets on 6000 contacts (singletons, and the first 1000 pairs {i, i + 1}),
+  // more than the 4096 sets between two questions
+  const std::size_t n = 6000;
+  auto enumerate = [&](auto f) {
+    for(std::size_t i = 0; i < n; ++i) {
+      SLB::Bitset b(n);
+      b.set(i);
+      if(i < 1000) b.set(i + 1);
+      f(SLB::Motion_2<K>::translation(K::Vector_2(FT(static_cast<int>(i) + 1), FT(1))), b);
+    }
+  };
+  const auto whole = SLB::maximal_family<K>(n, enumerate);
+  CHECK(whole.complete);
+  const auto asked = SLB::maximal_family<K>(n, enumerate, [] { return false; });
+  CHECK(asked.complete);
+  CHECK(asked.sets == whole.sets);
+  // maximal: the 1000 pairs and the 4999 singletons {1001} ... {5999} ({1000} lies in the last pair)
+  CHECK(whole.sets.size() == 5999);
+  CHECK(whole.motions.size() == whole.sets.size());
+  const auto stopped = SLB::maximal_family<K>(n, enumerate, [] { return true; });
+  CHECK_FALSE(stopped.complete);
+  CHECK(stopped.sets.empty()); // stopped in the dominance filter
+  CHECK(stopped.motions.empty());
+  // the enumeration vouching for maximality: the motions are made until the stop
+  const auto ids = [](const SLB::Motion_2<K>& m) { return m; };
+  const auto maximal = SLB::maximal_family_of<K, SLB::Motion_2<K>>(n, enumerate, ids, true, [] { return true; });
+  CHECK_FALSE(maximal.complete);
+  CHECK(maximal.sets.size() == 4095);
+  CHECK(maximal.motions.size() == maximal.sets.size());
+}
+
 TEST_CASE("limits: a stopped candidate phase proves nothing, a stopped check proves what it checked", "[lower-bound][limits]")
 {
   const Pair mammoth = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/mammoth.wkt");

@@ -532,7 +532,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
     ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | best (all; fewest pieces)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
-    ("time-limit", po::value<double>(), "seconds: with --grouping best, no grouping is tried after this (the plan without grouping is always made)")
+    ("time-limit", po::value<double>(), "seconds for the whole run, verification included; with --grouping best the other groupings get half of what the plan without grouping leaves; nothing verified in time: exit 4")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
   add_instance_options(opts);
   const std::optional<po::variables_map> parsed = parse_with_input(args, opts, "upper-bound");
@@ -599,7 +599,8 @@ int command_upper_bound(const std::vector<std::string>& args)
     for(const auto& t : r.tried) std::cout << " " << DP::to_string(t.first) << " " << t.second;
     std::cout << ")";
   }
-  for(DP::Grouping g : r.skipped) std::cout << "; " << DP::to_string(g) << " not tried (--time-limit)";
+  for(DP::Grouping g : r.skipped) std::cout << "; " << DP::to_string(g) << " not tried or not finished (--time-limit)";
+  if(r.truncated) std::cout << "; rounds of grouped cells or merges ended early (--time-limit)";
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.timings.total << " s)\n"
@@ -681,6 +682,9 @@ int main(int argc, char** argv)
     return 1;
   } catch(const Limit_reached& e) {
     std::cerr << "divsep: limit reached: " << e.what() << "\n";
+    return 4;
+  } catch(const DP::Time_limit_reached& e) {
+    std::cerr << "divsep: limit reached: " << e.what() << " (--time-limit)\n";
     return 4;
   } catch(const std::length_error& e) {
     std::cerr << "divsep: cannot plan: " << e.what() << "\n";

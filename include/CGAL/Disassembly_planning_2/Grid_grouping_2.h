@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <algorithm>
+#include <chrono>
 #include <array>
 #include <cstddef>
 #include <deque>
@@ -61,6 +62,7 @@ struct Grid_grouping_2
   Cell_grid_2<K> grid;              ///< the cells, classified
   std::vector<Grid_round_2> rounds; ///< in order
   std::vector<std::size_t> moved_cells; ///< cell indices, in moving order
+  bool stopped = false;             ///< the deadline ended the rounds (the moves made so far stand)
   /// the pieces made (connected regions of the moved material)
   std::size_t regions() const
   {
@@ -98,10 +100,14 @@ public:
     find_owners(a, cleared, w, max_cells);
   }
 
-  // rounds while anything moves
-  Grid_grouping_2<K> run(Grid_grouping_rule rule, std::size_t max_candidates)
+  // rounds while anything moves, none started after `deadline`
+  Grid_grouping_2<K> run(Grid_grouping_rule rule, std::size_t max_candidates, std::chrono::steady_clock::time_point deadline)
   {
     for(;;) {
+      if(deadline != (std::chrono::steady_clock::time_point::max)() && std::chrono::steady_clock::now() >= deadline) {
+        m_out.stopped = true;
+        break;
+      }
       Candidate best = best_motion(rule, max_candidates);
       if(best.cells.empty()) break;
       apply(best);
@@ -492,7 +498,8 @@ the grid plan of Algorithm 1. A group's material counts as as many pieces as it 
 regions. `parts_by_cell`, if given, holds per cell convex parts whose union is the cell's
 material (as the components of the grid plan on the same grid are); else they are computed.
 Of the motions into cleared cells, at most `max_candidates` per round are evaluated, those that
-could move the most cells (an upper bound counted first) first.
+could move the most cells (an upper bound counted first) first. No round starts after
+`deadline` (`Grid_grouping_2::stopped`; the moves made until then are valid as they stand).
 \throws std::length_error if the grid would have more than `max_cells` cells.
 */
 template <class K>
@@ -501,9 +508,10 @@ Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vecto
                                    const std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>& cleared = {},
                                    std::size_t max_cells = 4000000,
                                    const std::vector<std::vector<CGAL::Polygon_2<K>>>* parts_by_cell = nullptr,
-                                   std::size_t max_candidates = static_cast<std::size_t>(-1))
+                                   std::size_t max_candidates = static_cast<std::size_t>(-1),
+                                   std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
 {
-  return internal::Grid_grouper<K>(a, material, w, plan, cleared, max_cells, parts_by_cell).run(rule, max_candidates);
+  return internal::Grid_grouper<K>(a, material, w, plan, cleared, max_cells, parts_by_cell).run(rule, max_candidates, deadline);
 }
 
 } // namespace Disassembly_planning_2

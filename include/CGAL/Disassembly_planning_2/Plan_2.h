@@ -58,8 +58,9 @@ struct Plan_2
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-The verdict of `verify_plan_2()`: `valid`, or the first violation found, in words. The check
-has no deadline: `complete` is true and `stopped` false once it returns.
+The verdict of `verify_plan_2()`: `valid`, or the first violation found, in words. Without a
+deadline `complete` is true and `stopped` false once it returns; a check stopped by its deadline
+is `stopped`, neither `complete` nor `valid`.
 */
 struct Plan_verdict : Separation_lower_bound_2::Certificate_verdict
 {

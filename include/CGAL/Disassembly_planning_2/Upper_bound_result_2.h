@@ -12,11 +12,35 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Disassembly_planning_2 {
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+Thrown by `upper_bound_2()` when `Upper_bound_options::deadline` passes before a plan is made
+and verified: nothing is proven. `what()` names the stage it stopped.
+*/
+class Time_limit_reached : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace internal {
+
+// throws Time_limit_reached naming `stage` once `deadline` has passed
+inline void check_deadline(std::chrono::steady_clock::time_point deadline, const char* stage)
+{
+  if(deadline != (std::chrono::steady_clock::time_point::max)() && std::chrono::steady_clock::now() >= deadline)
+    throw Time_limit_reached(std::string("the time limit stopped the ") + stage);
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
@@ -55,8 +79,17 @@ struct Upper_bound_options
   std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)
   std::size_t max_grid_cells = 250000;  ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
-  /// With `Grouping::best`, no further grouping is tried after this time (the plan without
-  /// grouping is always made; `Upper_bound_2::skipped` lists the groupings left out). Default: none.
+  /*!
+  The end of the whole computation, verification included. Every stage looks at the clock: the
+  grid plan (between its stages and per convex polygon), the peeling (per peel), the grouped
+  cells (per round), the merging (per piece) and the verification (`verify_plan_2()`, per part
+  and per move). The rounds of grouped cells and the merges simply end at it (the plan made so
+  far is valid; `Upper_bound_2::truncated`). With `Grouping::best`, the other groupings run
+  only on half of the time left once the plan without grouping is made (the rest is for the
+  verification); one not started or stopped by then is left out (`Upper_bound_2::skipped`). If
+  the deadline passes before a plan is made and verified, `upper_bound_2()` throws
+  `Time_limit_reached`. Default: none.
+  */
   std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)();
 };
 
@@ -104,7 +137,10 @@ struct Upper_bound_2
   std::size_t first_component = 0;             ///< the plan's pieces from here on are the grid components
   std::size_t pieces_without_grouping = 0;     ///< with grouping: the pieces of the plan without grouping
   std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first), after merging
-  std::vector<Grouping> skipped; ///< groupings of `best` not tried because `Upper_bound_options::deadline` had passed
+  std::vector<Grouping> skipped; ///< groupings of `best` not tried, or not finished, within `Upper_bound_options::deadline`
+  /// The deadline ended rounds of grouped cells or the merging early in the plan kept (still a
+  /// valid plan; without the deadline it might have had fewer pieces).
+  bool truncated = false;
   std::size_t merges = 0;                      ///< pieces merged into an earlier adjacent one (`merge_pieces_2()`)
   std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
   Plan_verdict verification;                   ///< of `plan` (not run when the options say so)

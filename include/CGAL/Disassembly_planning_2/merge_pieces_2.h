@@ -111,11 +111,13 @@ public:
       for(const Vector& v : m_moves[k]) m_total[k] = m_total[k] + v;
   }
 
-  // greedy, in plan order: every later piece that touches p and can follow it merges into it
-  void merge_all(std::size_t* regions_fewer)
+  // greedy, in plan order: every later piece that touches p and can follow it merges into it;
+  // false if `deadline` ended it (before a piece p: the merges made stand)
+  bool merge_all(std::size_t* regions_fewer, std::chrono::steady_clock::time_point deadline)
   {
     for(std::size_t p = 0; p < n; ++p) {
       if(m_gone[p]) continue;
+      if(deadline != (std::chrono::steady_clock::time_point::max)() && std::chrono::steady_clock::now() >= deadline) return false;
       for(bool grew = true; grew;) {
         grew = false;
         for(std::size_t q = p + 1; q < n; ++q) {
@@ -126,6 +128,7 @@ public:
         }
       }
     }
+    return true;
   }
 
   // the merged plan into `m_plan`; per piece of it, the pieces it is made of
@@ -244,15 +247,19 @@ verifier checks for the merged piece; the other pieces only lose an obstacle (Q 
 Greedy, in plan order. Requires each piece's moves to be consecutive in the plan, in the order
 of the pieces (as the planners make them); otherwise nothing is merged. Returns, per piece of
 the merged plan, the pieces of the input it is made of (the first one giving its moves); adds
-to `regions_fewer`, if given, how many connected regions of material the merges joined.
+to `regions_fewer`, if given, how many connected regions of material the merges joined. No
+piece is merged into after `deadline` (the merges made by then stand, each valid on its own;
+`*stopped`, if given, is set).
 */
 template <class K>
-std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr)
+std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr,
+                                                     std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
+                                                     bool* stopped = nullptr)
 {
   internal::Piece_merger<K> merger(plan);
   if(!merger.read_moves()) return merger.unmerged();
   merger.set_up();
-  merger.merge_all(regions_fewer);
+  if(!merger.merge_all(regions_fewer, deadline) && stopped) *stopped = true;
   return merger.result();
 }
 
@@ -267,7 +274,9 @@ void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options)
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<bool> merged_away(out.plan.pieces.size(), false);
   std::size_t fewer = 0;
-  const auto made_of = merge_pieces_2(out.plan, &fewer);
+  bool stopped = false;
+  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped);
+  out.truncated = out.truncated || stopped;
   for(const auto& m : made_of)
     for(std::size_t k = 1; k < m.size(); ++k) {
       merged_away[m[k]] = true;

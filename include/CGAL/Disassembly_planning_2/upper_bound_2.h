@@ -30,9 +30,10 @@ Upper_bound_2<K> verified(Upper_bound_2<K> out, const Upper_bound_options<K>& op
   if(options.verify) {
     typedef std::chrono::steady_clock Clock;
     const auto t = Clock::now();
-    out.verification = verify_plan_2(out.plan);
+    out.verification = verify_plan_2(out.plan, options.deadline);
     out.timings.verification = std::chrono::duration<double>(Clock::now() - t).count();
     out.timings.total += out.timings.verification;
+    if(out.verification.stopped) throw Time_limit_reached(out.verification.problem + " (nothing is proven)");
     if(!out.verification.valid) throw std::logic_error("internal error: the plan does not verify: " + out.verification.problem);
   }
   return out;
@@ -88,10 +89,12 @@ without grouping, `paper` and `peel`, and keeps the one with the fewest pieces. 
 region counts as a piece (`pieces()`), whether or not it shares a plan entry.
 
 Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
+`options.deadline` bounds all of it (see `Upper_bound_options::deadline`).
 
 \throws Invalid_input if some region of box - A cannot reach the exit, the margin is negative,
 or the box reaches beyond `max_planning_coordinate()`.
 \throws std::length_error if the grid would have more than `options.max_components` cells.
+\throws Time_limit_reached if `options.deadline` passes before a plan is made and verified.
 \throws std::logic_error if the plan does not verify (a bug: please report it).
 */
 template <class K>
@@ -109,22 +112,35 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   std::vector<Upper_bound_2<K>> plans;
   std::vector<std::pair<Grouping, std::size_t>> tried{{Grouping::none, none.pieces()}};
   std::vector<Grouping> skipped;
+  // with `best`, the other groupings get half of the time left (the rest: the verification)
+  Upper_bound_options<K> grouped = options;
+  if(options.grouping == Grouping::best && options.deadline != (std::chrono::steady_clock::time_point::max)()) {
+    const auto now = std::chrono::steady_clock::now();
+    grouped.deadline = options.deadline <= now ? now : now + (options.deadline - now) / 2;
+  }
   for(Grouping g : {Grouping::paper, Grouping::peel})
     if(options.grouping == g || options.grouping == Grouping::best) {
-      if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= options.deadline) {
+      if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= grouped.deadline) {
         skipped.push_back(g);
         continue;
       }
-      Upper_bound_2<K> plan = internal::plan_with(pair, options, g, &none, problem);
+      Upper_bound_2<K> plan;
+      try {
+        plan = internal::plan_with(pair, grouped, g, &none, problem);
+      } catch(const Time_limit_reached&) {
+        if(options.grouping != Grouping::best) throw;
+        skipped.push_back(g);
+        continue;
+      }
       if(!problem.empty()) {
         if(options.grouping != Grouping::best) throw std::length_error(problem); // the paper's single grid too fine
         continue;
       }
-      internal::merged(plan, options);
+      internal::merged(plan, grouped);
       tried.push_back({g, plan.pieces()});
       plans.push_back(std::move(plan));
     }
-  internal::merged(none, options); // after the others took its components as their budget
+  internal::merged(none, grouped); // after the others took its components as their budget
   tried.front().second = none.pieces();
   if(plans.empty()) {
     none.tried = tried;

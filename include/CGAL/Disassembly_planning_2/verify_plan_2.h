@@ -29,6 +29,20 @@ namespace Disassembly_planning_2 {
 namespace internal {
 namespace verification {
 
+typedef std::chrono::steady_clock::time_point Time_point;
+
+// thrown by `out_of_time()` through the checks, caught by verify_plan_exact()
+struct Stopped
+{
+  std::string where;
+};
+
+// every 64th call (`k`), once `deadline` has passed: throws Stopped
+inline void out_of_time(std::size_t k, Time_point deadline, const char* where)
+{
+  if((k & 63) == 0 && deadline != (Time_point::max)() && std::chrono::steady_clock::now() >= deadline) throw Stopped{where};
+}
+
 // The plan's parts, as the moves leave them: per piece its convex parts, and every part
 // numbered with its box (floating point, to filter) and its exact box.
 template <class K>
@@ -134,9 +148,10 @@ Boxed<K> outside_of_b(const Plan_2<K>& plan, const Parts<K>& ps)
 
 // the tiling: parts pairwise interior-disjoint, inside B, and as large as B; fills `grid`
 template <class K>
-std::string tiling_problem(const Plan_2<K>& plan, const Parts<K>& ps, const typename K::FT& parts_area, Box_grid& grid)
+std::string tiling_problem(const Plan_2<K>& plan, const Parts<K>& ps, const typename K::FT& parts_area, Box_grid& grid, Time_point deadline)
 {
   for(std::size_t g = 0; g < ps.owner.size(); ++g) {
+    out_of_time(g, deadline, "the tiling");
     const Convex<K>& p = ps.part(g);
     std::size_t hit = static_cast<std::size_t>(-1);
     grid.for_each_candidate(ps.boxes[g], [&](std::size_t h) {
@@ -146,8 +161,10 @@ std::string tiling_problem(const Plan_2<K>& plan, const Parts<K>& ps, const type
     grid.insert(g, ps.boxes[g]);
   }
   const Boxed<K> outside_b = outside_of_b(plan, ps);
-  for(std::size_t g = 0; g < ps.owner.size(); ++g)
+  for(std::size_t g = 0; g < ps.owner.size(); ++g) {
+    out_of_time(g, deadline, "the tiling");
     if(outside_b.first_overlap(ps.part(g)) != static_cast<std::size_t>(-1)) return ps.name(plan, g) + " is not inside B";
+  }
   typename K::FT b_area = CGAL::abs(plan.divisible.outer_boundary().area());
   for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) b_area -= CGAL::abs(h->area());
   if(parts_area != b_area)
@@ -194,12 +211,13 @@ std::size_t first_part_swept(const Convex<K>& swept, std::size_t i, const Parts<
 
 // the moves, in order: every sweep misses A and the parts still present; every piece leaves
 template <class K>
-std::string moves_problem(const Plan_2<K>& plan, Parts<K>& ps, Box_grid& grid)
+std::string moves_problem(const Plan_2<K>& plan, Parts<K>& ps, Box_grid& grid, Time_point deadline)
 {
   Boxed<K> a_triangles;
   for(auto& t : odd_depth_triangles<K>({{plan.atomic.vertices_begin(), plan.atomic.vertices_end()}})) a_triangles.add(std::move(t));
   std::vector<bool> gone(ps.of_piece.size(), false);
   for(std::size_t m = 0; m < plan.moves.size(); ++m) {
+    out_of_time(m, deadline, "the moves");
     const auto& mv = plan.moves[m];
     const auto it = ps.index.find(mv.piece);
     const std::string name = "move " + std::to_string(m) + " (piece " + std::to_string(mv.piece) + " by " + text<K>(mv.translation) + ")";
@@ -230,23 +248,29 @@ std::string moves_problem(const Plan_2<K>& plan, Parts<K>& ps, Box_grid& grid)
 
 // verify_plan_2() in the verifier's kernel
 template <class K>
-Plan_verdict verify_plan_exact(const Plan_2<K>& plan)
+Plan_verdict verify_plan_exact(const Plan_2<K>& plan, Time_point deadline)
 {
   const auto t0 = std::chrono::steady_clock::now();
   Plan_verdict v;
   v.pieces = plan.pieces.size();
   v.moves = plan.moves.size();
-  v.complete = true;
-  std::string problem = instance_problem(plan);
-  Parts<K> ps;
-  typename K::FT area = 0;
-  if(problem.empty()) problem = read_parts(plan, ps, area, v.parts);
-  if(problem.empty()) {
-    CGAL::Bbox_2 region = plan.box.bbox();
-    for(const auto& b : ps.boxes) region += b;
-    Box_grid grid(region, ps.owner.size());
-    problem = tiling_problem(plan, ps, area, grid);
-    if(problem.empty()) problem = moves_problem(plan, ps, grid);
+  std::string problem;
+  try {
+    problem = instance_problem(plan);
+    Parts<K> ps;
+    typename K::FT area = 0;
+    if(problem.empty()) problem = read_parts(plan, ps, area, v.parts);
+    if(problem.empty()) {
+      CGAL::Bbox_2 region = plan.box.bbox();
+      for(const auto& b : ps.boxes) region += b;
+      Box_grid grid(region, ps.owner.size());
+      problem = tiling_problem(plan, ps, area, grid, deadline);
+      if(problem.empty()) problem = moves_problem(plan, ps, grid, deadline);
+    }
+    v.complete = true;
+  } catch(const Stopped& s) {
+    v.stopped = true;
+    problem = "the time limit stopped the verification in " + s.where;
   }
   v.valid = problem.empty();
   v.problem = std::move(problem);
@@ -276,14 +300,17 @@ converted to exact rationals (`CGAL::Exact_rational`, any kernel: a plan in doub
 verified exactly too); boxes filter the pairs, and a sweep is only compared with the parts
 near the sweep itself, not with everything in its bounding box. The verifier shares no
 geometry code with the planners.
+
+With a `deadline`, the check stops once it has passed (asked every 64 parts and every 64
+moves): the verdict is then not valid, `stopped` and not `complete`, and proves nothing.
 */
 template <class K>
-Plan_verdict verify_plan_2(const Plan_2<K>& plan)
+Plan_verdict verify_plan_2(const Plan_2<K>& plan, std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
 {
   namespace V = internal::verification;
   typedef V::Kernel EK;
   if constexpr(std::is_same<K, EK>::value) {
-    return V::verify_plan_exact(plan);
+    return V::verify_plan_exact(plan, deadline);
   } else {
     const auto t0 = std::chrono::steady_clock::now();
     CGAL::Cartesian_converter<K, EK> c;
@@ -300,7 +327,7 @@ Plan_verdict verify_plan_2(const Plan_2<K>& plan)
     }
     e.moves.reserve(plan.moves.size());
     for(const auto& m : plan.moves) e.moves.push_back({m.piece, c(m.translation)});
-    Plan_verdict v = V::verify_plan_exact(e);
+    Plan_verdict v = V::verify_plan_exact(e, deadline);
     v.timings.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return v;
   }

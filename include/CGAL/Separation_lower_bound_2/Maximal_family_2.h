@@ -37,6 +37,9 @@ struct Maximal_family_2
   std::size_t distinct = 0;              ///< distinct feasible sets among them
   std::vector<Motion_2<K>> motions;      ///< one motion per maximal set
   std::vector<Bitset> sets;              ///< the maximal sets, largest first
+  /// False when `maximal_family_of()`'s `stop` ended it early: `sets` and `motions` are then a
+  /// part of the maximal family only (sets inside no other set found so far, not all of them).
+  bool complete = true;
 };
 
 namespace internal {
@@ -60,10 +63,15 @@ first) contains it: only the kept sets through its rarest element are tried. Wit
 `enumerated_sets_are_maximal` (the enumeration vouches for it, as
 `Normal_line_walk_2::for_each_keyed_candidate()` with `maximal_only` does when its local test is
 complete), only duplicates are merged.
+
+`stop()`, if given, is asked every 4096 sets after the enumeration (in the dominance filter and
+while the motions are made); once it returns true the family is returned as it stands (the
+maximal sets whose motions were made by then, none if the filter was stopped), with `complete`
+false.
 */
 template <class K, class Stored, class Enumerate, class Make_motion>
 Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate enumerate, Make_motion motion,
-                                      bool enumerated_sets_are_maximal = false)
+                                      bool enumerated_sets_are_maximal = false, const std::function<bool()>& stop = {})
 {
   Maximal_family_2<K> out;
   const std::size_t W = (number_of_contacts + 63) / 64; // words per set (Bitset blocks)
@@ -99,8 +107,19 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
-  const std::vector<std::size_t> kept = enumerated_sets_are_maximal ? order : internal::undominated_in_order(number_of_contacts, W, order, words);
+  auto stopped = [&](std::size_t k) { return (k & 4095) == 4095 && stop && stop(); };
+  bool dominance_stopped = false;
+  const std::vector<std::size_t> kept = enumerated_sets_are_maximal
+    ? order : internal::undominated_in_order(number_of_contacts, W, order, words, stopped, &dominance_stopped);
+  if(dominance_stopped) {
+    out.complete = false;
+    return out;
+  }
   for(std::size_t i : kept) {
+    if(stopped(out.sets.size())) {
+      out.complete = false;
+      break;
+    }
     Bitset b(words(i), words(i) + W);
     b.resize(number_of_contacts);
     out.sets.push_back(std::move(b));
@@ -112,9 +131,9 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
 /// Collects the candidates of `enumerate(f)`, which calls `f(const Motion_2<K>&, const Bitset&)`,
 /// into their maximal family (`maximal_family_of()` with the motions themselves stored).
 template <class K, class Enumerate>
-Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enumerate)
+Maximal_family_2<K> maximal_family(std::size_t number_of_contacts, Enumerate enumerate, const std::function<bool()>& stop = {})
 {
-  return maximal_family_of<K, Motion_2<K>>(number_of_contacts, enumerate, [](const Motion_2<K>& m) { return m; });
+  return maximal_family_of<K, Motion_2<K>>(number_of_contacts, enumerate, [](const Motion_2<K>& m) { return m; }, false, stop);
 }
 
 } // namespace Separation_lower_bound_2

@@ -234,7 +234,11 @@ inline bool are_independent(const std::vector<Bitset>& sets, const std::vector<s
 /// Greedy cover (Chvatal): repeatedly the set covering most uncovered elements (the first such
 /// set on ties). Lazy: the sets wait in a heap under their last computed gain, which can only
 /// have decreased since; a set whose gain, recomputed, still beats the heap's top is the one.
-inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bitset>& sets)
+/// Empty when the sets do not cover {0, ..., n-1}, or when `deadline` passes first (checked
+/// every 4096 gains; `*stopped` is then set).
+inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bitset>& sets,
+                                             std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
+                                             bool* stopped = nullptr)
 {
   std::vector<std::size_t> chosen;
   Bitset uncovered(n);
@@ -246,8 +250,12 @@ inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bi
     if(sets[i].any()) heap.push_back({sets[i].count(), sets.size() - i});
   std::make_heap(heap.begin(), heap.end());
   std::size_t left = n;
-  while(left > 0) {
+  for(std::size_t gains = 0; left > 0; ++gains) {
     if(heap.empty()) return {}; // not coverable
+    if((gains & 4095) == 4095 && std::chrono::steady_clock::now() >= deadline) {
+      if(stopped) *stopped = true;
+      return {};
+    }
     std::pop_heap(heap.begin(), heap.end());
     Entry e = heap.back();
     heap.pop_back();
@@ -436,6 +444,7 @@ void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options
     sub.time_limit_seconds = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
     if(sub.time_limit_seconds <= 0) break;
     const Result q = solve(core.size(), family.first, sub);
+    if(q.cover.empty()) break; // stopped in its greedy
     std::vector<std::size_t> chosen;
     for(std::size_t i : q.cover) chosen.push_back(family.second[i]);
     Bitset covered(n);
@@ -517,7 +526,8 @@ chosen solve the LP of what they leave uncovered, or reuse an earlier such LP's 
 level by level: level t searches only for covers of at most t sets, from t = the proven lower
 bound up; a level that ends without a cover proves the bound t + 1 (`Result::search_bound`), and
 the last level, t = best - 1, is the search for a better cover. When the time limit stops a level,
-the bound proven so far is returned.
+the bound proven so far is returned. When it stops the greedy cover itself, there is no cover
+(`Result::cover` empty, `lower_bound` 0, `timed_out`).
 \pre every element is in some set.
 */
 inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Options& options = Options())
@@ -526,7 +536,13 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                   std::chrono::duration<double>(options.time_limit_seconds));
   Result r;
-  r.cover = greedy_cover(n, sets);
+  bool stopped = false;
+  r.cover = greedy_cover(n, sets, deadline, &stopped);
+  if(stopped) { // nothing proven, no cover
+    r.timed_out = true;
+    r.solver = "greedy (stopped)";
+    return r;
+  }
   CGAL_precondition(n == 0 || !r.cover.empty());
   r.greedy_size = r.cover.size();
   r.greedy_over_H = greedy_over_H(r.greedy_size, sets);

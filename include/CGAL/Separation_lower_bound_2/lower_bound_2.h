@@ -70,8 +70,9 @@ struct Lower_bound_options
   bool local_dominance = true;
   Set_cover::Options cover;                          ///< solver and time limit
   /// The end of the whole computation: the line walk stops between two lines (the other engines
-  /// between their stages), and the cover's time limit is cut to `cover_share` of what is left
-  /// (the rest is for `verify_lower_bound_2()`). A run stopped before the cover has no bound
+  /// after their enumeration), the maximal family's dominance filter and motions every 4096 sets,
+  /// and the cover's time limit is cut to `cover_share` of what is left (the rest is for
+  /// `verify_lower_bound_2()`). A run stopped before the cover's first cover has no bound
   /// (`Lower_bound_2::complete` false). Default: none.
   std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)();
   double cover_share = 0.6;                          ///< see `deadline`
@@ -110,10 +111,11 @@ struct Lower_bound_2
   std::vector<Bitset> maximal_sets;         ///< the maximal feasible sets (bit i: contact i)
   Set_cover::Result cover;               ///< indices into the maximal sets
   std::size_t lower_bound = 0;          ///< proven (see `verify_lower_bound_2()`)
-  /// False when `Lower_bound_options::deadline` or the monitor stopped the candidate phase
-  /// (`stopped_in` says where): the family is incomplete, no cover was solved, nothing is proven.
+  /// False when `Lower_bound_options::deadline` or the monitor stopped the run before anything
+  /// was proven (`stopped_in` says where): in the candidate phase (the family is incomplete, no
+  /// cover was solved), or in the cover's greedy, before its first cover. Nothing is proven then.
   bool complete = true;
-  std::string stopped_in;               ///< the phase a stop happened in (`contacts`, `candidates`)
+  std::string stopped_in;               ///< the phase a stop happened in (`contacts`, `candidates`, `cover`)
   /// Wall-clock seconds of the stages (`arrangement`: the engine's arrangement, when it builds one
   /// apart from the candidates).
   struct Timings
@@ -204,6 +206,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     return std::chrono::steady_clock::now() >= options.deadline || (options.monitor && !options.monitor(phase, 1.0));
   };
   if(past_deadline("contacts")) return stop("contacts");
+  const std::function<bool()> stop_family = [&] { return past_deadline("candidates"); };
   Maximal_family_2<K> family;
   // engines with an arrangement: its construction is timed apart from the candidates
   auto from_arrangement = [&](const auto& arr) {
@@ -211,7 +214,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     r.arrangement_vertices = arr.number_of_vertices();
     r.timings.arrangement = internal::seconds_since(t1);
     const auto t2 = std::chrono::steady_clock::now();
-    family = maximal_family<K>(r.contacts.size(), [&](auto f) { arr.for_each_candidate(f); });
+    family = maximal_family<K>(r.contacts.size(), [&](auto f) { arr.for_each_candidate(f); }, stop_family);
     r.timings.candidates = internal::seconds_since(t2);
   };
   switch(options.engine) {
@@ -219,7 +222,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     case Candidate_engine::cone_arrangement: from_arrangement(Twist_cone_arrangement_2<K>(r.contacts)); break;
     case Candidate_engine::null_space: {
       r.lines = internal::Twist_rows<K>(r.contacts).representative.size();
-      family = maximal_family<K>(r.contacts.size(), [&](auto f) { for_each_null_space_candidate(r.contacts, f); });
+      family = maximal_family<K>(r.contacts.size(), [&](auto f) { for_each_null_space_candidate(r.contacts, f); }, stop_family);
       r.arrangement_vertices = family.candidates; // one candidate per null-space direction
       r.timings.candidates = internal::seconds_since(t1);
       break;
@@ -234,15 +237,16 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
       family = maximal_family_of<K, typename Normal_line_walk_2<K>::Candidate>(
         r.contacts.size(), [&](auto f) { walk.for_each_keyed_candidate(f, options.local_dominance); },
         [&](const typename Normal_line_walk_2<K>::Candidate& c) { return walk.motion(c); },
-        options.local_dominance && walk.local_test_is_complete());
+        options.local_dominance && walk.local_test_is_complete(), stop_family);
       family.candidates = walk.number_of_candidates();
       r.arrangement_vertices = walk.number_of_vertices();
       r.timings.candidates = internal::seconds_since(t1); // the walk does both: no separate arrangement stage
       if(walk.stopped()) return stop("candidates");
     }
   }
-  if(past_deadline("candidates")) return stop("candidates");
+  if(!family.complete || past_deadline("candidates")) return stop("candidates");
   solve_cover(r, std::move(family), options);
+  if(r.cover.cover.empty() && !r.contacts.empty()) return stop("cover"); // stopped before its first cover
   r.timings.total = internal::seconds_since(t0);
   return r;
 }
@@ -392,9 +396,10 @@ Lower_bound_verdict verify_lower_bound_until(const Lower_bound_2<K>& r, Out_of_t
   v.contacts_checked = n;
   v.bound = r.lower_bound;
   if(r.cover.optimal) return done(r.lower_bound != r.cover.cover.size() ? "an optimal cover must give the bound" : "");
-  // recomputed from the greedy cover itself, for which Chvatal's bound holds
-  std::size_t justified = (std::max)(partial, Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets));
-  justified = (std::max)(justified, r.cover.search_bound);
+  std::size_t justified = (std::max)(partial, r.cover.search_bound);
+  // else recomputed from the greedy cover itself, for which Chvatal's bound holds
+  if(r.lower_bound > justified)
+    justified = (std::max)(justified, Set_cover::greedy_over_H(Set_cover::greedy_cover(n, r.maximal_sets).size(), r.maximal_sets));
   if(r.lower_bound > justified)
     return done("the lower bound is not justified by the LP dual, independent contacts, greedy / H(d) or the search's levels");
   return done("");

@@ -52,14 +52,17 @@ public:
     : m_atomic(atomic), m_bs(bs), m_options(options), m_out(out), m_single_grid(single_grid), m_box(out.plan.box)
   {}
 
+  // (throws Time_limit_reached once the options' deadline has passed, between stages and polygons)
   bool run()
   {
     auto t = Clock::now();
     m_out.decomposition = convex_decomposition_2(m_atomic, m_bs, m_box, m_options.merge);
     m_out.timings.decomposition = since(t);
+    check_deadline(m_options.deadline, "grid plan (after the convex decomposition)");
     t = Clock::now();
     m_out.transit_squares = transit_squares_2(m_out.decomposition, m_box);
     m_out.timings.transit_squares = since(t);
+    check_deadline(m_options.deadline, "grid plan (after the transit squares)");
     t = Clock::now();
     build_tree();
     const bool fits = build_frames();
@@ -69,7 +72,10 @@ public:
     if(!cut_components()) return false;
     m_out.timings.components = since(t);
     t = Clock::now();
-    for(std::size_t p : m_out.polygon_order) plan_polygon(p);
+    for(std::size_t p : m_out.polygon_order) {
+      check_deadline(m_options.deadline, "grid plan (its moves)");
+      plan_polygon(p);
+    }
     m_out.timings.plan = since(t);
     return true;
   }
@@ -238,6 +244,7 @@ private:
     std::size_t total = 0;
     for(std::size_t p = 0; p < polys.size(); ++p) {
       if(!polys[p].full) continue;
+      check_deadline(m_options.deadline, "grid plan (its components)");
       Frame& f = m_frames[p];
       const Ring poly = cleaned<K>(Ring(polys[p].polygon.vertices_begin(), polys[p].polygon.vertices_end()));
       const Square& up = squares()[m_out.parent_square[p]];

@@ -39,11 +39,13 @@ struct Stage_state
 };
 
 // The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; the
-// state after each of them (and before the first)
+// state after each of them (and before the first). Throws Time_limit_reached once `deadline`
+// has passed (asked per direction).
 template <class K>
 std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
                                       const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out,
-                                      std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>* cleared = nullptr)
+                                      std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>* cleared = nullptr,
+                                      std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
 {
   typedef typename K::FT FT;
   typedef typename K::Vector_2 Vector;
@@ -54,6 +56,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
   for(const Vector& d : directions) {
     const FT m = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
     if(m == 0) continue;
+    check_deadline(deadline, "peeling (the shadows)");
     ds.push_back(d);
     long_ds.push_back(d * (FT(2) * side / m)); // at least twice the side in x or y: out of the box
     shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
@@ -64,6 +67,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     std::size_t best = ds.size();
     Peel_2<K> chosen;
     for(std::size_t k = 0; k < ds.size(); ++k) {
+      check_deadline(deadline, "peeling");
       Peel_2<K> p = peel_2(remaining, shadows[k], ds[k], long_ds[k]);
       if(p.regions.empty()) continue;
       // the most area per region (then the most area)
@@ -151,7 +155,9 @@ std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vecto
       into.insert(into.end(), piece.begin(), piece.end());
     }
   }
-  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, w, rule, out.plan, cleared, options.max_grid_cells, parts_by_cell.empty() ? nullptr : &parts_by_cell, options.grid_candidates);
+  const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, w, rule, out.plan, cleared, options.max_grid_cells,
+                                                parts_by_cell.empty() ? nullptr : &parts_by_cell, options.grid_candidates, options.deadline);
+  out.truncated = out.truncated || gg.stopped;
   out.timings.grouping = std::chrono::duration<double>(Clock::now() - t).count();
   out.cell_width = gg.grid.w;
   out.grid_rounds = gg.rounds;
@@ -214,7 +220,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     const auto t = Clock::now();
     std::vector<std::pair<std::vector<PWH>, typename K::Vector_2>> cleared;
     const std::vector<Stage_state<K>> states =
-      peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out, &cleared);
+      peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out, &cleared, options.deadline);
     out.timings.peeling = since(t);
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last

@@ -67,14 +67,26 @@ void for_each_bit(const std::uint64_t* words, std::size_t W, F f)
 // only lie inside one at least as large: larger sets first), those not inside a set kept before;
 // in the order kept. Equal sets: the first visited is kept. A superset of S contains every element
 // of S: only the kept sets through S's rarest element are tried, their words compared in a copy of
-// the kept sets (in the order kept: fewer cache misses).
-template <class Words>
-std::vector<std::size_t> undominated_in_order(std::size_t n, std::size_t W, const std::vector<std::size_t>& order, Words words)
+// the kept sets (in the order kept: fewer cache misses). `stop(q)` is asked before the q-th set
+// of `order`: true returns the sets kept so far, with `*stopped` set.
+struct Never_stop
+{
+  bool operator()(std::size_t) const { return false; }
+};
+
+template <class Words, class Stop = Never_stop>
+std::vector<std::size_t> undominated_in_order(std::size_t n, std::size_t W, const std::vector<std::size_t>& order, Words words,
+                                              Stop stop = Stop(), bool* stopped = nullptr)
 {
   std::vector<std::vector<std::uint32_t>> kept_with(n);
   std::vector<std::size_t> kept;
   std::vector<std::uint64_t> kept_words;
-  for(std::size_t i : order) {
+  for(std::size_t q = 0; q < order.size(); ++q) {
+    if(stop(q)) {
+      if(stopped) *stopped = true;
+      return kept;
+    }
+    const std::size_t i = order[q];
     const std::uint64_t* s = words(i);
     std::size_t rare = n;
     for_each_bit(s, W, [&](std::size_t e) {
