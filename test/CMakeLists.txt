@@ -62,6 +62,11 @@ add_test(NAME example_upper_bound_2 COMMAND upper_bound_2)
 set_tests_properties(example_upper_bound_2 PROPERTIES
   PASS_REGULAR_EXPRESSION "[0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?\ngrouping (none|paper|peel) .[0-9]+ pieces without.\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
 
+# one piece of the cavity's pocket: its path out in at least two moves, valid (else exit 1)
+add_test(NAME example_escape_path_2 COMMAND escape_path_2)
+set_tests_properties(example_escape_path_2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "[0-9]+ forbidden convex regions, [0-9]+ free triangles\nescape path: \\(0 0\\)( \\([^)]+\\))( \\([^)]+\\))+\n[2-9] moves, valid: yes")
+
 # --- the package: install, then find_package(divsep) from a project of its own ---
 add_test(NAME package_install_and_find COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check

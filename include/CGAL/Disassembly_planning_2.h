@@ -19,6 +19,7 @@ the "divsep-plan-1" JSON and the figures.
 #include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/Transit_square_2.h>
+#include <CGAL/Disassembly_planning_2/Translation_space_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
 #include <CGAL/Disassembly_planning_2/merge_pieces_2.h>
 #include <CGAL/Disassembly_planning_2/planning_box_2.h>

@@ -1017,3 +1017,193 @@ TEST_CASE("limits: whatever the deadline, the planner's answer is a verified pla
     CHECK(plans + stops == 7);
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The translations of a piece (Translation_space_2): hand-made cases with known answers, each
+// path judged by the verifier as a plan (B = the piece, A the obstacle); on random polygons, a
+// path is found whenever a straight move out (16 directions) verifies, and every path found verifies.
+
+namespace {
+
+// the plan moving the piece (B) along the path among A, judged by the verifier
+DP::Plan_verdict path_verdict(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_2<K>>& piece, const CGAL::Polygon_with_holes_2<K>& b,
+                              const CGAL::Iso_rectangle_2<K>& box, const std::vector<Point>& path)
+{
+  Plan plan;
+  plan.atomic = a;
+  plan.divisible = b;
+  plan.box = box;
+  plan.pieces.push_back({0, piece});
+  for(const Vector& m : DP::Translation_space_2<K>::moves_of(path)) plan.moves.push_back({0, m});
+  return DP::verify_plan_2(plan);
+}
+
+struct Escape_case
+{
+  CGAL::Polygon_2<K> a, piece;
+  std::vector<CGAL::Polygon_2<K>> others; // material still present
+};
+
+std::optional<std::vector<Point>> escape(const Escape_case& c, const CGAL::Iso_rectangle_2<K>& box)
+{
+  std::vector<CGAL::Polygon_2<K>> obstacles = DP::convex_parts_2(c.a);
+  obstacles.insert(obstacles.end(), c.others.begin(), c.others.end());
+  return DP::Translation_space_2<K>({c.piece}, obstacles, box).escape_path();
+}
+
+} // namespace
+
+TEST_CASE("translation space: a pocket, a neck, an L-shaped corridor, a slot of the piece's width", "[upper][paths]")
+{
+  const CGAL::Iso_rectangle_2<K> box(Point(-1, -1), Point(11, 11));
+  const CGAL::Polygon_2<K> square = rect(2, 1, 4, 3);
+  auto verdict = [&](const Escape_case& c, const std::vector<Point>& path) {
+    CGAL::Polygon_with_holes_2<K> b(c.piece);
+    return path_verdict(c.a, {c.piece}, b, box, path);
+  };
+  {
+    // a U-shaped pocket: out upwards only, in one move
+    const Escape_case u{polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(5, 5), Point(5, 1), Point(1, 1), Point(1, 5), Point(0, 5)}), square, {}};
+    const auto path = escape(u, box);
+    REQUIRE(path);
+    REQUIRE(path->size() == 2);
+    CHECK(path->front() == Point(0, 0));
+    CHECK(path->back().x() == 0);
+    CHECK(path->back().y() > 0);
+    const DP::Plan_verdict v = verdict(u, *path);
+    INFO(v.problem);
+    CHECK(v.valid);
+    // with material above the piece's left quarter: around it, in more than one move
+    Escape_case blocked = u;
+    blocked.others = {rect(1, 4, FT(5) / 2, 5)};
+    const auto around = escape(blocked, box);
+    REQUIRE(around);
+    CHECK(around->size() >= 3);
+    const auto free_of_both = [&] {
+      std::vector<CGAL::Polygon_2<K>> obstacles = DP::convex_parts_2(blocked.a);
+      obstacles.push_back(rect(1, 4, FT(5) / 2, 5));
+      return DP::Translation_space_2<K>({square}, obstacles, box);
+    }();
+    for(std::size_t i = 1; i < around->size(); ++i) CHECK(free_of_both.is_free_segment((*around)[i - 1], (*around)[i]));
+    CHECK_FALSE(free_of_both.is_free_segment(Point(0, 0), Point(0, 10))); // straight up meets the material
+  }
+  {
+    // behind a neck narrower than the piece: no way out
+    const FT l = FT(5) / 2, r = FT(7) / 2;
+    const Escape_case neck{polygon({Point(0, 0), Point(6, 0), Point(6, 6), Point(r, 6), Point(r, 5), Point(5, 5), Point(5, 1), Point(1, 1),
+                                    Point(1, 5), Point(l, 5), Point(l, 6), Point(0, 6)}), square, {}};
+    CHECK_FALSE(escape(neck, box));
+  }
+  {
+    // an L-shaped corridor: along the lower arm, then up the other; never straight out at once
+    const Escape_case l{polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(6, 10), Point(6, 6), Point(9, 6), Point(9, 4), Point(4, 4),
+                                 Point(4, 10), Point(0, 10)}), rect(7, 4, 8, 5), {}};
+    const auto path = escape(l, box);
+    REQUIRE(path);
+    CHECK(path->size() >= 3);
+    const DP::Plan_verdict v = verdict(l, *path);
+    INFO(v.problem);
+    CHECK(v.valid);
+    const DP::Translation_space_2<K> space({l.piece}, DP::convex_parts_2(l.a), box);
+    for(const Point& out : {Point(0, 20), Point(20, 0), Point(-20, 0), Point(0, -20)}) CHECK_FALSE(space.is_free_segment(Point(0, 0), out));
+  }
+  {
+    // a slot exactly as wide as the piece: out upwards, sliding along both walls (which the
+    // verifier accepts: touching is no overlap)
+    const Escape_case slot{polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(4, 5), Point(4, 1), Point(2, 1), Point(2, 5), Point(0, 5)}), square, {}};
+    const auto path = escape(slot, box);
+    REQUIRE(path);
+    CHECK(path->size() == 2);
+    CHECK(path->back().x() == 0);
+    const DP::Plan_verdict v = verdict(slot, *path);
+    INFO(v.problem);
+    CHECK(v.valid);
+    // an L-shaped corridor exactly as wide as the piece: along the walls, around the corner
+    const Escape_case tight{polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(5, 10), Point(5, 5), Point(9, 5), Point(9, 4), Point(4, 4),
+                                     Point(4, 10), Point(0, 10)}), rect(7, 4, 8, 5), {}};
+    const auto corner = escape(tight, box);
+    REQUIRE(corner);
+    CHECK(corner->size() >= 3);
+    const DP::Plan_verdict w = verdict(tight, *corner);
+    INFO(w.problem);
+    CHECK(w.valid);
+  }
+}
+
+TEST_CASE("translation space: bad input, a piece inside an obstacle, the frame", "[upper][paths]")
+{
+  const CGAL::Iso_rectangle_2<K> box(Point(0, 0), Point(10, 10));
+  const CGAL::Polygon_2<K> l_shape = polygon({Point(0, 0), Point(2, 0), Point(2, 1), Point(1, 1), Point(1, 2), Point(0, 2)});
+  const CGAL::Polygon_2<K> flat = polygon({Point(0, 0), Point(1, 1), Point(2, 2)});
+  CHECK_THROWS_AS(DP::Translation_space_2<K>({}, {rect(0, 0, 1, 1)}, box), SLB::Invalid_input);
+  CHECK_THROWS_AS(DP::Translation_space_2<K>({l_shape}, {rect(5, 5, 6, 6)}, box), SLB::Invalid_input);
+  CHECK_THROWS_AS(DP::Translation_space_2<K>({rect(0, 0, 1, 1)}, {flat}, box), SLB::Invalid_input);
+  // clockwise parts are taken as they are
+  CGAL::Polygon_2<K> cw = rect(1, 1, 2, 2);
+  cw.reverse_orientation();
+  const DP::Translation_space_2<K> free_square({cw}, {rect(5, 5, 6, 6)}, box);
+  const auto out = free_square.escape_path();
+  REQUIRE(out);
+  CHECK(out->size() == 2);
+  // the frame: beyond it the piece is a unit beyond the box and the obstacles
+  const CGAL::Iso_rectangle_2<K> f = free_square.frame();
+  CHECK(f.xmax() == 10 - 1 + 1);
+  CHECK(f.xmin() == 0 - 2 - 1);
+  CHECK(free_square.forbidden().size() == 1);
+  CHECK(free_square.forbidden().front().area() == 4); // [5, 6]^2 + [-2, -1]^2: the square [3, 5]^2
+  // a piece overlapping an obstacle has nowhere to go
+  CHECK_FALSE(DP::Translation_space_2<K>({rect(5, 5, 7, 7)}, {rect(4, 4, 6, 6)}, box).escape_path());
+  // no obstacle at all: out at once
+  const auto alone = DP::Translation_space_2<K>({rect(4, 4, 5, 5)}, {}, box).escape_path();
+  REQUIRE(alone);
+  CHECK(alone->size() == 2);
+  // convex parts: triangles of A, as much area
+  const auto parts = DP::convex_parts_2(l_shape);
+  FT area = 0;
+  for(const auto& t : parts) {
+    CHECK(t.orientation() == CGAL::COUNTERCLOCKWISE);
+    area += t.area();
+  }
+  CHECK(area == l_shape.area());
+}
+
+TEST_CASE("translation space: on random polygons, found when a straight move out verifies, and always verified", "[upper][paths]")
+{
+  std::mt19937 rng(17);
+  int found = 0, straight = 0;
+  for(int k = 0; k < 16; ++k) {
+    const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k % 7) : divsep_test::random_histogram(rng, 3 + k % 4);
+    INFO(wkt);
+    const auto pair = divsep_test::random_pair<K>(wkt);
+    if(!pair) continue;
+    const CGAL::Iso_rectangle_2<K> box = DP::planning_box_2(*pair);
+    const std::vector<CGAL::Polygon_2<K>> a_parts = DP::convex_parts_2(pair->atomic());
+    const std::vector<CGAL::Polygon_2<K>> ice = DP::convex_parts_2(pair->divisible());
+    for(std::size_t t = 0; t < ice.size(); t += 3) { // every third triangle of the ice, alone with A
+      std::optional<SLB::Interlocked_pair_2<K>> alone;
+      try {
+        alone.emplace(pair->atomic(), CGAL::Polygon_with_holes_2<K>(ice[t]));
+      } catch(const SLB::Invalid_input&) {
+        continue; // (a triangle that does not touch A)
+      }
+      const DP::Translation_space_2<K> space({ice[t]}, a_parts, box);
+      const auto path = space.escape_path();
+      const FT far = 4 * (box.xmax() - box.xmin());
+      bool a_straight_move = false;
+      // one straight move out, along 16 directions, judged by the verifier alone
+      for(const auto& d : {std::make_pair(1, 0), {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {2, 1}, {1, 2}, {-1, 2}, {-2, 1},
+                           {-2, -1}, {-1, -2}, {1, -2}, {2, -1}})
+        a_straight_move = a_straight_move ||
+                          path_verdict(alone->atomic(), {ice[t]}, alone->divisible(), box, {Point(0, 0), Point(far * d.first, far * d.second)}).valid;
+      straight += a_straight_move ? 1 : 0;
+      if(a_straight_move) CHECK(path);
+      if(!path) continue;
+      ++found;
+      const DP::Plan_verdict v = path_verdict(alone->atomic(), {ice[t]}, alone->divisible(), box, *path);
+      INFO(v.problem);
+      CHECK(v.valid);
+    }
+  }
+  CHECK(straight >= 10);
+  CHECK(found >= straight);
+}

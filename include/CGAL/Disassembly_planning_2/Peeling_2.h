@@ -109,21 +109,6 @@ typename K::FT area_of(const CGAL::Polygon_with_holes_2<K>& p)
   return s;
 }
 
-// triangles of a polygon with holes, counter-clockwise (the convex parts of a plan's piece)
-template <class K>
-std::vector<CGAL::Polygon_2<K>> triangles_of(const CGAL::Polygon_with_holes_2<K>& p)
-{
-  std::vector<std::vector<typename K::Point_2>> rings{{p.outer_boundary().vertices_begin(), p.outer_boundary().vertices_end()}};
-  for(auto h = p.holes_begin(); h != p.holes_end(); ++h) rings.push_back({h->vertices_begin(), h->vertices_end()});
-  std::vector<CGAL::Polygon_2<K>> out;
-  for(const auto& t : odd_depth_triangles<K>(rings)) {
-    CGAL::Polygon_2<K> tri(t.begin(), t.end());
-    if(tri.orientation() == CGAL::CLOCKWISE) tri.reverse_orientation();
-    if(tri.orientation() == CGAL::COUNTERCLOCKWISE) out.push_back(std::move(tri));
-  }
-  return out;
-}
-
 } // namespace internal
 
 /*!
