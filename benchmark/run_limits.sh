@@ -18,7 +18,7 @@ build_target divsep_cli
 out=benchmark/RESULTS-limits.md
 work=$(mktemp -d)
 {
-  results_header "Limits: divsep lower-bound --time-limit on random stars" "bash benchmark/run_limits.sh $limits ${sizes[*]}"
+  results_header "Limits: divsep lower-bound (random stars) and upper-bound (real outlines) against --time-limit" "bash benchmark/run_limits.sh $limits ${sizes[*]}"
   echo "Each row: \`lower_bound_benchmark star N 1\` (a random star-shaped polygon with N edges in ice, seed 1), then"
   echo "\`/usr/bin/time divsep lower-bound STAR.wkt --time-limit S --json F\`. Wall and peak memory from /usr/bin/time;"
   echo "exit 0: a bound proven and printed (its certificate checked completely or on the contacts it rests on),"

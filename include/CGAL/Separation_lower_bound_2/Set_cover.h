@@ -476,7 +476,12 @@ void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options
     // the core's cover completed greedily (the set missing most of the rest, again) covers everything
     std::vector<std::size_t> full = chosen;
     Bitset missing = ~covered, part(n);
+    bool completion_stopped = false;
     while(missing.any() && full.size() + 1 < r.cover.size()) {
+      if(std::chrono::steady_clock::now() >= deadline) { // (a pass over every set each time)
+        completion_stopped = true;
+        break;
+      }
       std::size_t best = sets.size(), most = 0;
       for(std::size_t i = 0; i < sets.size(); ++i) {
         part = sets[i];
@@ -487,7 +492,7 @@ void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options
       full.push_back(best);
       missing -= sets[best];
     }
-    if(missing.none() && full.size() < r.cover.size()) r.cover = full;
+    if(!completion_stopped && missing.none() && full.size() < r.cover.size()) r.cover = full;
     if(r.lower_bound >= r.cover.size()) break;
     if(!q.optimal || covered.count() == n) break; // the core's search did not finish, or its cover is a minimum of everything
     std::size_t added = 0;
