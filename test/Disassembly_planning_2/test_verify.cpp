@@ -561,7 +561,7 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   CHECK(DP::is_plan_for(ub.plan, pair));
   // the plan: the peel entries, the grouped cells' entries, then one entry per grid component
   REQUIRE(ub.first_component + ub.components() == ub.plan.pieces.size());
-  CHECK(ub.first_component <= ub.peel_regions + ub.grid_groups);
+  CHECK(ub.first_component <= ub.peel_regions + ub.path_regions + ub.grid_groups);
   std::size_t regions = 0;
   for(std::size_t c : ub.peel_region_counts) regions += c;
   CHECK(regions == ub.peel_regions);
@@ -579,7 +579,8 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   CHECK(cells == ub.grid_cells);
   if(ub.merges == 0) CHECK(ub.first_component >= ub.peels.size() + (ub.grid_rounds.empty() ? 0 : 1));
   CHECK(ub.plan.pieces.size() <= ub.pieces()); // a plan entry holds one region or more
-  CHECK(ub.pieces() == ub.peel_regions + ub.grid_groups + ub.components() - ub.merged_regions);
+  CHECK(ub.pieces() == ub.peel_regions + ub.path_regions + ub.grid_groups + ub.components() - ub.merged_regions);
+  if(ub.grouping != DP::Grouping::paths) CHECK(ub.path_regions == 0);
   if(ub.plan.pieces.size() <= 400) {
     // the count, directly: the connected regions of every plan entry's parts
     std::size_t direct = 0;
@@ -606,6 +607,18 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
     for(const auto& t : ub.tried) CHECK(ub.pieces() <= t.second);
   }
   return ub;
+}
+
+// B = [0, 6] x [0, 4] with the holes [1, 3] x [1, 3] (A's place) and [4, 5] x [1, 3] (empty)
+CGAL::Polygon_with_holes_2<K> two_hole_frame()
+{
+  CGAL::Polygon_with_holes_2<K> frame(rect(0, 0, 6, 4));
+  CGAL::Polygon_2<K> hole = rect(1, 1, 3, 3), second = rect(4, 1, 5, 3);
+  hole.reverse_orientation();
+  second.reverse_orientation();
+  frame.add_hole(hole);
+  frame.add_hole(second);
+  return frame;
 }
 
 } // namespace
@@ -658,12 +671,7 @@ TEST_CASE("peeling: verified plans on the bundled shapes, the leaves, odd B, ran
     CHECK(checked_grouped(leaves, DP::Grouping::paper).pieces() >= static_cast<std::size_t>(n));
   }
   checked_grouped(SLB::Interlocked_pair_2<K>(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0))));
-  CGAL::Polygon_with_holes_2<K> frame(rect(0, 0, 6, 4));
-  CGAL::Polygon_2<K> hole = rect(1, 1, 3, 3), second = rect(4, 1, 5, 3);
-  hole.reverse_orientation();
-  second.reverse_orientation();
-  frame.add_hole(hole);
-  frame.add_hole(second);
+  const CGAL::Polygon_with_holes_2<K> frame = two_hole_frame();
   checked_grouped(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame));
   checked_grouped(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame), DP::Grouping::paper);
   std::mt19937 rng(7);
@@ -1206,4 +1214,146 @@ TEST_CASE("translation space: on random polygons, found when a straight move out
   }
   CHECK(straight >= 10);
   CHECK(found >= straight);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Path peeling: A's shadow along a path against the union of the triangles' sweeps (another
+// construction), the regions of a path peel judged by the verifier as one-piece plans, the
+// lengthened last move, the sweep test, and the planner with Grouping::paths.
+
+namespace {
+
+// the union of the sweeps of A's triangles along the path reversed: T - p_(i-1) swept by -m_i
+CGAL::Polygon_set_2<K> shadow_by_triangles(const CGAL::Polygon_2<K>& a, const std::vector<Vector>& moves)
+{
+  std::vector<CGAL::Polygon_2<K>> hulls;
+  for(const auto& t : DP::convex_parts_2(a)) {
+    Vector at = CGAL::NULL_VECTOR;
+    for(const Vector& m : moves) {
+      std::vector<Point> pts, hull;
+      for(const Point& q : t.vertices()) {
+        pts.push_back(q - at);
+        pts.push_back(q - at - m);
+      }
+      CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+      hulls.push_back(CGAL::Polygon_2<K>(hull.begin(), hull.end()));
+      at = at + m;
+    }
+  }
+  CGAL::Polygon_set_2<K> s;
+  s.join(hulls.begin(), hulls.end());
+  return s;
+}
+
+bool same_set(CGAL::Polygon_set_2<K> a, const CGAL::Polygon_set_2<K>& b)
+{
+  a.symmetric_difference(b);
+  return a.is_empty();
+}
+
+} // namespace
+
+TEST_CASE("path peeling: the shadow along a path, the peel's regions, the lengthened path, the sweep test", "[upper][paths]")
+{
+  const auto cavity = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/cavity.wkt");
+  const CGAL::Polygon_2<K>& a = cavity.atomic();
+  const CGAL::Iso_rectangle_2<K> box = DP::planning_box_2(cavity);
+  const std::vector<std::vector<Vector>> paths = {
+    {Vector(0, 7)}, {Vector(1, 0), Vector(0, 9)}, {Vector(FT(1) / 3, FT(-1) / 2), Vector(2, 5), Vector(-3, 1)}, {}};
+  for(const auto& path : paths) {
+    INFO("moves " << path.size());
+    CHECK(same_set(DP::path_shadow_2(a, path), shadow_by_triangles(a, path)));
+    // as the union of its one-move shadows, each of A moved to where the path is
+    CGAL::Polygon_set_2<K> joined;
+    Vector at = CGAL::NULL_VECTOR;
+    for(const Vector& m : path) {
+      CGAL::Polygon_2<K> moved;
+      for(const Point& q : a.vertices()) moved.push_back(q - at);
+      joined.join(DP::shadow_2(moved, m));
+      at = at + m;
+    }
+    CHECK(same_set(DP::path_shadow_2(a, path), joined));
+  }
+  CHECK(DP::path_shadow_2(a, {}).is_empty());
+  // the wedge of the cavity's pocket (see the example escape_path_2) and its escape path, lengthened
+  const Point wedge_points[] = {Point(2, 3), Point(3, 3), Point(3, 8)};
+  const CGAL::Polygon_2<K> wedge(wedge_points, wedge_points + 3);
+  const auto escape_path = DP::Translation_space_2<K>({wedge}, DP::convex_parts_2(a), box).escape_path();
+  REQUIRE(escape_path);
+  const std::vector<Vector> moves = DP::lengthened_path_2(DP::Translation_space_2<K>::moves_of(*escape_path), box);
+  REQUIRE(moves.size() >= 2);
+  Vector total = CGAL::NULL_VECTOR;
+  for(const Vector& m : moves) total = total + m;
+  const FT w = box.xmax() - box.xmin(), h = box.ymax() - box.ymin();
+  CHECK((total.x() >= w || -total.x() >= w || total.y() >= h || -total.y() >= h)); // the whole box beyond a side
+  const DP::Path_peel_2<K> peel = DP::path_peel_2(CGAL::Polygon_set_2<K>(cavity.divisible()), DP::path_shadow_2(a, moves), moves);
+  REQUIRE(!peel.regions.empty());
+  CHECK(peel.moves == moves);
+  REQUIRE(peel.areas.size() == peel.regions.size());
+  for(std::size_t r = 0; r < peel.regions.size(); ++r) {
+    INFO("region " << r);
+    CHECK(peel.areas[r] == DP::internal::area_of(peel.regions[r]));
+    if(r > 0) CHECK(peel.areas[r] <= peel.areas[r - 1]);
+    // every point of the region follows the path among A: the region as a one-piece plan verifies
+    Plan plan;
+    plan.atomic = a;
+    plan.divisible = peel.regions[r];
+    plan.box = box;
+    plan.pieces.push_back({0, DP::convex_parts_2(peel.regions[r])});
+    for(const Vector& m : moves) plan.moves.push_back({0, m});
+    const DP::Plan_verdict v = DP::verify_plan_2(plan);
+    INFO(v.problem);
+    CHECK(v.valid);
+    CHECK(DP::path_sweep_is_free_2(plan.pieces[0].parts, moves, DP::convex_parts_2(a)));
+  }
+  // the wedge follows its own path: it lies in a region
+  CGAL::Polygon_set_2<K> regions;
+  for(const auto& r : peel.regions) regions.join(r);
+  CGAL::Polygon_set_2<K> outside(wedge);
+  outside.difference(regions);
+  CHECK(outside.is_empty());
+  // a straight move out of the pocket's side meets A; a square in its way blocks, one beside does not
+  CHECK(!DP::path_sweep_is_free_2<K>({wedge}, {Vector(-10, 0)}, DP::convex_parts_2(a)));
+  CHECK(DP::path_sweep_is_free_2<K>({wedge}, {Vector(0, 0)}, {rect(5, 5, 6, 6)}));
+  CHECK(!DP::path_sweep_is_free_2<K>({rect(0, 0, 1, 1)}, {Vector(2, 0), Vector(0, 2)}, {rect(2, 1, 3, 2)}));  // the second move
+  CHECK(DP::path_sweep_is_free_2<K>({rect(0, 0, 1, 1)}, {Vector(2, 0), Vector(0, 2)}, {rect(0, 2, 1, 3)}));   // beside the path
+  CHECK(DP::path_sweep_is_free_2<K>({rect(0, 0, 1, 1)}, {Vector(2, 0)}, {rect(1, 1, 3, 2)}));                 // touching only
+  // bad input
+  CHECK_THROWS_AS(DP::lengthened_path_2<K>({}, box), SLB::Invalid_input);
+  CHECK_THROWS_AS(DP::lengthened_path_2<K>({Vector(1, 0), Vector(0, 0)}, box), SLB::Invalid_input);
+  CHECK(DP::lengthened_path_2<K>({Vector(100, 1)}, box) == std::vector<Vector>{Vector(100, 1)}); // long enough already
+}
+
+TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shapes, the leaves, odd B, random polygons", "[upper][paths]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {
+    INFO(name);
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const auto paths = checked_grouped(pair, DP::Grouping::paths);
+    CHECK(paths.grouping == DP::Grouping::paths);
+    // best leaves paths out
+    const auto best = checked_grouped(pair, DP::Grouping::best);
+    for(const auto& t : best.tried) CHECK(t.first != DP::Grouping::paths);
+    CHECK(best.path_regions == 0);
+  }
+  for(int n = 3; n <= 8; ++n) {
+    INFO("leaves " << n);
+    const SLB::Interlocked_pair_2<K> leaves(SLB::generate_leaves_2<K>(n));
+    CHECK(checked_grouped(leaves, DP::Grouping::paths).pieces() >= static_cast<std::size_t>(n));
+  }
+  // no material left to the path stage (a slab under a bar), and B with two holes
+  CHECK(checked_grouped(SLB::Interlocked_pair_2<K>(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0))), DP::Grouping::paths).path_regions == 0);
+  const CGAL::Polygon_with_holes_2<K> frame = two_hole_frame();
+  checked_grouped(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), frame), DP::Grouping::paths);
+  std::mt19937 rng(19);
+  int planned = 0;
+  for(int k = 0; k < 20; ++k) {
+    const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k % 9) : divsep_test::random_histogram(rng, 3 + k % 5);
+    INFO(wkt);
+    if(const auto pair = divsep_test::random_pair<K>(wkt)) {
+      checked_grouped(*pair, DP::Grouping::paths);
+      ++planned;
+    }
+  }
+  CHECK(planned >= 15);
 }

@@ -522,7 +522,9 @@ int command_upper_bound(const std::vector<std::string>& args)
     "out along a cardinal direction or into cells cleared before and on as what cleared them);\n"
     "peel (the material that can leave along a direction without meeting A leaves first, one\n"
     "piece per connected region, greedily over a set of directions; then grouped cells for the\n"
-    "rest if that makes fewer pieces); the grid plan takes what is left.\n"
+    "rest if that makes fewer pieces); paths (peel, then path peeling: the largest region that\n"
+    "follows an exact escape path of several moves leaves as one piece, greedily); the grid plan\n"
+    "takes what is left.\n"
     "The plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
@@ -530,7 +532,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("svg", po::value<std::string>(), "write a figure of the pieces (paper Fig. 10)")
     ("decomposition-svg", po::value<std::string>(), "write a figure of the convex polygons and transit squares (Fig. 7-8)")
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
-    ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | best (all; fewest pieces)")
+    ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid; slow on detailed outlines) | best (none, paper and peel; fewest pieces)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
     ("time-limit", po::value<double>(), "seconds for the whole run, verification included; with --grouping best the other groupings get half of what the plan without grouping leaves; nothing verified in time: exit 4")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
@@ -550,8 +552,9 @@ int command_upper_bound(const std::vector<std::string>& args)
   if(grouping == "none") o.grouping = DP::Grouping::none;
   else if(grouping == "paper") o.grouping = DP::Grouping::paper;
   else if(grouping == "peel") o.grouping = DP::Grouping::peel;
+  else if(grouping == "paths") o.grouping = DP::Grouping::paths;
   else if(grouping == "best") o.grouping = DP::Grouping::best;
-  else throw Usage_error("--grouping must be none, paper, peel or best, not '" + grouping + "'");
+  else throw Usage_error("--grouping must be none, paper, peel, paths or best, not '" + grouping + "'");
   if(vm.count("time-limit")) {
     const double limit = vm["time-limit"].as<double>();
     if(!(limit >= 0) || !(limit < 1e9)) throw Usage_error("--time-limit must be >= 0 (and below 1e9)");
@@ -573,12 +576,13 @@ int command_upper_bound(const std::vector<std::string>& args)
             << "grid widths: " << w_text(narrowest) << " to " << w_text(widest)
             << (r.cell_width != 0 ? " (the paper's single grid, shared with the grouped cells)\n" : " (one grid per polygon; the paper's single grid: " + w_text(r.grid.width) + ")\n");
   std::cout << "pieces per stage:";
-  if(r.grouping == DP::Grouping::peel) {
+  if(r.grouping == DP::Grouping::peel || r.grouping == DP::Grouping::paths) {
     std::cout << " peeling " << r.peel_regions << " (in " << r.peels.size() << " peels, directions";
     for(std::size_t k = 0; k < r.peels.size(); ++k)
       std::cout << " " << point_text(CGAL::ORIGIN + r.peels[k]) << " x" << r.peel_region_counts[k];
     std::cout << "),";
   }
+  if(r.grouping == DP::Grouping::paths) std::cout << " path peeling " << r.path_regions << ",";
   if(r.cell_width != 0) {
     std::cout << " grouped cells " << r.grid_groups << " (" << r.grid_cells << " cells in " << r.grid_rounds.size() << " rounds: ";
     const char* names[4] = {"+x", "+y", "-x", "-y"};
@@ -604,7 +608,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.timings.total << " s)\n"
-            << "seconds: peeling " << s.peeling << ", grouping " << s.grouping << ", merging " << s.merging << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
+            << "seconds: peeling " << s.peeling << ", path peeling " << s.path_peeling << ", grouping " << s.grouping << ", merging " << s.merging << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
             << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
   const std::string name = std::filesystem::path(input).stem().string();
   if(vm.count("json")) {

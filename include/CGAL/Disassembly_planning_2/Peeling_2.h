@@ -24,32 +24,54 @@ namespace Disassembly_planning_2 {
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
-The shadow of A along the direction d (directional peeling, \ref secDPPeeling): the points x from which
-the segment x + t d, 0 <= t <= L, meets A, i.e. A swept along -d by L (the Minkowski sum of A
-and the segment from 0 to -L d), as a polygon set. With L d at least the box side in x or y,
-a point of the box outside the shadow leaves the box along d without touching the interior of
-A. Exact: the union of A and of the quadrilaterals swept by its edges.
+The shadow of A along a path (\ref secDPPathPeeling): the points x from which the polyline
+x, x + m_1, x + m_1 + m_2, ... of the translations `moves` meets A, i.e. the union over the
+moves of A - (m_1 + ... + m_(i-1)) swept along -m_i (the Minkowski sum of A and the path
+reversed), as a polygon set. A point outside it follows the path without touching the interior
+of A. Exact: the union of the translates of A and of the quadrilaterals swept by their edges.
+Empty for no moves.
 */
 template <class K>
-CGAL::Polygon_set_2<K> shadow_2(const CGAL::Polygon_2<K>& a, const typename K::Vector_2& along)
+CGAL::Polygon_set_2<K> path_shadow_2(const CGAL::Polygon_2<K>& a, const std::vector<typename K::Vector_2>& moves)
 {
   typedef typename K::Point_2 Point;
+  typedef typename K::Vector_2 Vector;
   std::vector<CGAL::Polygon_2<K>> parts;
   CGAL::Polygon_2<K> aa = a;
   if(aa.orientation() == CGAL::CLOCKWISE) aa.reverse_orientation();
-  parts.push_back(aa);
-  for(std::size_t i = 0; i < aa.size(); ++i) {
-    const Point& p = aa.vertex(static_cast<int>(i));
-    const Point& q = aa.vertex(static_cast<int>((i + 1) % aa.size()));
-    if(CGAL::orientation(p, q, q - along) == CGAL::COLLINEAR) continue; // parallel to d: no area
-    CGAL::Polygon_2<K> quad;
-    for(const Point& v : {p, q, q - along, p - along}) quad.push_back(v);
-    if(quad.orientation() == CGAL::CLOCKWISE) quad.reverse_orientation();
-    parts.push_back(quad);
+  Vector at = CGAL::NULL_VECTOR; // the translation of the path before the move
+  for(const Vector& along : moves) {
+    CGAL::Polygon_2<K> t;
+    for(const Point& v : aa.vertices()) t.push_back(v - at);
+    parts.push_back(t);
+    for(std::size_t i = 0; i < t.size(); ++i) {
+      const Point& p = t.vertex(static_cast<int>(i));
+      const Point& q = t.vertex(static_cast<int>((i + 1) % t.size()));
+      if(CGAL::orientation(p, q, q - along) == CGAL::COLLINEAR) continue; // parallel to the move: no area
+      CGAL::Polygon_2<K> quad;
+      for(const Point& v : {p, q, q - along, p - along}) quad.push_back(v);
+      if(quad.orientation() == CGAL::CLOCKWISE) quad.reverse_orientation();
+      parts.push_back(quad);
+    }
+    at = at + along;
   }
   CGAL::Polygon_set_2<K> s;
   s.join(parts.begin(), parts.end());
   return s;
+}
+
+/*!
+\ingroup PkgDisassemblyPlanning2Ref
+The shadow of A along the direction d (directional peeling, \ref secDPPeeling): the points x from which
+the segment x + t d, 0 <= t <= L, meets A, i.e. A swept along -d by L (the Minkowski sum of A
+and the segment from 0 to -L d), as a polygon set: `path_shadow_2()` of the one move `along` = L d.
+With L d at least the box side in x or y, a point of the box outside the shadow leaves the box
+along d without touching the interior of A.
+*/
+template <class K>
+CGAL::Polygon_set_2<K> shadow_2(const CGAL::Polygon_2<K>& a, const typename K::Vector_2& along)
+{
+  return path_shadow_2(a, std::vector<typename K::Vector_2>{along});
 }
 
 /*!

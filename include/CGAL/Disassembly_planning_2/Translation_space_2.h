@@ -4,6 +4,7 @@
 #ifndef CGAL_DISASSEMBLY_PLANNING_2_TRANSLATION_SPACE_2_H
 #define CGAL_DISASSEMBLY_PLANNING_2_TRANSLATION_SPACE_2_H
 
+#include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
 
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -91,8 +93,10 @@ public:
   Builds the space of the translations of the piece with parts `piece` among the obstacles
   `obstacles` (both convex polygons, either orientation), for the box `box` (the region P leaves).
   \throws Separation_lower_bound_2::Invalid_input if a part or an obstacle is not a convex polygon of positive area, or the piece has no part.
+  \throws Time_limit_reached once `deadline` has passed (asked per sum inserted into the triangulation).
   */
-  Translation_space_2(const std::vector<Polygon_2>& piece, const std::vector<Polygon_2>& obstacles, const CGAL::Iso_rectangle_2<K>& box)
+  Translation_space_2(const std::vector<Polygon_2>& piece, const std::vector<Polygon_2>& obstacles, const CGAL::Iso_rectangle_2<K>& box,
+                      std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
   {
     CGAL::Cartesian_converter<K, EK> to_exact;
     if(piece.empty()) throw Separation_lower_bound_2::Invalid_input("the piece has no part");
@@ -126,7 +130,7 @@ public:
         CGAL::ch_graham_andrew(sums.begin(), sums.end(), std::back_inserter(hull));
         m_forbidden.push_back(std::move(hull));
       }
-    triangulate();
+    triangulate(deadline);
   }
 
   /// The forbidden sums O_j + (-P_i), counter-clockwise (the configuration-space obstacles).
@@ -236,12 +240,14 @@ private:
 
   // the sums' edges and the frame, constrained; every finite face free or forbidden (its
   // centroid in no sum's interior)
-  void triangulate()
+  void triangulate(std::chrono::steady_clock::time_point deadline)
   {
     const EP corners[4] = {EP(m_frame[0], m_frame[1]), EP(m_frame[2], m_frame[1]), EP(m_frame[2], m_frame[3]), EP(m_frame[0], m_frame[3])};
     for(int k = 0; k < 4; ++k) m_ct.insert_constraint(corners[k], corners[(k + 1) % 4]);
-    for(const Convex& c : m_forbidden)
+    for(const Convex& c : m_forbidden) {
+      internal::check_deadline(deadline, "translation space");
       for(std::size_t i = 0; i < c.size(); ++i) m_ct.insert_constraint(c[i], c[(i + 1) % c.size()]);
+    }
     // the sums in a grid of buckets over the frame, by their boxes
     m_grid = CGAL::Bbox_2(CGAL::to_double(m_frame[0]), CGAL::to_double(m_frame[1]), CGAL::to_double(m_frame[2]), CGAL::to_double(m_frame[3]));
     m_n = (std::max)(std::size_t(1), static_cast<std::size_t>(std::sqrt(static_cast<double>(m_forbidden.size()))));

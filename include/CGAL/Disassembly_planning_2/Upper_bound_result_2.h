@@ -48,17 +48,21 @@ How components are grouped into fewer pieces: `none` (the paper's Algorithm 1: o
 grid component), `paper` (the paper's Algorithm 2: grouped whole cells of the paper's grid,
 `grid_grouping_2()` with `Grid_grouping_rule::paper`, Algorithm 1 for what is left), `peel`
 (directional peeling first, then grouped grid cells with multi-step paths for what is left, then
-Algorithm 1), `best` (all three, the plan with the fewest pieces).
+Algorithm 1), `paths` (directional peeling, then path peeling (\ref secDPPathPeeling): big pieces
+along escape paths of several moves, then as `peel` for what is left), `best` (`none`, `paper`
+and `peel`, the plan with the fewest pieces; `paths` is not part of it yet, its search for paths
+takes minutes on outlines of a hundred vertices).
 */
-enum class Grouping { none, paper, peel, best };
+enum class Grouping { none, paper, peel, paths, best };
 
-/// The name of the enumerator: `"none"`, `"paper"`, `"peel"` or `"best"`.
+/// The name of the enumerator: `"none"`, `"paper"`, `"peel"`, `"paths"` or `"best"`.
 inline const char* to_string(Grouping g)
 {
   switch(g) {
     case Grouping::none: return "none";
     case Grouping::paper: return "paper";
     case Grouping::peel: return "peel";
+    case Grouping::paths: return "paths";
     default: return "best";
   }
 }
@@ -78,10 +82,13 @@ struct Upper_bound_options
   std::size_t max_components = 400000;  ///< refuse a finer grid (each component takes a few KB)
   std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)
   std::size_t max_grid_cells = 250000;  ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
+  std::size_t max_path_pieces = 1000;  ///< with `Grouping::paths`: at most this many pieces made by path peeling (the rest: as `peel`)
+  std::size_t path_probes = 64;        ///< with `Grouping::paths`: escape paths searched per round of probes (in the largest convex cells of what is left)
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
   /*!
   The end of the whole computation, verification included. Every stage looks at the clock: the
-  grid plan (between its stages and per convex polygon), the peeling (per peel), the grouped
+  grid plan (between its stages and per convex polygon), the peeling (per peel), the path peeling
+  (per candidate evaluated and per sum of a probe's translation space), the grouped
   cells (per round), the merging (per piece) and the verification (`verify_plan_2()`, per part
   and per move). The rounds of grouped cells and the merges simply end at it (the plan made so
   far is valid; `Upper_bound_2::truncated`). With `Grouping::best`, the other groupings run
@@ -126,10 +133,11 @@ struct Upper_bound_2
   std::vector<std::size_t> component_polygon;  ///< per component (plan piece `first_component` + k): the convex polygon it was cut from
   std::vector<Grid_cell_2> component_cell;     ///< per component: its grid cell
   std::size_t components_in_squares = 0;       ///< components inside their polygon's transit square (moved first; 0 with grouped cells)
-  Grouping grouping = Grouping::none;          ///< how the plan was made (`none`, `paper` or `peel`)
+  Grouping grouping = Grouping::none;          ///< how the plan was made (`none`, `paper`, `peel` or `paths`)
   std::vector<typename K::Vector_2> peels;     ///< the directions of the peels, in order
   std::vector<std::size_t> peel_region_counts; ///< per peel: its connected regions (pieces)
   std::size_t peel_regions = 0;                ///< pieces made by peeling (connected regions)
+  std::size_t path_regions = 0;                ///< pieces made by path peeling (`Grouping::paths`), each one connected region
   typename K::FT cell_width = 0;               ///< the width of the grouped grid cells (0: no grid grouping)
   std::vector<Grid_round_2> grid_rounds;       ///< the rounds of `grid_grouping_2()` kept
   std::size_t grid_groups = 0;                 ///< pieces made of grouped grid cells
@@ -148,6 +156,7 @@ struct Upper_bound_2
   struct Timings
   {
     double peeling = 0;         ///< directional peeling
+    double path_peeling = 0;    ///< path peeling (`Grouping::paths`)
     double grouping = 0;        ///< grouped grid cells
     double merging = 0;         ///< `merge_pieces_2()`
     double decomposition = 0;   ///< `convex_decomposition_2()`
@@ -170,7 +179,7 @@ struct Upper_bound_2
   /// the grid components (pieces of the plan from `first_component` on)
   std::size_t components() const { return component_cell.size(); }
   /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
-  std::size_t pieces() const { return peel_regions + grid_groups + components() - merged_regions; }
+  std::size_t pieces() const { return peel_regions + path_regions + grid_groups + components() - merged_regions; }
   std::size_t moves() const { return plan.moves.size(); } ///< the moves of the plan
 };
 

@@ -118,8 +118,8 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     const auto now = std::chrono::steady_clock::now();
     grouped.deadline = options.deadline <= now ? now : now + (options.deadline - now) / 2;
   }
-  for(Grouping g : {Grouping::paper, Grouping::peel})
-    if(options.grouping == g || options.grouping == Grouping::best) {
+  for(Grouping g : {Grouping::paper, Grouping::peel, Grouping::paths})
+    if(options.grouping == g || (options.grouping == Grouping::best && g != Grouping::paths)) { // (`best` leaves `paths` out, see `Grouping`)
       if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= grouped.deadline) {
         skipped.push_back(g);
         continue;

@@ -11,6 +11,7 @@
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Grid_plan_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Path_plan_2.h>
 #include <CGAL/Disassembly_planning_2/planning_box_2.h>
 #include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
 
@@ -34,7 +35,7 @@ namespace internal {
 template <class K>
 struct Stage_state
 {
-  std::size_t pieces = 0, moves = 0, peels = 0, peel_regions = 0;
+  std::size_t pieces = 0, moves = 0, peels = 0, peel_regions = 0, path_regions = 0;
   std::vector<CGAL::Polygon_with_holes_2<K>> left;
 };
 
@@ -62,7 +63,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
   }
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
-  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, {pair.divisible()}}};
+  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, 0, {pair.divisible()}}};
   while(!remaining.is_empty()) {
     std::size_t best = ds.size();
     Peel_2<K> chosen;
@@ -98,7 +99,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     remaining.intersection(shadows[best]);
     std::vector<CGAL::Polygon_with_holes_2<K>> left;
     remaining.polygons_with_holes(std::back_inserter(left));
-    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, std::move(left)});
+    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, 0, std::move(left)});
   }
   return steps;
 }
@@ -195,7 +196,7 @@ std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vecto
   return {};
 }
 
-// the plan without grouping (`none` null), or grouped (`paper`, `peel`; `none`: the plan
+// the plan without grouping (`none` null), or grouped (`paper`, `peel`, `paths`; `none`: the plan
 // without grouping, whose components are the budget of the grid plans after peeling); not
 // verified yet. `problem` tells why there is no plan (the grid too fine for the options' limits):
 // then the plan returned is incomplete.
@@ -219,9 +220,16 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
   } else {
     const auto t = Clock::now();
     std::vector<std::pair<std::vector<PWH>, typename K::Vector_2>> cleared;
-    const std::vector<Stage_state<K>> states =
+    std::vector<Stage_state<K>> states =
       peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out, &cleared, options.deadline);
     out.timings.peeling = since(t);
+    if(mode == Grouping::paths && !states.back().left.empty()) {
+      // pieces along escape paths for what the straight peels leave, as one more stage
+      const auto tp = Clock::now();
+      std::vector<PWH> left = path_peel_plan(pair.atomic(), states.back().left, options.max_path_pieces, options.path_probes, 3, options.deadline, out);
+      out.timings.path_peeling = since(tp);
+      states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, std::move(left)});
+    }
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
     // ones undone), down to none
@@ -237,6 +245,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       out.peels.resize(st.peels);
       out.peel_region_counts.resize(st.peels);
       out.peel_regions = st.peel_regions;
+      out.path_regions = st.path_regions;
       out.first_component = out.plan.pieces.size();
       problem = st.left.empty() ? std::string() : grid_plan(pair.atomic(), st.left, k == 0 ? options : limited, out);
       if(problem.empty()) break;
@@ -244,7 +253,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     if(!problem.empty()) return out; // too fine even without peels
     // after all the peels: grouped cells with multi-step paths (into the cleared space, then
     // on as what cleared it), on the single grid of what is left; kept if fewer pieces
-    if(out.peels.size() == peeled.peels.size()) {
+    if(out.peels.size() == peeled.peels.size() && out.path_regions == peeled.path_regions) {
       const std::vector<PWH>& left = states.back().left;
       if(!left.empty() && out.components() > 1) {
         Upper_bound_2<K> grouped = peeled;

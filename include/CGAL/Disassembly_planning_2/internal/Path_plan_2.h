@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_PATH_PLAN_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_PATH_PLAN_2_H
+
+// The path stage of upper_bound_2() with Grouping::paths: big pieces leave along escape paths.
+
+#include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Path_peeling_2.h>
+#include <CGAL/Disassembly_planning_2/Translation_space_2.h>
+#include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/ch_graham_andrew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <iterator>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+namespace internal {
+
+// A candidate path, with A's shadow along it and, once evaluated (not `stale`), the largest
+// piece found that can follow it now (none: blocked) and the box its regions and their sweeps
+// reach (a piece leaving elsewhere changes nothing of that)
+template <class K>
+struct Path_candidate
+{
+  std::vector<typename K::Vector_2> moves;
+  CGAL::Polygon_set_2<K> shadow;
+  bool stale = true;
+  bool dead = false; // nothing of what is left follows it
+  std::optional<CGAL::Polygon_with_holes_2<K>> piece;
+  typename K::FT area = 0;
+  CGAL::Bbox_2 reach;
+};
+
+// exact polygons in a std::set: lexicographic on their vertices
+template <class K>
+struct Polygon_less
+{
+  bool operator()(const std::vector<typename K::Point_2>& a, const std::vector<typename K::Point_2>& b) const
+  {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                        [](const typename K::Point_2& p, const typename K::Point_2& q) { return CGAL::compare_xy(p, q) == CGAL::SMALLER; });
+  }
+};
+
+// Candidate paths for `left`: in each of its full convex cells not in `probed` (the largest
+// first, at most `max_probes`; added to `probed`), the escape path among A alone of a probe: the
+// cell (of more than 8 vertices: the convex hull of its extreme vertices in x and y), or, where
+// that finds no way out, that shrunk about its vertex centroid by 1/2, 1/4 or 1/8
+template <class K>
+std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
+                                           const std::vector<CGAL::Polygon_with_holes_2<K>>& left, const CGAL::Iso_rectangle_2<K>& box,
+                                           std::size_t max_probes, std::set<std::vector<typename K::Point_2>, Polygon_less<K>>& probed,
+                                           std::chrono::steady_clock::time_point deadline)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, left, box);
+  std::vector<std::pair<FT, std::size_t>> cells;
+  for(std::size_t c = 0; c < dec.cells.size(); ++c)
+    if(dec.cells[c].full && probed.insert({dec.cells[c].polygon.vertices_begin(), dec.cells[c].polygon.vertices_end()}).second)
+      cells.push_back({CGAL::abs(dec.cells[c].polygon.area()), c});
+  std::stable_sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  if(cells.size() > max_probes) cells.resize(max_probes);
+  std::vector<Path_candidate<K>> out;
+  for(const auto& cell : cells) {
+    // a cell of many vertices stands in for by the hull of its extreme vertices in x and y (in
+    // the cell; the sums of a probe with A's parts grow with its vertices)
+    CGAL::Polygon_2<K> p = dec.cells[cell.second].polygon;
+    if(p.size() > 8) {
+      std::vector<Point> extreme{*p.left_vertex(), *p.bottom_vertex(), *p.right_vertex(), *p.top_vertex()}, hull;
+      CGAL::ch_graham_andrew(extreme.begin(), extreme.end(), std::back_inserter(hull));
+      if(hull.size() < 3) continue;
+      p = CGAL::Polygon_2<K>(hull.begin(), hull.end());
+    }
+    FT sx = 0, sy = 0;
+    for(const Point& q : p.vertices()) {
+      sx += q.x();
+      sy += q.y();
+    }
+    const Point c(sx / FT(static_cast<int>(p.size())), sy / FT(static_cast<int>(p.size())));
+    FT f = 1;
+    for(int k = 0; k < 4; ++k, f /= 2) {
+      check_deadline(deadline, "path peeling (the probes' escape paths)");
+      CGAL::Polygon_2<K> probe;
+      for(const Point& q : p.vertices()) probe.push_back(c + (q - c) * f);
+      const auto path = Translation_space_2<K>({probe}, atomic_parts, box, deadline).escape_path();
+      if(!path) continue;
+      const std::vector<typename K::Vector_2> moves = Translation_space_2<K>::moves_of(*path);
+      if(moves.empty()) break;
+      Path_candidate<K> cand;
+      cand.moves = lengthened_path_2(moves, box);
+      cand.shadow = path_shadow_2(atomic, cand.moves);
+      out.push_back(std::move(cand));
+      break;
+    }
+  }
+  return out;
+}
+
+// The largest part of `region` (a region of `remaining` that follows `moves` among A) that can
+// follow the path now, with the rest of `remaining` still in place: the region minus the
+// shadows along the path of the triangles of the rest in its way, its largest connected part,
+// again while something is in its way (at most `rounds` times; a part's sweep lies in the
+// region's, so only material in the region's way can be in its way). None when nothing larger
+// than `at_least` is left.
+template <class K>
+std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_with_holes_2<K>& region,
+                                                       const std::vector<typename K::Vector_2>& moves, const typename K::FT& at_least,
+                                                       int rounds = 4)
+{
+  typedef CGAL::Polygon_with_holes_2<K> PWH;
+  typedef typename K::Vector_2 Vector;
+  PWH piece = region;
+  for(int round = 0; round <= rounds; ++round) {
+    CGAL::Polygon_set_2<K> others = remaining;
+    others.difference(piece);
+    std::vector<PWH> rest;
+    others.polygons_with_holes(std::back_inserter(rest));
+    std::vector<CGAL::Polygon_2<K>> in_the_way;
+    for(const PWH& o : rest)
+      for(auto& t : triangles_of(o)) in_the_way.push_back(std::move(t));
+    const std::vector<std::size_t> blockers = path_blockers(triangles_of(piece), moves, in_the_way);
+    if(blockers.empty()) return piece;
+    if(round == rounds) break;
+    // the points of the piece whose path meets a blocker: the blockers swept backwards along the path
+    std::vector<CGAL::Polygon_2<K>> shadows;
+    for(std::size_t b : blockers) {
+      Convex<K> at(in_the_way[b].vertices_begin(), in_the_way[b].vertices_end());
+      for(const Vector& m : moves) {
+        const Convex<K> s = swept_hull<K>(at, -m);
+        shadows.push_back(CGAL::Polygon_2<K>(s.begin(), s.end()));
+        for(auto& q : at) q = q - m;
+      }
+    }
+    CGAL::Polygon_set_2<K> cut(piece);
+    CGAL::Polygon_set_2<K> shadow;
+    shadow.join(shadows.begin(), shadows.end());
+    cut.difference(shadow);
+    std::vector<PWH> parts;
+    cut.polygons_with_holes(std::back_inserter(parts));
+    std::optional<PWH> largest;
+    typename K::FT largest_area = at_least;
+    for(PWH& p : parts) {
+      const typename K::FT a = area_of(p);
+      if(a > largest_area) {
+        largest_area = a;
+        largest = std::move(p);
+      }
+    }
+    if(!largest) break;
+    piece = std::move(*largest);
+  }
+  return std::nullopt;
+}
+
+// Evaluates `cand` for what is left (`remaining`): its largest piece that can go now among the
+// first `max_regions` regions of its path peel, and the box they reach.
+template <class K>
+void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, std::size_t max_regions)
+{
+  cand.stale = false;
+  cand.piece.reset();
+  cand.area = 0;
+  cand.reach = CGAL::Bbox_2();
+  const Path_peel_2<K> peel = path_peel_2(remaining, cand.shadow, cand.moves);
+  cand.dead = peel.regions.empty();
+  for(std::size_t r = 0; r < peel.regions.size() && r < max_regions && peel.areas[r] > cand.area; ++r) {
+    CGAL::Bbox_2 b = peel.regions[r].outer_boundary().bbox();
+    typename K::Vector_2 at = CGAL::NULL_VECTOR;
+    for(const auto& m : cand.moves) {
+      at = at + m;
+      const double dx = CGAL::to_double(at.x()), dy = CGAL::to_double(at.y());
+      // (rounded: widened by a unit in the last place and more, to contain the exact box)
+      const CGAL::Bbox_2 moved(b.xmin() + dx, b.ymin() + dy, b.xmax() + dx, b.ymax() + dy);
+      cand.reach += moved;
+    }
+    cand.reach += b;
+    std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining, peel.regions[r], cand.moves, cand.area);
+    if(!piece) continue;
+    cand.area = area_of(*piece);
+    cand.piece = std::move(piece);
+  }
+  const double e = 1e-9 * (1 + (CGAL::max)((CGAL::max)(std::abs(cand.reach.xmin()), std::abs(cand.reach.xmax())),
+                                           (CGAL::max)(std::abs(cand.reach.ymin()), std::abs(cand.reach.ymax()))));
+  cand.reach = CGAL::Bbox_2(cand.reach.xmin() - e, cand.reach.ymin() - e, cand.reach.xmax() + e, cand.reach.ymax() + e);
+}
+
+// Path peeling, greedy (\ref secDPPathPeeling): while some region of what is left follows a
+// candidate path with nothing in its way, the largest such piece leaves along it, appended to
+// `out.plan` (its moves: the path). The candidates: the escape paths of probes in the convex
+// cells of what is left (`probe_paths()`), more of them (in cells not probed yet) when none
+// moves anything. A candidate is evaluated again only where a piece left within its reach.
+// Ends after `max_pieces` pieces, or when fresh probes move nothing. Returns what is left of
+// `material`. Throws Time_limit_reached once `deadline` has passed.
+template <class K>
+std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<K>& atomic,
+                                                          const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
+                                                          std::size_t max_pieces, std::size_t max_probes, std::size_t max_regions,
+                                                          std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out)
+{
+  typedef CGAL::Polygon_with_holes_2<K> PWH;
+  const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
+  const std::vector<CGAL::Polygon_2<K>> atomic_parts = convex_parts_2(atomic);
+  CGAL::Polygon_set_2<K> remaining;
+  remaining.join(material.begin(), material.end());
+  auto left = [&]() {
+    std::vector<PWH> l;
+    remaining.polygons_with_holes(std::back_inserter(l));
+    return l;
+  };
+  std::vector<Path_candidate<K>> cands;
+  std::set<std::vector<typename K::Point_2>, Polygon_less<K>> probed;
+  bool fresh = false; // probes searched since the last piece
+  std::size_t made = 0;
+  while(made < max_pieces && !remaining.is_empty()) {
+    for(auto& c : cands)
+      if(c.stale) {
+        check_deadline(deadline, "path peeling");
+        evaluate(c, remaining, max_regions);
+      }
+    cands.erase(std::remove_if(cands.begin(), cands.end(), [](const Path_candidate<K>& c) { return c.dead; }), cands.end());
+    std::size_t best = cands.size();
+    for(std::size_t i = 0; i < cands.size(); ++i)
+      if(cands[i].piece && (best == cands.size() || cands[i].area > cands[best].area)) best = i;
+    if(best == cands.size()) {
+      // nothing can go: probes in the cells not probed yet
+      if(fresh) break;
+      check_deadline(deadline, "path peeling (the probes' escape paths)");
+      for(auto& c : probe_paths(atomic, atomic_parts, left(), box, max_probes, probed, deadline)) cands.push_back(std::move(c));
+      fresh = true;
+      continue;
+    }
+    const PWH piece_region = *cands[best].piece;
+    Piece_2<K> piece{out.plan.pieces.size(), triangles_of(piece_region)};
+    for(const auto& m : cands[best].moves) out.plan.moves.push_back({piece.id, m});
+    out.plan.pieces.push_back(std::move(piece));
+    ++out.path_regions;
+    ++made;
+    fresh = false;
+    remaining.difference(piece_region);
+    const CGAL::Bbox_2 gone = piece_region.outer_boundary().bbox();
+    for(auto& c : cands)
+      if(CGAL::do_overlap(c.reach, gone)) c.stale = true;
+    cands[best].stale = true;
+  }
+  return left();
+}
+
+} // namespace internal
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_PATH_PLAN_2_H
