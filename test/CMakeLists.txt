@@ -196,7 +196,7 @@ divsep_cli_test(upper_bound_peel 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-
   "-DEXPECT_FILES=${OUT}/peel.json" -- upper-bound ${DIVSEP_DATA_DIR}/dumbbell.wkt --grouping peel --json ${OUT}/peel.json)
 divsep_cli_test(verify_peeled 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/dumbbell.wkt ${OUT}/peel.json)
 set_tests_properties(cli_verify_peeled PROPERTIES DEPENDS cli_upper_bound_peel)
-divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-9]+ .in [0-9]+ peels.* path peeling [0-9]+, grid components [0-9]+.*grouping: paths .pieces: none [0-9]+ paths [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
+divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-9]+ .in [0-9]+ peels.* path peeling [0-9]+, grid components [0-9]+.*grouping: paths .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
   "-DEXPECT_FILES=${OUT}/paths.json" -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --json ${OUT}/paths.json)
 divsep_cli_test(verify_paths 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/mammoth.wkt ${OUT}/paths.json)
 set_tests_properties(cli_verify_paths PROPERTIES DEPENDS cli_upper_bound_paths)

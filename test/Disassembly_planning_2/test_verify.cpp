@@ -1330,7 +1330,12 @@ TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shap
     INFO(name);
     const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
     const auto paths = checked_grouped(pair, DP::Grouping::paths);
-    CHECK(paths.grouping == DP::Grouping::paths);
+    // the peel plan made too, the fewer pieces kept (peel on a tie)
+    REQUIRE(paths.tried.size() == 3);
+    CHECK(paths.tried[1].first == DP::Grouping::peel);
+    CHECK(paths.tried[2].first == DP::Grouping::paths);
+    CHECK(paths.pieces() == (std::min)(paths.tried[1].second, paths.tried[2].second));
+    CHECK(paths.grouping == (paths.tried[2].second < paths.tried[1].second ? DP::Grouping::paths : DP::Grouping::peel));
     // best leaves paths out
     const auto best = checked_grouped(pair, DP::Grouping::best);
     for(const auto& t : best.tried) CHECK(t.first != DP::Grouping::paths);

@@ -49,7 +49,8 @@ grid component), `paper` (the paper's Algorithm 2: grouped whole cells of the pa
 `grid_grouping_2()` with `Grid_grouping_rule::paper`, Algorithm 1 for what is left), `peel`
 (directional peeling first, then grouped grid cells with multi-step paths for what is left, then
 Algorithm 1), `paths` (directional peeling, then path peeling (\ref secDPPathPeeling): big pieces
-along escape paths of several moves, then as `peel` for what is left), `best` (`none`, `paper`
+along escape paths of several moves, then as `peel` for what is left; the `peel` plan is made too
+and the one with fewer pieces kept, `peel` on a tie), `best` (`none`, `paper`
 and `peel`, the plan with the fewest pieces; `paths` is not part of it yet, its search for paths
 takes minutes on outlines of a hundred vertices).
 */

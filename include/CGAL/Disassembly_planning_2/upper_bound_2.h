@@ -118,8 +118,11 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     const auto now = std::chrono::steady_clock::now();
     grouped.deadline = options.deadline <= now ? now : now + (options.deadline - now) / 2;
   }
+  // (`best` leaves `paths` out; `paths` makes the `peel` plan too, see `Grouping`)
   for(Grouping g : {Grouping::paper, Grouping::peel, Grouping::paths})
-    if(options.grouping == g || (options.grouping == Grouping::best && g != Grouping::paths)) { // (`best` leaves `paths` out, see `Grouping`)
+    if(options.grouping == g || (options.grouping == Grouping::best && g != Grouping::paths) ||
+       (options.grouping == Grouping::paths && g == Grouping::peel)) {
+      const bool needed = options.grouping == g && plans.empty(); // no other plan to fall back on
       if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= grouped.deadline) {
         skipped.push_back(g);
         continue;
@@ -128,12 +131,12 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
       try {
         plan = internal::plan_with(pair, grouped, g, &none, problem);
       } catch(const Time_limit_reached&) {
-        if(options.grouping != Grouping::best) throw;
+        if(needed) throw;
         skipped.push_back(g);
         continue;
       }
       if(!problem.empty()) {
-        if(options.grouping != Grouping::best) throw std::length_error(problem); // the paper's single grid too fine
+        if(needed) throw std::length_error(problem); // the paper's single grid too fine
         continue;
       }
       internal::merged(plan, grouped);
