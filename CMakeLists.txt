@@ -28,6 +28,7 @@ endif()
 # CGAL 5.5 is header-only; CGAL::CGAL brings GMP/MPFR and -frounding-math.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
+find_package(Threads REQUIRED) # the line walk runs on std::thread
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -39,7 +40,7 @@ target_include_directories(divsep INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(divsep INTERFACE cxx_std_17)
-target_link_libraries(divsep INTERFACE CGAL::CGAL)
+target_link_libraries(divsep INTERFACE CGAL::CGAL Threads::Threads)
 # GLPK (through CGAL's GLPK_mixed_integer_program_traits) solves the LP whose dual certifies
 # the LP lower bound; without it that bound is simply not offered.
 find_package(GLPK QUIET)

@@ -263,3 +263,10 @@ foreach(shape cavity dumbbell four_notch spiral mammoth)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_deterministic.cmake)
   endforeach()
 endforeach()
+# the line walk on threads: the same JSON, every maximal set included, with one thread and with three
+foreach(shape cavity spiral mammoth real/dolphin real/snail real/camel real/canada_mainland)
+  string(REPLACE "/" "_" name ${shape})
+  add_test(NAME cli_threads_lower-bound_${name} COMMAND ${CMAKE_COMMAND}
+    "-DCOMMAND=${DIVSEP}@@lower-bound@@${DIVSEP_DATA_DIR}/${shape}.wkt@@--all-sets" -DEXTRA_1=--threads@@1 -DEXTRA_2=--threads@@3
+    -DJSON=${OUT}/threads_${name}.json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_deterministic.cmake)
+endforeach()

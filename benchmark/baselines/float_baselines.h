@@ -128,7 +128,7 @@ SLB::Maximal_family_2<KF> float_pairwise(const std::vector<SLB::Contact_point_2<
     for(const auto& c : points) float_rotations_about(contacts, c, form, f);
     if(points.empty())
       for(const auto& x : SLB::normal_constraints(contacts)) float_rotations_about(contacts, x.point, form, f);
-    SLB::internal::for_each_translation_candidate(contacts, f);
+    SLB::internal::for_each_translation_candidate_from_scratch(contacts, f);
   });
 }
 
@@ -148,7 +148,7 @@ SLB::Maximal_family_2<KF> float_triangulated(const std::vector<SLB::Contact_poin
     }
     if(faces == 0) // fewer than three points, or all collinear: the points themselves
       for(const auto& p : points) float_rotations_about(contacts, typename KF::Point_2(p.x(), p.y()), form, f);
-    SLB::internal::for_each_translation_candidate(contacts, f);
+    SLB::internal::for_each_translation_candidate_from_scratch(contacts, f);
   });
 }
 

@@ -22,6 +22,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 typedef CGAL::Exact_predicates_exact_constructions_kernel K;
@@ -77,6 +78,30 @@ void check_walk_against_pairwise(const Pair& pair, SLB::Vertex_model model, std:
   if(lines.local_test_is_complete()) CHECK(local.candidates == local.sets.size()); // one candidate per maximal set
   for(std::size_t i = 0; i < local.sets.size(); ++i)
     for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(local.sets[i][c] == SLB::is_feasible(contacts[c], local.motions[i]));
+  // on threads: the same candidates, in the same order, with the same sets
+  for(bool maximal_only : {false, true}) {
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, int, SLB::Bitset>> sequence[2];
+    for(int run = 0; run < 2; ++run) {
+      lines.set_threads(run == 0 ? 1 : 3);
+      lines.for_each_keyed_candidate([&](const Candidate& c, const SLB::Bitset& b) { sequence[run].emplace_back(c.line, c.other, c.sign, b); }, maximal_only);
+      CHECK(!lines.stopped());
+    }
+    CHECK(sequence[0] == sequence[1]);
+    CHECK(!sequence[0].empty());
+  }
+  lines.set_threads(0);
+  // the translations by the angular sweep: the same motions in the same order, each set equal to
+  // the one evaluated from scratch with the reference predicate
+  std::vector<std::pair<SLB::Motion_2<K>, SLB::Bitset>> swept, scratch;
+  SLB::internal::for_each_translation_candidate(contacts, [&](const SLB::Motion_2<K>& m, const SLB::Bitset& b) { swept.emplace_back(m, b); });
+  SLB::internal::for_each_translation_candidate_from_scratch(contacts, [&](const SLB::Motion_2<K>& m, const SLB::Bitset& b) { scratch.emplace_back(m, b); });
+  REQUIRE(swept.size() == scratch.size());
+  CHECK(swept.size() >= 2);
+  for(std::size_t i = 0; i < swept.size(); ++i) {
+    REQUIRE(!swept[i].first.is_rotation());
+    CHECK(swept[i].first.direction == scratch[i].first.direction);
+    CHECK(swept[i].second == scratch[i].second);
+  }
   // every set is exactly the feasible set of its motion
   for(std::size_t i = 0; i < walk.sets.size(); ++i)
     for(std::size_t c = 0; c < contacts.size(); ++c) REQUIRE(walk.sets[i][c] == SLB::is_feasible(contacts[c], walk.motions[i]));

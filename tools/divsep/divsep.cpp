@@ -337,6 +337,7 @@ int command_lower_bound(const std::vector<std::string>& args)
                                                               "(nothing proven: exit 4), the cover gets 60% of what is left, then the best proven bound")
     ("max-memory", po::value<double>(), "MiB of resident memory for the candidate phase; beyond, the run stops (exit 4)")
     ("quiet,q", "no progress line on stderr (shown only when stderr is a terminal)")
+    ("threads", po::value<std::size_t>()->default_value(0), "threads of the line walk (engine lines); 0: one per core. The output is the same for any number")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
     ("no-reduction", "solve the cover as it is, without leaving out dominated contacts and sets first")
     ("check", po::value<std::string>()->default_value("auto"), "certificate check: full (every membership of every maximal set) | bound "
@@ -365,6 +366,8 @@ int command_lower_bound(const std::vector<std::string>& args)
   o.cover.time_limit_seconds = vm["time-limit"].as<double>();
   o.cover.always_lp = vm.count("with-lp") > 0;
   o.cover.reduce = vm.count("no-reduction") == 0;
+  o.threads = vm["threads"].as<std::size_t>();
+  if(o.threads > 1024) throw Usage_error("--threads must be at most 1024");
   const std::string engine = vm.count("engine") ? vm["engine"].as<std::string>() : (method == "graphical" ? "lines" : "cones");
   const auto named = std::find_if(std::begin(engine_words), std::end(engine_words), [&](const auto& w) { return engine == w.first; });
   if(named == std::end(engine_words)) throw Usage_error("--engine must be lines, arrangement, cones or pairs, not '" + engine + "'");

@@ -13,14 +13,19 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <iterator>
 #include <map>
+#include <mutex>
 #include <numeric>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -66,8 +71,8 @@ public:
     }
     m_lines = lines.size();
     m_line_rank.assign(m_constraints.size(), 0);
-    for(std::size_t k = 0, r = 0; k < m_constraints.size(); ++k)
-      if(m_rep[k] == k) m_line_rank[k] = r++;
+    for(std::size_t k = 0; k < m_constraints.size(); ++k)
+      if(m_rep[k] == k) { m_line_rank[k] = m_line_list.size(); m_line_list.push_back(k); }
     for(std::size_t k = 0; k < m_constraints.size() && !m_any_crossing; ++k)
       m_any_crossing = CGAL::orientation(m_constraints[0].normal, m_constraints[k].normal) != CGAL::COLLINEAR;
     for(const auto& c : contacts) m_convex_contacts = m_convex_contacts || c.kind == Contact_kind::convex;
@@ -90,6 +95,11 @@ public:
   /// Called before each line with the fraction of the walk done (in [0, 1], over all the walk's
   /// passes); returning false stops the walk as the deadline does (a memory limit, a user's abort).
   void set_monitor(std::function<bool(double)> monitor) { m_monitor = std::move(monitor); }
+  /// Threads of the walk (0, the default: `std::thread::hardware_concurrency()`). The lines are
+  /// walked in parallel and the results merged in line order: the candidates reported, their order
+  /// and their sets are the same for every number of threads. The monitor is called from the
+  /// calling thread only.
+  void set_threads(std::size_t threads) { m_threads = threads; }
   /// True when the last walk was stopped by the deadline or the monitor: its candidates are incomplete.
   bool stopped() const { return m_stopped; }
   /// Vertices reported by the last `for_each_candidate()`.
@@ -164,6 +174,7 @@ public:
     m_stopped = false;
     m_pass = 0;
     m_passes = (maximal_only && local_test_applies()) ? 2 : 1;
+    m_window = 4 * worker_threads();
     m_extra.clear();
     std::vector<Bitset> extra_sets;
     auto collect = [&](const Motion_2<K>& m, const Bitset& b) { m_extra.push_back(m); extra_sets.push_back(b); };
@@ -184,83 +195,99 @@ public:
         f(static_cast<const Candidate&>(c), extra_sets[e]);
       }
     };
-    auto report_vertex = [&](std::size_t k, std::uint64_t key, const internal::Feasibility_state<K>& state, const char* skip) {
-      Candidate c;
-      c.line = static_cast<std::uint32_t>(k);
-      c.other = static_cast<std::uint32_t>((key >> 1) & 0xffffffffu);
-      c.sign = 1;
-      if(!skip || !skip[0]) f(static_cast<const Candidate&>(c), state.ccw());
-      c.sign = -1;
-      if(!skip || !skip[1]) f(static_cast<const Candidate&>(c), state.cw());
+    // the vertices of a line, reported to f in line order whatever thread walked them
+    auto report_vertices = [&](const std::vector<char>* skip) {
+      std::vector<Line_report> reports(m_window);
+      run_lines([&](std::size_t i, Line_scratch& scratch, bool direct) {
+        Line_report& out = reports[i % m_window];
+        out.clear();
+        walk_line(m_line_list[i], scratch, [&](std::size_t k, std::uint64_t key, bool first_line, const internal::Feasibility_state<K>& state) {
+          if(!first_line) return; // a vertex is reported from the first of its lines only
+          ++out.vertices;
+          Candidate c;
+          c.line = static_cast<std::uint32_t>(k);
+          c.other = static_cast<std::uint32_t>((key >> 1) & 0xffffffffu);
+          const char* skipped = skip ? skip->data() + node_of(key) : nullptr;
+          for(int s = 0; s < 2; ++s) {
+            if(skipped && skipped[s]) continue;
+            c.sign = s == 0 ? 1 : -1;
+            if(direct) f(static_cast<const Candidate&>(c), s == 0 ? state.ccw() : state.cw());
+            else out.add(c, s == 0 ? state.ccw() : state.cw());
+          }
+        }, [](std::size_t, const internal::Feasibility_state<K>&) {});
+      }, [&](std::size_t i) {
+        Line_report& in = reports[i % m_window];
+        m_vertices += in.vertices;
+        for(std::size_t r = 0; r < in.size; ++r) f(static_cast<const Candidate&>(in.candidates[r]), in.sets[r]);
+      });
     };
     if(!maximal_only || !local_test_applies()) {
-      walk_lines([&](std::size_t k, std::uint64_t key, bool first_line, const internal::Feasibility_state<K>& state) {
-        if(!first_line) return; // a vertex is reported from the first of its lines only
-        ++m_vertices;
-        report_vertex(k, key, state, nullptr);
-      }, [](std::size_t) {});
+      report_vertices(nullptr);
       if(!m_stopped) report_extras(nullptr);
       return;
     }
-    // nodes: the extras, then sense s at the vertex whose two lowest lines have ranks a < b as node
-    // extras + 2 (pair number of (a, b)) + s (pairs that are no vertex stay unused)
-    const std::size_t extras = m_extra.size();
-    const std::size_t L = m_lines;
-    auto node_of = [&](std::uint64_t key) {
-      const std::size_t a = m_line_rank[static_cast<std::size_t>(key >> 33)];
-      const std::size_t b = m_line_rank[static_cast<std::size_t>((key >> 1) & 0xffffffffu)];
-      return extras + 2 * (a * L - a * (a + 1) / 2 + (b - a - 1));
-    };
-    internal::Dominance_closure closure(extras + L * (L - 1));
     // the translations along the tangent of every line's normal, and opposite translations
     std::map<typename K::Direction_2, std::size_t> translation;
-    for(std::size_t e = first_translation; e < extras; ++e) translation.emplace(typename K::Direction_2(m_extra[e].direction), e);
-    auto tangent_translation = [&](std::size_t k, int s) {
-      const auto& n = m_constraints[k].normal;
-      return translation.find(typename K::Direction_2(typename K::Vector_2(-s * n.y(), s * n.x())))->second;
-    };
+    for(std::size_t e = first_translation; e < m_extra.size(); ++e) translation.emplace(typename K::Direction_2(m_extra[e].direction), e);
+    // per line (by rank): the translations along +- its normal's tangent, found here as the
+    // threads must not evaluate the kernel's (lazy) objects
+    std::vector<std::array<std::size_t, 2>> tangent_translation(m_lines);
+    for(std::size_t r = 0; r < m_lines; ++r) {
+      const auto& n = m_constraints[m_line_list[r]].normal;
+      for(int s : {0, 1}) {
+        const int t = s == 0 ? 1 : -1;
+        tangent_translation[r][s] = translation.find(typename K::Direction_2(typename K::Vector_2(-t * n.y(), t * n.x())))->second;
+      }
+    }
+    const std::size_t threads = worker_threads();
+    std::vector<internal::Dominance_closure> closures;
+    closures.reserve(threads);
+    for(std::size_t w = 0; w < threads; ++w) closures.emplace_back(nodes());
     for(const auto& t : translation) {
       const std::size_t o = translation.find(-t.first)->second;
-      closure.compare(t.second, extra_sets[t.second], o, extra_sets[o]);
+      closures[0].compare(t.second, extra_sets[t.second], o, extra_sets[o]);
     }
-    // neighbours along each line: the vertices' sets in order, the ends' sets kept for the translations
-    Bitset previous[2], first_set[2];
-    std::size_t previous_node = 0, first_node = 0;
-    bool on_line = false;
-    walk_lines([&](std::size_t, std::uint64_t key, bool, const internal::Feasibility_state<K>& state) {
-      const std::size_t v = node_of(key);
-      const Bitset* here[2] = {&state.ccw(), &state.cw()};
-      closure.compare(v, *here[0], v + 1, *here[1]);
-      for(int s = 0; s < 2; ++s) {
-        if(on_line) closure.compare(previous_node + s, previous[s], v + s, *here[s]);
-        else first_set[s] = *here[s];
-        previous[s] = *here[s];
-      }
-      if(!on_line) first_node = v;
-      previous_node = v;
-      on_line = true;
-    }, [&](std::size_t line) {
-      // where the line leaves the plane: its ends, either sense, meet the tangent translations and
-      // each other (the other sense comes back from the opposite end)
-      for(int t : {1, -1}) {
-        const std::size_t e = tangent_translation(line, t);
-        for(int s = 0; s < 2; ++s) {
-          closure.compare(first_node + s, first_set[s], e, extra_sets[e]);
-          closure.compare(previous_node + s, previous[s], e, extra_sets[e]);
+    // neighbours along each line: consecutive vertices compared through the points that changed
+    // between them, the two senses at a vertex through the counts of one-sense points; the first
+    // vertex's sets kept for the translations at the line's ends
+    run_lines([&](std::size_t i, Line_scratch& scratch, bool) {
+      internal::Dominance_closure& closure = closures[scratch.worker];
+      Bitset* first_set = scratch.first_set;
+      std::size_t previous_node = 0, first_node = 0;
+      bool on_line = false;
+      walk_line(m_line_list[i], scratch, [&](std::size_t, std::uint64_t key, bool, const internal::Feasibility_state<K>& state) {
+        const std::size_t v = node_of(key);
+        closure.relate(v, v + 1, state.senses_relation());
+        if(on_line) {
+          for(int s = 0; s < 2; ++s) closure.relate(previous_node + s, v + s, state.change_relation(s));
+        } else {
+          first_set[0] = state.ccw();
+          first_set[1] = state.cw();
+          first_node = v;
         }
-      }
-      closure.compare(first_node, first_set[0], previous_node + 1, previous[1]);
-      closure.compare(first_node + 1, first_set[1], previous_node, previous[0]);
-      on_line = false;
-    });
-    if(m_stopped) return;
-    ++m_pass;
-    const std::vector<char> skipped = closure.skipped();
-    walk_lines([&](std::size_t k, std::uint64_t key, bool first_line, const internal::Feasibility_state<K>& state) {
-      if(!first_line) return;
-      ++m_vertices;
-      report_vertex(k, key, state, skipped.data() + node_of(key));
+        previous_node = v;
+        on_line = true;
+      }, [&](std::size_t line, const internal::Feasibility_state<K>& state) {
+        // where the line leaves the plane: its ends, either sense, meet the tangent translations and
+        // each other (the other sense comes back from the opposite end); the state is the last vertex's
+        const Bitset* last_set[2] = {&state.ccw(), &state.cw()};
+        for(const std::size_t e : tangent_translation[m_line_rank[line]]) {
+          for(int s = 0; s < 2; ++s) {
+            closure.compare(first_node + s, first_set[s], e, extra_sets[e]);
+            closure.compare(previous_node + s, *last_set[s], e, extra_sets[e]);
+          }
+        }
+        closure.compare(first_node, first_set[0], previous_node + 1, *last_set[1]);
+        closure.compare(first_node + 1, first_set[1], previous_node, *last_set[0]);
+      });
     }, [](std::size_t) {});
+    if(m_stopped) return;
+    for(std::size_t w = 1; w < closures.size(); ++w) closures[0].merge(closures[w]);
+    closures.erase(closures.begin() + 1, closures.end());
+    ++m_pass;
+    const std::vector<char> skipped = closures[0].skipped();
+    closures.clear();
+    report_vertices(&skipped);
     if(!m_stopped) report_extras(&skipped);
   }
 
@@ -279,114 +306,236 @@ private:
   // The local test needs vertices, and numbers a node for each sense of each pair of lines (32 bits)
   bool local_test_applies() const { return m_any_crossing && m_lines < (std::size_t(1) << 15); }
 
-  // Walks every distinct line, calling vertex(k, key, first_line, state) at each vertex along
-  // line k in order (key: the vertex's two lowest lines, line << 33 | other line << 1; first_line:
-  // k is the lower; state: the feasible sets there) and end_line(k) after each line with vertices.
+  // Union-find nodes of the local test: the extras, then sense s at the vertex whose two lowest
+  // lines have ranks a < b as node extras + 2 (pair number of (a, b)) + s (pairs that are no
+  // vertex stay unused).
+  std::size_t nodes() const { return m_extra.size() + m_lines * (m_lines - 1); }
+  std::size_t node_of(std::uint64_t key) const
+  {
+    const std::size_t a = m_line_rank[static_cast<std::size_t>(key >> 33)];
+    const std::size_t b = m_line_rank[static_cast<std::size_t>((key >> 1) & 0xffffffffu)];
+    return m_extra.size() + 2 * (a * m_lines - a * (a + 1) / 2 + (b - a - 1));
+  }
+
+  std::size_t worker_threads() const
+  {
+    const std::size_t t = m_threads ? m_threads : static_cast<std::size_t>(std::thread::hardware_concurrency());
+    return (std::max)(std::size_t(1), (std::min)(t, m_line_list.size()));
+  }
+
+  // What a thread needs to walk a line.
+  struct Line_scratch
+  {
+    Line_scratch(const Normal_line_walk_2& w, std::size_t index)
+      : worker(index), sign(w.m_constraints.size(), 0), side(w.m_constraints.size(), 0), group(w.m_constraints.size(), 0),
+        lo(w.m_constraints.size()), hi(w.m_constraints.size()), t(w.m_constraints.size()), has_exact(w.m_constraints.size(), 0),
+        state(w.m_contacts, w.m_first, true)
+    {}
+    std::size_t worker;
+    std::vector<signed char> sign, side;
+    std::vector<std::size_t> group;
+    std::vector<double> lo, hi;
+    std::vector<ET> t;
+    std::vector<char> has_exact;
+    std::vector<std::size_t> crossing, unsure, starts;
+    internal::Feasibility_state<K> state;
+    Bitset first_set[2];
+  };
+
+  // The candidates a line reports, kept until the calling thread passes them on in line order.
+  struct Line_report
+  {
+    std::vector<Candidate> candidates;
+    std::vector<Bitset> sets;
+    std::size_t size = 0, vertices = 0;
+    void clear() { size = 0; vertices = 0; }
+    void add(const Candidate& c, const Bitset& b)
+    {
+      if(size == candidates.size()) { candidates.push_back(c); sets.push_back(b); }
+      else { candidates[size] = c; sets[size] = b; }
+      ++size;
+    }
+  };
+
+  // Calls work(i, scratch, direct) for the i-th distinct line, i = 0, 1, ..., and done(i) after
+  // it, on the calling thread and in order. With one thread both run on the calling thread
+  // (direct: true, work may report itself); with more, work runs on worker threads at most
+  // m_window lines ahead of done (direct: false). Stops before a line at the deadline or when the
+  // monitor (called from this thread, before each line) says so; rethrows a worker's exception.
+  template <class Work, class Done>
+  void run_lines(Work work, Done done) const
+  {
+    const std::size_t n = m_line_list.size(), threads = worker_threads();
+    auto fraction = [&](std::size_t i) {
+      return (static_cast<double>(m_pass) + static_cast<double>(i) / static_cast<double>((std::max)(n, std::size_t(1)))) / static_cast<double>(m_passes);
+    };
+    auto past_deadline = [&] { return std::chrono::steady_clock::now() >= m_deadline; };
+    if(threads <= 1) {
+      Line_scratch scratch(*this, 0);
+      for(std::size_t i = 0; i < n; ++i) {
+        if(past_deadline() || (m_monitor && !m_monitor(fraction(i)))) { m_stopped = true; return; }
+        work(i, scratch, true);
+        done(i);
+      }
+      return;
+    }
+    std::mutex mutex;
+    std::condition_variable line_done, slot_free;
+    std::size_t next = 0, consumed = 0;
+    std::vector<char> finished(n, 0);
+    bool stop = false;
+    std::exception_ptr failure;
+    auto worker = [&](std::size_t w) {
+      try {
+        Line_scratch scratch(*this, w);
+        for(;;) {
+          std::size_t i;
+          {
+            std::unique_lock<std::mutex> lock(mutex);
+            slot_free.wait(lock, [&] { return stop || next >= n || next < consumed + m_window; });
+            if(stop || next >= n) return;
+            i = next++;
+          }
+          if(past_deadline()) {
+            std::lock_guard<std::mutex> lock(mutex);
+            stop = true;
+            line_done.notify_all();
+            slot_free.notify_all();
+            return;
+          }
+          work(i, scratch, false);
+          std::lock_guard<std::mutex> lock(mutex);
+          finished[i] = 1;
+          line_done.notify_all();
+        }
+      } catch(...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if(!failure) failure = std::current_exception();
+        stop = true;
+        line_done.notify_all();
+        slot_free.notify_all();
+      }
+    };
+    std::vector<std::thread> pool;
+    for(std::size_t w = 0; w < threads; ++w) pool.emplace_back(worker, w);
+    for(std::size_t i = 0; i < n; ++i) {
+      const bool go_on = !m_monitor || m_monitor(fraction(i));
+      std::unique_lock<std::mutex> lock(mutex);
+      if(!go_on) stop = true;
+      line_done.wait(lock, [&] { return stop || finished[i]; });
+      if(stop) break;
+      lock.unlock();
+      done(i);
+      lock.lock();
+      consumed = i + 1;
+      slot_free.notify_all();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if(consumed < n) stop = true;
+      slot_free.notify_all();
+    }
+    for(std::thread& t : pool) t.join();
+    if(failure) std::rethrow_exception(failure);
+    if(consumed < n) m_stopped = true;
+  }
+
+  // Walks line k (a line's first constraint), calling vertex(k, key, first_line, state) at each
+  // vertex along it in order (key: the vertex's two lowest lines, line << 33 | other line << 1;
+  // first_line: k is the lower; state: the feasible sets there, its changes since the previous
+  // vertex recorded) and end_line(k, state) after the last vertex, if any.
   template <class Vertex, class End_line>
-  void walk_lines(Vertex vertex, End_line end_line) const
+  void walk_line(std::size_t k, Line_scratch& x, Vertex vertex, End_line end_line) const
   {
     typedef CGAL::Interval_nt<false> I;
     const std::size_t nc = m_constraints.size();
-    std::vector<signed char> sign(nc, 0), side(nc, 0);
-    std::vector<std::size_t> group(nc, 0);
-    std::vector<double> lo(nc), hi(nc);
-    std::vector<ET> t(nc);
-    std::vector<char> has_exact(nc, 0);
-    std::vector<std::size_t> crossing, unsure, starts;
-    internal::Feasibility_state<K> state(m_contacts, m_first);
-    auto exact_t = [&](std::size_t k, std::size_t j) -> const ET& {
-      if(!has_exact[j]) { t[j] = crossing_parameter(k, j); has_exact[j] = 1; }
-      return t[j];
+    auto exact_t = [&](std::size_t j) -> const ET& {
+      if(!x.has_exact[j]) { x.t[j] = crossing_parameter(k, j); x.has_exact[j] = 1; }
+      return x.t[j];
     };
-    for(std::size_t k = 0; k < nc; ++k) {
-      if(m_rep[k] != k) continue; // walk every geometric line once
-      if(std::chrono::steady_clock::now() >= m_deadline ||
-         (m_monitor && !m_monitor((static_cast<double>(m_pass) + static_cast<double>(k) / static_cast<double>(nc)) / static_cast<double>(m_passes)))) {
-        m_stopped = true;
-        return;
+    x.crossing.clear();
+    x.unsure.clear();
+    {
+      CGAL::Protect_FPU_rounding<true> upward; // Interval_nt<false> needs it
+      const I &bx = m_interval[k][0], &by = m_interval[k][1], &dx = m_interval[k][2], &dy = m_interval[k][3];
+      for(std::size_t j = 0; j < nc; ++j) {
+        x.has_exact[j] = 0;
+        if(m_rep[j] == k) { x.sign[j] = 0; x.side[j] = 0; continue; } // the line itself
+        const I &px = m_interval[j][0], &py = m_interval[j][1], &nx = m_interval[j][2], &ny = m_interval[j][3];
+        const I den = dx * ny - dy * nx; // cross(d, n_j)
+        if(!(den.inf() > 0 || den.sup() < 0)) { x.unsure.push_back(j); continue; }
+        // the line of j crosses at base.point + t d; the orientation of base.point + s d with
+        // respect to line j is sign(cross(n_j, base.point - p_j) + s cross(n_j, d)): it is 0 at
+        // s = t, and has the sign of cross(n_j, d) = -den beyond it
+        const I tj = ((px - bx) * ny - (py - by) * nx) / den;
+        if(!(std::isfinite(tj.inf()) && std::isfinite(tj.sup()))) { x.unsure.push_back(j); continue; } // overflow
+        x.lo[j] = tj.inf();
+        x.hi[j] = tj.sup();
+        x.side[j] = den.inf() > 0 ? -1 : 1;
+        x.crossing.push_back(j);
       }
-      const auto& base = m_constraints[k];
-      crossing.clear();
-      unsure.clear();
-      {
-        CGAL::Protect_FPU_rounding<true> upward; // Interval_nt<false> needs it
-        const I &bx = m_interval[k][0], &by = m_interval[k][1], &dx = m_interval[k][2], &dy = m_interval[k][3];
-        for(std::size_t j = 0; j < nc; ++j) {
-          has_exact[j] = 0;
-          if(m_rep[j] == k) { sign[j] = 0; side[j] = 0; continue; } // the line itself
-          const I &px = m_interval[j][0], &py = m_interval[j][1], &nx = m_interval[j][2], &ny = m_interval[j][3];
-          const I den = dx * ny - dy * nx; // cross(d, n_j)
-          if(!(den.inf() > 0 || den.sup() < 0)) { unsure.push_back(j); continue; }
-          // the line of j crosses at base.point + t d; the orientation of base.point + s d with
-          // respect to line j is sign(cross(n_j, base.point - p_j) + s cross(n_j, d)): it is 0 at
-          // s = t, and has the sign of cross(n_j, d) = -den beyond it
-          const I tj = ((px - bx) * ny - (py - by) * nx) / den;
-          if(!(std::isfinite(tj.inf()) && std::isfinite(tj.sup()))) { unsure.push_back(j); continue; } // overflow
-          lo[j] = tj.inf();
-          hi[j] = tj.sup();
-          side[j] = den.inf() > 0 ? -1 : 1;
-          crossing.push_back(j);
-        }
-      }
-      for(std::size_t j : unsure) { // decided exactly: the sign of the denominator, the parameter
-        const ET den = m_exact[k][2] * m_exact[j][3] - m_exact[k][3] * m_exact[j][2];
-        const CGAL::Sign ds = CGAL::sign(den);
-        if(ds == CGAL::ZERO) { // parallel: a constant sign along the line
-          const auto& x = m_constraints[j];
-          sign[j] = static_cast<signed char>(CGAL::orientation(x.point, x.point + x.normal, base.point));
-          side[j] = 0;
-          continue;
-        }
-        const std::pair<double, double> iv = CGAL::to_interval(exact_t(k, j));
-        lo[j] = iv.first;
-        hi[j] = iv.second;
-        side[j] = static_cast<signed char>(-static_cast<int>(ds));
-        crossing.push_back(j);
-      }
-      if(crossing.empty()) continue;
-      // sorted by lower ends; a run whose intervals overlap (one chain) is sorted exactly, and an
-      // interval that starts beyond every earlier upper end lies beyond all of them
-      std::sort(crossing.begin(), crossing.end(), [&](std::size_t a, std::size_t b) { return lo[a] < lo[b]; });
-      starts.clear();
-      for(std::size_t i = 0; i < crossing.size();) {
-        std::size_t end = i + 1;
-        double reach = hi[crossing[i]];
-        while(end < crossing.size() && lo[crossing[end]] <= reach) reach = (std::max)(reach, hi[crossing[end++]]);
-        if(end - i > 1) {
-          for(std::size_t q = i; q < end; ++q) exact_t(k, crossing[q]);
-          std::sort(crossing.begin() + i, crossing.begin() + end, [&](std::size_t a, std::size_t b) { return t[a] < t[b]; });
-          for(std::size_t q = i; q < end; ++q)
-            if(q == i || t[crossing[q - 1]] < t[crossing[q]]) starts.push_back(q);
-        } else {
-          starts.push_back(i);
-        }
-        i = end;
-      }
-      starts.push_back(crossing.size());
-      for(std::size_t g = 0; g + 1 < starts.size(); ++g)
-        for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) group[crossing[i]] = g;
-      // signs at the first vertex: before their crossing, constraints have the opposite sign
-      for(std::size_t j : crossing) sign[j] = group[j] == 0 ? 0 : static_cast<signed char>(-side[j]);
-      for(std::size_t i = 0; i < m_contacts.size(); ++i) state.update(i, sign);
-      for(std::size_t g = 0; g + 1 < starts.size(); ++g) {
-        if(g > 0) {
-          for(std::size_t i = starts[g - 1]; i < starts[g]; ++i) sign[crossing[i]] = side[crossing[i]];
-          for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) sign[crossing[i]] = 0;
-          for(std::size_t i = starts[g - 1]; i < starts[g + 1]; ++i) state.update(m_constraints[crossing[i]].contact, sign);
-        }
-        // the vertex's key: its two lowest lines (k may be one), each a line's first constraint
-        std::size_t low = k, second = nc;
-        for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) {
-          const std::size_t r = m_rep[crossing[i]];
-          if(r < low) { second = low; low = r; }
-          else if(r != low && r < second) second = r;
-        }
-        vertex(k, (std::uint64_t(low) << 33) | (std::uint64_t(second) << 1), low == k, static_cast<const internal::Feasibility_state<K>&>(state));
-      }
-      end_line(k);
     }
+    for(std::size_t j : x.unsure) { // decided exactly: the sign of the denominator, the parameter
+      const ET den = m_exact[k][2] * m_exact[j][3] - m_exact[k][3] * m_exact[j][2];
+      const CGAL::Sign ds = CGAL::sign(den);
+      if(ds == CGAL::ZERO) { // parallel: a constant sign along the line, orientation(p_j, p_j + n_j, p_k)
+        const auto &b = m_exact[k], &c = m_exact[j];
+        x.sign[j] = static_cast<signed char>(CGAL::sign(c[2] * (b[1] - c[1]) - c[3] * (b[0] - c[0])));
+        x.side[j] = 0;
+        continue;
+      }
+      const std::pair<double, double> iv = CGAL::to_interval(exact_t(j));
+      x.lo[j] = iv.first;
+      x.hi[j] = iv.second;
+      x.side[j] = static_cast<signed char>(-static_cast<int>(ds));
+      x.crossing.push_back(j);
+    }
+    if(x.crossing.empty()) return;
+    // sorted by lower ends; a run whose intervals overlap (one chain) is sorted exactly, and an
+    // interval that starts beyond every earlier upper end lies beyond all of them
+    std::vector<std::size_t>& crossing = x.crossing;
+    std::sort(crossing.begin(), crossing.end(), [&](std::size_t a, std::size_t b) { return x.lo[a] < x.lo[b]; });
+    x.starts.clear();
+    for(std::size_t i = 0; i < crossing.size();) {
+      std::size_t end = i + 1;
+      double reach = x.hi[crossing[i]];
+      while(end < crossing.size() && x.lo[crossing[end]] <= reach) reach = (std::max)(reach, x.hi[crossing[end++]]);
+      if(end - i > 1) {
+        for(std::size_t q = i; q < end; ++q) exact_t(crossing[q]);
+        std::sort(crossing.begin() + i, crossing.begin() + end, [&](std::size_t a, std::size_t b) { return x.t[a] < x.t[b]; });
+        for(std::size_t q = i; q < end; ++q)
+          if(q == i || x.t[crossing[q - 1]] < x.t[crossing[q]]) x.starts.push_back(q);
+      } else {
+        x.starts.push_back(i);
+      }
+      i = end;
+    }
+    const std::vector<std::size_t>& starts = x.starts;
+    x.starts.push_back(crossing.size());
+    for(std::size_t g = 0; g + 1 < starts.size(); ++g)
+      for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) x.group[crossing[i]] = g;
+    // signs at the first vertex: before their crossing, constraints have the opposite sign
+    for(std::size_t j : crossing) x.sign[j] = x.group[j] == 0 ? 0 : static_cast<signed char>(-x.side[j]);
+    x.state.begin_step();
+    for(std::size_t i = 0; i < m_contacts.size(); ++i) x.state.update(i, x.sign);
+    for(std::size_t g = 0; g + 1 < starts.size(); ++g) {
+      if(g > 0) {
+        x.state.begin_step();
+        for(std::size_t i = starts[g - 1]; i < starts[g]; ++i) x.sign[crossing[i]] = x.side[crossing[i]];
+        for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) x.sign[crossing[i]] = 0;
+        for(std::size_t i = starts[g - 1]; i < starts[g + 1]; ++i) x.state.update(m_constraints[crossing[i]].contact, x.sign);
+      }
+      // the vertex's key: its two lowest lines (k may be one), each a line's first constraint
+      std::size_t low = k, second = nc;
+      for(std::size_t i = starts[g]; i < starts[g + 1]; ++i) {
+        const std::size_t r = m_rep[crossing[i]];
+        if(r < low) { second = low; low = r; }
+        else if(r != low && r < second) second = r;
+      }
+      vertex(k, (std::uint64_t(low) << 33) | (std::uint64_t(second) << 1), low == k, static_cast<const internal::Feasibility_state<K>&>(x.state));
+    }
+    end_line(k, static_cast<const internal::Feasibility_state<K>&>(x.state));
   }
-
 
   // The parameter t of the crossing of line j with line k, at point_k + t normal_k, exactly.
   ET crossing_parameter(std::size_t k, std::size_t j) const
@@ -402,6 +551,7 @@ private:
   std::size_t m_lines = 0, m_vertices = 0;
   bool m_any_crossing = false, m_convex_contacts = false;
   std::vector<std::size_t> m_line_rank; // of every line's first constraint: 0, 1, ... in order
+  std::vector<std::size_t> m_line_list; // every line's first constraint, in order
   std::vector<std::array<ET, 4>> m_exact;                   // exact p.x, p.y, n.x, n.y of every constraint
   std::vector<std::array<CGAL::Interval_nt<false>, 4>> m_interval; // their enclosures
   std::vector<Motion_2<K>> m_extra;                         // the extra candidates of the last walk
@@ -409,6 +559,7 @@ private:
   std::function<bool(double)> m_monitor;
   mutable bool m_stopped = false;
   std::size_t m_pass = 0, m_passes = 1; // of the last walk, for the monitor's fraction
+  std::size_t m_threads = 0, m_window = 4;  // threads (0: the hardware's), lines walked ahead of the report
 };
 
 } // namespace Separation_lower_bound_2

@@ -68,6 +68,9 @@ struct Lower_bound_options
   /// (`Normal_line_walk_2::for_each_keyed_candidate()` with `maximal_only`) before the dominance
   /// filter, which is then skipped when the local test is complete. Same maximal sets either way.
   bool local_dominance = true;
+  /// `line_walk` only: threads of the walk (`Normal_line_walk_2::set_threads()`; 0, the default:
+  /// one per core). The result is the same for any number.
+  std::size_t threads = 0;
   Set_cover::Options cover;                          ///< solver and time limit
   /// The end of the whole computation: the line walk stops between two lines (the other engines
   /// after their enumeration), the maximal family's dominance filter and motions every 4096 sets,
@@ -230,6 +233,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     default: {
       Normal_line_walk_2<K> walk(r.contacts);
       walk.set_deadline(options.deadline);
+      walk.set_threads(options.threads);
       if(options.monitor) walk.set_monitor([&](double f) { return options.monitor("candidates", f); });
       r.lines = walk.number_of_lines();
       // non-maximal sets dropped by the walk's local test (for edge and concave contacts, all of
