@@ -945,6 +945,44 @@ TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 see
   CHECK(reduced > 150); // most instances have something to leave out
 }
 
+TEST_CASE("set cover core: restrictions read through transposed columns match their definition", "[set-cover][reduction]")
+{
+  std::mt19937 rng(20261220);
+  for(int trial = 0; trial < 12; ++trial) {
+    const std::size_t n = 70 + 37 * trial, m = 50 + 61 * trial; // several blocks of 64 sets and of 64 elements
+    const auto sets = bernoulli_family(rng, n, m, trial % 3 == 0 ? 0.05 : 0.4);
+    SC::internal::Element_columns columns(sets);
+    for(std::size_t k : {std::size_t(1), std::size_t(5), n / 2, n}) {
+      std::vector<std::size_t> elements(n);
+      std::iota(elements.begin(), elements.end(), std::size_t(0));
+      std::shuffle(elements.begin(), elements.end(), rng);
+      elements.resize(k);
+      std::sort(elements.begin(), elements.end());
+      bool stopped = false;
+      const auto got = SC::internal::maximal_restrictions(sets, elements, columns, (std::chrono::steady_clock::time_point::max)(), stopped);
+      CHECK(!stopped);
+      // by definition: the restrictions, the first of each distinct non-empty one, the maximal ones
+      const std::vector<SLB::Bitset> all = SC::restricted(sets, elements);
+      std::vector<SLB::Bitset> distinct;
+      std::vector<std::size_t> of;
+      for(std::size_t i = 0; i < all.size(); ++i)
+        if(all[i].any() && std::find(distinct.begin(), distinct.end(), all[i]) == distinct.end()) {
+          distinct.push_back(all[i]);
+          of.push_back(i);
+        }
+      std::vector<SLB::Bitset> expected_sets;
+      std::vector<std::size_t> expected_of;
+      for(std::size_t i = 0; i < distinct.size(); ++i) {
+        bool inside = false;
+        for(std::size_t j = 0; j < distinct.size() && !inside; ++j) inside = j != i && distinct[i].is_subset_of(distinct[j]);
+        if(!inside) { expected_sets.push_back(distinct[i]); expected_of.push_back(of[i]); }
+      }
+      CHECK(got.first == expected_sets);
+      CHECK(got.second == expected_of);
+    }
+  }
+}
+
 TEST_CASE("set cover reduction: bundled shapes, the same bound and minimum with and without it", "[lower-bound][reduction]")
 {
   for(const char* name : {"cavity", "spiral", "dumbbell", "mammoth", "four_notch"}) {

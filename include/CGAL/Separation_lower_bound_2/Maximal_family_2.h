@@ -115,15 +115,28 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
     out.complete = false;
     return out;
   }
-  for(std::size_t i : kept) {
-    if(stopped(out.sets.size())) {
+  // the kept sets out of the pool in pool order, each chunk freed once read: the family is held
+  // once, not twice
+  constexpr std::size_t not_kept = ~std::size_t(0);
+  std::vector<std::size_t> rank(count, not_kept);
+  for(std::size_t r = 0; r < kept.size(); ++r) rank[kept[r]] = r;
+  out.sets.resize(kept.size());
+  for(std::size_t i = 0; i < count; ++i) {
+    if(rank[i] != not_kept) {
+      Bitset& b = out.sets[rank[i]];
+      b.append(words(i), words(i) + W);
+      b.resize(number_of_contacts);
+    }
+    if((i & (chunk_sets - 1)) == chunk_sets - 1 || i + 1 == count) std::vector<std::uint64_t>().swap(pool[i >> 14]);
+  }
+  out.motions.reserve(kept.size());
+  for(std::size_t r = 0; r < kept.size(); ++r) {
+    if(stopped(r)) {
       out.complete = false;
+      out.sets.resize(r);
       break;
     }
-    Bitset b(words(i), words(i) + W);
-    b.resize(number_of_contacts);
-    out.sets.push_back(std::move(b));
-    out.motions.push_back(motion(stored[i]));
+    out.motions.push_back(motion(stored[kept[r]]));
   }
   return out;
 }

@@ -72,7 +72,11 @@ public:
     m_lines = lines.size();
     m_line_rank.assign(m_constraints.size(), 0);
     for(std::size_t k = 0; k < m_constraints.size(); ++k)
-      if(m_rep[k] == k) { m_line_rank[k] = m_line_list.size(); m_line_list.push_back(k); }
+      if(m_rep[k] == k) {
+        m_line_rank[k] = m_line_list.size();
+        m_line_list.push_back(k);
+        m_line_object.emplace_back(m_constraints[k].point, m_constraints[k].normal);
+      }
     for(std::size_t k = 0; k < m_constraints.size() && !m_any_crossing; ++k)
       m_any_crossing = CGAL::orientation(m_constraints[0].normal, m_constraints[k].normal) != CGAL::COLLINEAR;
     for(const auto& c : contacts) m_convex_contacts = m_convex_contacts || c.kind == Contact_kind::convex;
@@ -84,6 +88,11 @@ public:
       m_exact[k] = {internal::exact_value(x.point.x()), internal::exact_value(x.point.y()),
                     internal::exact_value(x.normal.x()), internal::exact_value(x.normal.y())};
       for(int c = 0; c < 4; ++c) m_interval[k][c] = CGAL::Interval_nt<false>(CGAL::to_interval(m_exact[k][c]));
+    }
+    for(std::size_t k : m_line_list) {
+      bool moderate = true;
+      for(int c = 0; c < 4; ++c) moderate = moderate && (std::max)(-m_interval[k][c].inf(), m_interval[k][c].sup()) < 1e50;
+      m_moderate.push_back(moderate);
     }
   }
 
@@ -125,10 +134,19 @@ public:
   Motion_2<K> motion(const Candidate& c) const
   {
     if(c.other == Candidate::no_line) return m_extra[c.line];
+    const std::size_t a = m_line_rank[c.line], b = m_line_rank[c.other];
+    if(m_moderate[a] && m_moderate[b]) {
+      // the kernel's own intersection: with a lazy kernel (Epeck) an interval approximation whose
+      // exact value is computed only if a predicate needs it (coordinates below 1e50, so that the
+      // approximation cannot overflow)
+      const auto crossing = CGAL::intersection(m_line_object[a], m_line_object[b]);
+      if(const typename K::Point_2* p = crossing ? boost::get<typename K::Point_2>(&*crossing) : nullptr)
+        return Motion_2<K>::rotation(*p, c.sign);
+    }
     typedef typename K::FT FT;
-    const auto& b = m_exact[c.line];
-    const ET s = crossing_parameter(c.line, c.other);
-    return Motion_2<K>::rotation(typename K::Point_2(FT(b[0] + s * b[2]), FT(b[1] + s * b[3])), c.sign);
+    const auto& base = m_exact[c.line];
+    const ET t = crossing_parameter(c.line, c.other);
+    return Motion_2<K>::rotation(typename K::Point_2(FT(base[0] + t * base[2]), FT(base[1] + t * base[3])), c.sign);
   }
 
   /// Calls `f(const Motion_2<K>&, const Bitset&)` for every candidate motion and its feasible set.
@@ -552,6 +570,8 @@ private:
   bool m_any_crossing = false, m_convex_contacts = false;
   std::vector<std::size_t> m_line_rank; // of every line's first constraint: 0, 1, ... in order
   std::vector<std::size_t> m_line_list; // every line's first constraint, in order
+  std::vector<typename K::Line_2> m_line_object; // every line, by rank, for the motions
+  std::vector<char> m_moderate;                  // by rank: the line's coordinates are below 1e50
   std::vector<std::array<ET, 4>> m_exact;                   // exact p.x, p.y, n.x, n.y of every constraint
   std::vector<std::array<CGAL::Interval_nt<false>, 4>> m_interval; // their enclosures
   std::vector<Motion_2<K>> m_extra;                         // the extra candidates of the last walk

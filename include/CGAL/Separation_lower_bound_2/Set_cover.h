@@ -21,6 +21,7 @@
 #include <numeric>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 #include <string>
 #include <vector>
 
@@ -385,25 +386,75 @@ void solve_from(std::size_t n, const std::vector<Bitset>& sets, const Options& o
   }
 }
 
+// Per element, the sets holding it (bit s of the column: sets[s] holds the element), made when
+// first asked for and kept: the core's rounds restrict the family to growing sets of elements.
+class Element_columns
+{
+public:
+  explicit Element_columns(const std::vector<Bitset>& sets) : m_sets(sets), m_columns(sets.empty() ? 0 : sets.front().size()) {}
+
+  // the columns of `elements`, the missing ones made in one pass over the sets (each set's words
+  // read once for all of them)
+  std::vector<const std::vector<std::uint64_t>*> of(const std::vector<std::size_t>& elements)
+  {
+    std::vector<std::size_t> missing;
+    for(std::size_t e : elements)
+      if(m_columns[e].empty()) {
+        missing.push_back(e);
+        m_columns[e].assign((m_sets.size() + 63) / 64, 0);
+      }
+    for(std::size_t s = 0; !missing.empty() && s < m_sets.size(); ++s)
+      for(std::size_t e : missing)
+        if(m_sets[s][e]) m_columns[e][s / 64] |= std::uint64_t(1) << (s % 64);
+    std::vector<const std::vector<std::uint64_t>*> out;
+    for(std::size_t e : elements) out.push_back(&m_columns[e]);
+    return out;
+  }
+
+private:
+  const std::vector<Bitset>& m_sets;
+  std::vector<std::vector<std::uint64_t>> m_columns;
+};
+
 // The distinct non-empty restrictions of `sets` to `elements`, the inclusion-maximal ones only,
 // each with the first set of the family that has it; `stopped` (and nothing) at the deadline.
+// The restrictions are read 64 sets by 64 elements at a time from the elements' columns, transposed.
 template <class Time_point>
 std::pair<std::vector<Bitset>, std::vector<std::size_t>> maximal_restrictions(const std::vector<Bitset>& sets, const std::vector<std::size_t>& elements,
-                                                                              Time_point deadline, bool& stopped)
+                                                                              Element_columns& columns, Time_point deadline, bool& stopped)
 {
-  const std::size_t k = elements.size();
-  std::unordered_map<Bitset, std::size_t, Bitset_hash> first;
-  std::vector<Bitset> distinct;
+  const std::size_t k = elements.size(), K = (k + 63) / 64, blocks = (sets.size() + 63) / 64;
+  const std::vector<const std::vector<std::uint64_t>*> column = columns.of(elements);
+  std::vector<std::uint64_t> pool; // the distinct restrictions, K words each
   std::vector<std::size_t> of;
-  Bitset b(k);
-  for(std::size_t s = 0; s < sets.size(); ++s) {
-    if((s & 65535) == 65535 && std::chrono::steady_clock::now() >= deadline) { stopped = true; return {}; }
-    for(std::size_t j = 0; j < k; ++j) b[j] = sets[s][elements[j]];
-    if(b.none()) continue;
-    if(first.emplace(b, distinct.size()).second) {
-      distinct.push_back(b);
-      of.push_back(s);
+  auto words = [&](std::size_t i) { return pool.data() + i * K; };
+  auto hash = [&](std::size_t i) { return boost::hash_range(words(i), words(i) + K); };
+  auto equal = [&](std::size_t i, std::size_t j) { return std::equal(words(i), words(i) + K, words(j)); };
+  std::unordered_set<std::size_t, decltype(hash), decltype(equal)> first(1024, hash, equal);
+  std::vector<std::uint64_t> block(64 * K), rows(64);
+  for(std::size_t b = 0; b < blocks; ++b) {
+    if((b & 1023) == 1023 && std::chrono::steady_clock::now() >= deadline) { stopped = true; return {}; }
+    for(std::size_t w = 0; w < K; ++w) {
+      for(std::size_t j = 0; j < 64; ++j) rows[j] = w * 64 + j < k ? (*column[w * 64 + j])[b] : 0;
+      Separation_lower_bound_2::internal::transpose_64(rows.data()); // rows[i]: the elements w*64.. held by set 64 b + i
+      for(std::size_t i = 0; i < 64; ++i) block[i * K + w] = rows[i];
     }
+    for(std::size_t i = 0; i < 64 && b * 64 + i < sets.size(); ++i) {
+      const std::uint64_t* r = block.data() + i * K;
+      if(std::all_of(r, r + K, [](std::uint64_t x) { return x == 0; })) continue;
+      const std::size_t id = of.size();
+      pool.insert(pool.end(), r, r + K);
+      if(first.insert(id).second) of.push_back(b * 64 + i);
+      else pool.resize(id * K);
+    }
+  }
+  first.clear();
+  std::vector<Bitset> distinct;
+  distinct.reserve(of.size());
+  for(std::size_t i = 0; i < of.size(); ++i) {
+    Bitset d(words(i), words(i) + K);
+    d.resize(k);
+    distinct.push_back(std::move(d));
   }
   std::pair<std::vector<Bitset>, std::vector<std::size_t>> out;
   for(std::size_t i : maximal_sets(distinct)) {
@@ -429,6 +480,7 @@ void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options
   std::stable_sort(by_degree.begin(), by_degree.end(), [&](std::size_t a, std::size_t b) { return degree[a] < degree[b]; });
   std::vector<char> in_core(n, 0);
   std::vector<std::size_t> core;
+  Element_columns columns(sets);
   auto add = [&](std::size_t e) { if(!in_core[e]) { in_core[e] = 1; core.push_back(e); } };
   // the rarest elements first: they are the hardest to cover
   for(std::size_t i = 0; i < n && core.size() < 2 * r.cover.size(); ++i) add(by_degree[i]);
@@ -437,7 +489,7 @@ void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options
   for(std::size_t round = 1;; ++round) {
     std::sort(core.begin(), core.end());
     bool stopped = false;
-    const auto family = maximal_restrictions(sets, core, deadline, stopped);
+    const auto family = maximal_restrictions(sets, core, columns, deadline, stopped);
     if(stopped) break;
     Options sub = options;
     sub.core_memberships = (std::numeric_limits<std::size_t>::max)();
