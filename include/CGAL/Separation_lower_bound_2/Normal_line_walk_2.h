@@ -104,7 +104,8 @@ public:
   /// Called before each line with the fraction of the walk done (in [0, 1], over all the walk's
   /// passes); returning false stops the walk as the deadline does (a memory limit, a user's abort).
   void set_monitor(std::function<bool(double)> monitor) { m_monitor = std::move(monitor); }
-  /// Threads of the walk (0, the default: `std::thread::hardware_concurrency()`). The lines are
+  /// Threads of the walk (0, the default: `std::thread::hardware_concurrency()`, one below 128
+  /// lines). The lines are
   /// walked in parallel and the results merged in line order: the candidates reported, their order
   /// and their sets are the same for every number of threads. The monitor is called from the
   /// calling thread only.
@@ -337,6 +338,7 @@ private:
 
   std::size_t worker_threads() const
   {
+    if(m_threads == 0 && m_line_list.size() < 128) return 1; // starting threads would cost more than they save
     const std::size_t t = m_threads ? m_threads : static_cast<std::size_t>(std::thread::hardware_concurrency());
     return (std::max)(std::size_t(1), (std::min)(t, m_line_list.size()));
   }

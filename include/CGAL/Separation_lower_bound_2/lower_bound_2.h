@@ -69,7 +69,7 @@ struct Lower_bound_options
   /// filter, which is then skipped when the local test is complete. Same maximal sets either way.
   bool local_dominance = true;
   /// `line_walk` only: threads of the walk (`Normal_line_walk_2::set_threads()`; 0, the default:
-  /// one per core). The result is the same for any number.
+  /// one per core, one below 128 normal lines). The result is the same for any number.
   std::size_t threads = 0;
   Set_cover::Options cover;                          ///< solver and time limit
   /// The end of the whole computation: the line walk stops between two lines (the other engines
