@@ -879,6 +879,28 @@ TEST_CASE("set cover reduction: dominated elements and sets match their definiti
   CHECK(SC::undominated_elements(2, twins, std::chrono::steady_clock::now()).size() == 2);
 }
 
+TEST_CASE("set cover reduction: maximal sets of families whose elements are in hundreds of kept sets", "[set-cover][reduction]")
+{
+  // the kept sets through the rarest element exceed 256 here: the search goes through the AND of the
+  // rarest elements' columns; the answer must stay the definition's
+  std::mt19937 rng(17);
+  for(int trial = 0; trial < 6; ++trial) {
+    const std::size_t n = 24 + 20 * trial, m = 1500 + 300 * trial;
+    std::bernoulli_distribution in(0.35 + 0.05 * trial);
+    std::vector<SLB::Bitset> sets(m, SLB::Bitset(n));
+    for(auto& s : sets)
+      for(std::size_t i = 0; i < n; ++i) s[i] = in(rng);
+    for(std::size_t k = 0; k + 1 < m; k += 5) { // subsets and equal sets of others, planted
+      sets[k + 1] = sets[k];
+      if(k % 10 == 0) sets[k + 1].reset(k % n);
+    }
+    INFO("trial " << trial << ", n " << n << ", m " << m);
+    const std::vector<std::size_t> kept = SC::maximal_sets(sets);
+    CHECK(kept == maximal_by_definition(sets));
+    CHECK(kept.size() < m);
+  }
+}
+
 TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 seeded instances", "[set-cover][reduction]")
 {
   std::mt19937 rng(11);
@@ -952,17 +974,19 @@ TEST_CASE("set cover core: restrictions read through transposed columns match th
     const std::size_t n = 70 + 37 * trial, m = 50 + 61 * trial; // several blocks of 64 sets and of 64 elements
     const auto sets = bernoulli_family(rng, n, m, trial % 3 == 0 ? 0.05 : 0.4);
     SC::internal::Element_columns columns(sets);
-    for(std::size_t k : {std::size_t(1), std::size_t(5), n / 2, n}) {
-      std::vector<std::size_t> elements(n);
-      std::iota(elements.begin(), elements.end(), std::size_t(0));
-      std::shuffle(elements.begin(), elements.end(), rng);
-      elements.resize(k);
-      std::sort(elements.begin(), elements.end());
+    SC::internal::Core_restrictions state; // the core grows at its end, as in solve()
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::shuffle(order.begin(), order.end(), rng);
+    for(std::size_t k : {std::size_t(1), std::size_t(5), n / 2, n / 2 + 1, n}) {
+      const std::vector<std::size_t> elements(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
       bool stopped = false;
-      const auto got = SC::internal::maximal_restrictions(sets, elements, columns, (std::chrono::steady_clock::time_point::max)(), stopped);
+      const auto got = SC::internal::maximal_restrictions(sets, elements, columns, state, (std::chrono::steady_clock::time_point::max)(), stopped);
       CHECK(!stopped);
       // by definition: the restrictions, the first of each distinct non-empty one, the maximal ones
-      const std::vector<SLB::Bitset> all = SC::restricted(sets, elements);
+      std::vector<SLB::Bitset> all(m, SLB::Bitset(k));
+      for(std::size_t i = 0; i < m; ++i)
+        for(std::size_t j = 0; j < k; ++j) all[i][j] = sets[i][elements[j]];
       std::vector<SLB::Bitset> distinct;
       std::vector<std::size_t> of;
       for(std::size_t i = 0; i < all.size(); ++i)
@@ -979,6 +1003,20 @@ TEST_CASE("set cover core: restrictions read through transposed columns match th
       }
       CHECK(got.first == expected_sets);
       CHECK(got.second == expected_of);
+      // a cover of the restrictions (the greedy one), lifted to sets of the family: each has its
+      // slot's restriction, and together they cover at least what the first sets having them cover
+      const std::vector<std::size_t> cover = SC::greedy_cover(k, got.first);
+      const std::vector<std::size_t> lifted = SC::internal::lifted_cover(sets, elements, got.first, got.second, cover, columns,
+                                                                         (std::chrono::steady_clock::time_point::max)());
+      REQUIRE(lifted.size() == cover.size());
+      SLB::Bitset by_lift(n), by_first(n);
+      for(std::size_t j = 0; j < lifted.size(); ++j) {
+        REQUIRE(lifted[j] < m);
+        CHECK(got.first[cover[j]].is_subset_of(all[lifted[j]]));
+        by_lift |= sets[lifted[j]];
+        by_first |= sets[got.second[cover[j]]];
+      }
+      CHECK(by_lift.count() >= by_first.count());
     }
   }
 }

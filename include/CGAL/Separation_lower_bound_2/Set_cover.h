@@ -142,12 +142,19 @@ inline CGAL::Exact_rational harmonic(std::size_t d)
 }
 
 /// ceil(greedy_size / H(d)), d the largest set size (Chvatal): a lower bound on the minimum cover
-/// when `greedy_size` is the size of the greedy cover of `sets`; 0 for an empty family.
+/// when `greedy_size` is the size of the greedy cover of a family whose largest set has d
+/// elements; 0 for d = 0.
+inline std::size_t greedy_over_H(std::size_t greedy_size, std::size_t largest_set_size)
+{
+  return largest_set_size == 0 ? 0 : ceil_of(CGAL::Exact_rational(static_cast<int>(greedy_size)) / harmonic(largest_set_size));
+}
+
+/// The same, d counted on `sets`.
 inline std::size_t greedy_over_H(std::size_t greedy_size, const std::vector<Bitset>& sets)
 {
   std::size_t d = 0;
   for(const Bitset& s : sets) d = (std::max)(d, s.count());
-  return d == 0 ? 0 : ceil_of(CGAL::Exact_rational(static_cast<int>(greedy_size)) / harmonic(d));
+  return greedy_over_H(greedy_size, d);
 }
 
 /// ceil(sum of y): the lower bound a dual-feasible y proves.
@@ -233,48 +240,49 @@ inline bool are_independent(const std::vector<Bitset>& sets, const std::vector<s
 }
 
 /// Greedy cover (Chvatal): repeatedly the set covering most uncovered elements (the first such
-/// set on ties). Lazy: the sets wait in a heap under their last computed gain, which can only
-/// have decreased since; a set whose gain, recomputed, still beats the heap's top is the one.
-/// Empty when the sets do not cover {0, ..., n-1}, or when `deadline` passes first (checked
-/// every 4096 gains; `*stopped` is then set).
+/// set on ties). Lazy: every set keeps its last computed gain, which can only have decreased
+/// since; each pick first recomputes the gain of the set with the largest such bound, then
+/// recomputes, in one pass, only the sets whose bound could still beat the best so far.
+/// `sizes`: the sets' sizes, if known (else counted). Empty when the sets do not cover {0, ..., n-1},
+/// or when `deadline` passes first (checked every 4096 gains; `*stopped` is then set).
 inline std::vector<std::size_t> greedy_cover(std::size_t n, const std::vector<Bitset>& sets,
                                              std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
-                                             bool* stopped = nullptr)
+                                             bool* stopped = nullptr, const std::vector<std::size_t>* sizes = nullptr)
 {
   std::vector<std::size_t> chosen;
-  Bitset uncovered(n);
+  Bitset uncovered(n), part(n);
   uncovered.set();
-  typedef std::pair<std::size_t, std::size_t> Entry; // (gain, sets.size() - index): ties to the first set
-  std::vector<Entry> heap;
-  heap.reserve(sets.size());
-  for(std::size_t i = 0; i < sets.size(); ++i)
-    if(sets[i].any()) heap.push_back({sets[i].count(), sets.size() - i});
-  std::make_heap(heap.begin(), heap.end());
-  std::size_t left = n;
-  for(std::size_t gains = 0; left > 0; ++gains) {
-    if(heap.empty()) return {}; // not coverable
-    if((gains & 4095) == 4095 && std::chrono::steady_clock::now() >= deadline) {
+  std::vector<std::size_t> bound(sets.size()); // at least the set's gain
+  for(std::size_t i = 0; i < sets.size(); ++i) bound[i] = sizes ? (*sizes)[i] : sets[i].count();
+  std::size_t gains = 0;
+  bool out_of_time = false;
+  auto gain_of = [&](std::size_t i) {
+    if((++gains & 4095) == 0 && std::chrono::steady_clock::now() >= deadline) out_of_time = true;
+    part = sets[i];
+    part &= uncovered;
+    return bound[i] = part.count();
+  };
+  for(std::size_t left = n; left > 0;) {
+    const std::size_t top = std::size_t(std::max_element(bound.begin(), bound.end()) - bound.begin()); // the first largest
+    if(top == sets.size() || bound[top] == 0) return {}; // not coverable
+    std::size_t best = top, most = gain_of(top);
+    for(std::size_t i = 0; i < sets.size() && !out_of_time; ++i) // a set beats the best by more, or as much and coming first
+      if(i != top && (bound[i] > most || (bound[i] == most && i < best))) {
+        const std::size_t g = gain_of(i);
+        if(g > most || (g == most && i < best)) { best = i; most = g; }
+      }
+    if(out_of_time) {
       if(stopped) *stopped = true;
       return {};
     }
-    std::pop_heap(heap.begin(), heap.end());
-    Entry e = heap.back();
-    heap.pop_back();
-    const std::size_t i = sets.size() - e.second;
-    e.first = (sets[i] & uncovered).count();
-    if(e.first == 0) continue;
-    if(!heap.empty() && e < heap.front()) { // stale: back in the heap under its true gain
-      heap.push_back(e);
-      std::push_heap(heap.begin(), heap.end());
-      continue;
-    }
-    chosen.push_back(i);
-    uncovered -= sets[i];
-    left -= e.first;
+    if(most == 0) return {}; // not coverable
+    chosen.push_back(best);
+    uncovered -= sets[best];
+    bound[best] = 0;
+    left -= most;
   }
   return chosen;
 }
-
 
 /// Whether the certified LP bound is available (GLPK found at build time: `CGAL_USE_GLPK`).
 inline bool has_lp_solver()
@@ -386,179 +394,9 @@ void solve_from(std::size_t n, const std::vector<Bitset>& sets, const Options& o
   }
 }
 
-// Per element, the sets holding it (bit s of the column: sets[s] holds the element), made when
-// first asked for and kept: the core's rounds restrict the family to growing sets of elements.
-class Element_columns
-{
-public:
-  explicit Element_columns(const std::vector<Bitset>& sets) : m_sets(sets), m_columns(sets.empty() ? 0 : sets.front().size()) {}
-
-  // the columns of `elements`, the missing ones made in one pass over the sets (each set's words
-  // read once for all of them)
-  std::vector<const std::vector<std::uint64_t>*> of(const std::vector<std::size_t>& elements)
-  {
-    std::vector<std::size_t> missing;
-    for(std::size_t e : elements)
-      if(m_columns[e].empty()) {
-        missing.push_back(e);
-        m_columns[e].assign((m_sets.size() + 63) / 64, 0);
-      }
-    for(std::size_t s = 0; !missing.empty() && s < m_sets.size(); ++s)
-      for(std::size_t e : missing)
-        if(m_sets[s][e]) m_columns[e][s / 64] |= std::uint64_t(1) << (s % 64);
-    std::vector<const std::vector<std::uint64_t>*> out;
-    for(std::size_t e : elements) out.push_back(&m_columns[e]);
-    return out;
-  }
-
-private:
-  const std::vector<Bitset>& m_sets;
-  std::vector<std::vector<std::uint64_t>> m_columns;
-};
-
-// The distinct non-empty restrictions of `sets` to `elements`, the inclusion-maximal ones only,
-// each with the first set of the family that has it; `stopped` (and nothing) at the deadline.
-// The restrictions are read 64 sets by 64 elements at a time from the elements' columns, transposed.
+// solve() on a core of the elements (internal/Set_cover_core.h)
 template <class Time_point>
-std::pair<std::vector<Bitset>, std::vector<std::size_t>> maximal_restrictions(const std::vector<Bitset>& sets, const std::vector<std::size_t>& elements,
-                                                                              Element_columns& columns, Time_point deadline, bool& stopped)
-{
-  const std::size_t k = elements.size(), K = (k + 63) / 64, blocks = (sets.size() + 63) / 64;
-  const std::vector<const std::vector<std::uint64_t>*> column = columns.of(elements);
-  std::vector<std::uint64_t> pool; // the distinct restrictions, K words each
-  std::vector<std::size_t> of;
-  auto words = [&](std::size_t i) { return pool.data() + i * K; };
-  auto hash = [&](std::size_t i) { return boost::hash_range(words(i), words(i) + K); };
-  auto equal = [&](std::size_t i, std::size_t j) { return std::equal(words(i), words(i) + K, words(j)); };
-  std::unordered_set<std::size_t, decltype(hash), decltype(equal)> first(1024, hash, equal);
-  std::vector<std::uint64_t> block(64 * K), rows(64);
-  for(std::size_t b = 0; b < blocks; ++b) {
-    if((b & 1023) == 1023 && std::chrono::steady_clock::now() >= deadline) { stopped = true; return {}; }
-    for(std::size_t w = 0; w < K; ++w) {
-      for(std::size_t j = 0; j < 64; ++j) rows[j] = w * 64 + j < k ? (*column[w * 64 + j])[b] : 0;
-      Separation_lower_bound_2::internal::transpose_64(rows.data()); // rows[i]: the elements w*64.. held by set 64 b + i
-      for(std::size_t i = 0; i < 64; ++i) block[i * K + w] = rows[i];
-    }
-    for(std::size_t i = 0; i < 64 && b * 64 + i < sets.size(); ++i) {
-      const std::uint64_t* r = block.data() + i * K;
-      if(std::all_of(r, r + K, [](std::uint64_t x) { return x == 0; })) continue;
-      const std::size_t id = of.size();
-      pool.insert(pool.end(), r, r + K);
-      if(first.insert(id).second) of.push_back(b * 64 + i);
-      else pool.resize(id * K);
-    }
-  }
-  first.clear();
-  std::vector<Bitset> distinct;
-  distinct.reserve(of.size());
-  for(std::size_t i = 0; i < of.size(); ++i) {
-    Bitset d(words(i), words(i) + K);
-    d.resize(k);
-    distinct.push_back(std::move(d));
-  }
-  std::pair<std::vector<Bitset>, std::vector<std::size_t>> out;
-  for(std::size_t i : maximal_sets(distinct)) {
-    out.first.push_back(std::move(distinct[i]));
-    out.second.push_back(of[i]);
-  }
-  return out;
-}
-
-// solve() on a core of the elements: the minimum cover of the sets restricted to the core bounds the
-// full minimum from below (a cover of everything covers the core); when a minimum cover of the core,
-// its sets taken whole, covers everything, it is a minimum cover. Else the elements it misses (a few
-// of them) join the core, and again. Every round proves its core's bound; the best is kept.
-template <class Time_point>
-void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options& options, Time_point start, Time_point deadline, Result& r)
-{
-  std::vector<std::size_t> degree(n, 0); // in a sample of up to 2^16 sets spread over the family
-  const std::size_t step = (std::max)(std::size_t(1), sets.size() >> 16);
-  for(std::size_t k = 0; k < sets.size(); k += step)
-    for(std::size_t i = sets[k].find_first(); i != Bitset::npos; i = sets[k].find_next(i)) ++degree[i];
-  std::vector<std::size_t> by_degree(n);
-  std::iota(by_degree.begin(), by_degree.end(), std::size_t(0));
-  std::stable_sort(by_degree.begin(), by_degree.end(), [&](std::size_t a, std::size_t b) { return degree[a] < degree[b]; });
-  std::vector<char> in_core(n, 0);
-  std::vector<std::size_t> core;
-  Element_columns columns(sets);
-  auto add = [&](std::size_t e) { if(!in_core[e]) { in_core[e] = 1; core.push_back(e); } };
-  // the rarest elements first: they are the hardest to cover
-  for(std::size_t i = 0; i < n && core.size() < 2 * r.cover.size(); ++i) add(by_degree[i]);
-  const std::size_t per_round = 4; // at least, then half the core
-  r.solver = "greedy";
-  for(std::size_t round = 1;; ++round) {
-    std::sort(core.begin(), core.end());
-    bool stopped = false;
-    const auto family = maximal_restrictions(sets, core, columns, deadline, stopped);
-    if(stopped) break;
-    Options sub = options;
-    sub.core_memberships = (std::numeric_limits<std::size_t>::max)();
-    sub.time_limit_seconds = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
-    if(sub.time_limit_seconds <= 0) break;
-    const Result q = solve(core.size(), family.first, sub);
-    if(q.cover.empty()) break; // stopped in its greedy
-    std::vector<std::size_t> chosen;
-    for(std::size_t i : q.cover) chosen.push_back(family.second[i]);
-    Bitset covered(n);
-    for(std::size_t i : chosen) covered |= sets[i];
-    // what the core proves: its optimum, or the bounds a check can re-justify on it (greedy / H(d)
-    // of the core's sets is not one of them: checkers recompute it on the whole family)
-    const std::size_t proven = q.optimal ? q.cover.size() : (std::max)({q.search_bound, q.has_lp ? q.lp_bound : 0, q.independent.size()});
-    if(proven > r.lower_bound || (proven == r.lower_bound && r.kernel.empty())) { // this core's bound and certificates
-      r.lower_bound = proven;
-      r.kernel = core;
-      r.reduced_sets = family.first.size();
-      r.reduction_rounds = round;
-      r.independent.clear();
-      for(std::size_t i : q.independent) r.independent.push_back(core[i]);
-      r.has_lp = q.has_lp;
-      r.lp_converged = q.lp_converged;
-      r.lp_bound = q.lp_bound;
-      r.dual.clear();
-      if(q.has_lp) {
-        r.dual.assign(n, CGAL::Exact_rational(0));
-        for(std::size_t k = 0; k < q.dual.size(); ++k) r.dual[core[k]] = q.dual[k];
-      }
-      r.search_bound = q.optimal ? q.cover.size() : q.search_bound; // the core's optimum, proven by its search
-      r.solver = "core of " + std::to_string(core.size()) + " elements: " + q.solver;
-      r.timings.to_bound = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-    r.nodes += q.nodes;
-    r.timings.lp += q.timings.lp;
-    // the core's cover completed greedily (the set missing most of the rest, again) covers everything
-    std::vector<std::size_t> full = chosen;
-    Bitset missing = ~covered, part(n);
-    bool completion_stopped = false;
-    while(missing.any() && full.size() + 1 < r.cover.size()) {
-      if(std::chrono::steady_clock::now() >= deadline) { // (a pass over every set each time)
-        completion_stopped = true;
-        break;
-      }
-      std::size_t best = sets.size(), most = 0;
-      for(std::size_t i = 0; i < sets.size(); ++i) {
-        part = sets[i];
-        part &= missing;
-        const std::size_t c = part.count();
-        if(c > most) { most = c; best = i; }
-      }
-      full.push_back(best);
-      missing -= sets[best];
-    }
-    if(!completion_stopped && missing.none() && full.size() < r.cover.size()) r.cover = full;
-    if(r.lower_bound >= r.cover.size()) break;
-    if(!q.optimal || covered.count() == n) break; // the core's search did not finish, or its cover is a minimum of everything
-    std::size_t added = 0;
-    const std::size_t more = (std::max)(per_round, core.size() / 2); // the core grows geometrically: few rounds
-    for(std::size_t i = 0; i < n && added < more; ++i) {
-      const std::size_t e = by_degree[i];
-      if(!covered[e] && !in_core[e]) { add(e); ++added; }
-    }
-    if(std::chrono::steady_clock::now() >= deadline) break;
-  }
-  r.optimal = r.lower_bound >= r.cover.size();
-  if(r.optimal) r.lower_bound = r.cover.size();
-  r.timed_out = !r.optimal;
-}
+void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options& options, Time_point start, Time_point deadline, Result& r);
 
 } // namespace internal
 
@@ -594,7 +432,14 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
                                   std::chrono::duration<double>(options.time_limit_seconds));
   Result r;
   bool stopped = false;
-  r.cover = greedy_cover(n, sets, deadline, &stopped);
+  std::vector<std::size_t> sizes(sets.size());
+  std::size_t memberships = 0, largest = 0;
+  for(std::size_t i = 0; i < sets.size(); ++i) {
+    sizes[i] = sets[i].count();
+    memberships += sizes[i];
+    largest = (std::max)(largest, sizes[i]);
+  }
+  r.cover = greedy_cover(n, sets, deadline, &stopped, &sizes);
   if(stopped) { // nothing proven, no cover
     r.timed_out = true;
     r.solver = "greedy (stopped)";
@@ -602,7 +447,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
   }
   CGAL_precondition(n == 0 || !r.cover.empty());
   r.greedy_size = r.cover.size();
-  r.greedy_over_H = greedy_over_H(r.greedy_size, sets);
+  r.greedy_over_H = greedy_over_H(r.greedy_size, largest);
   r.lower_bound = r.greedy_over_H;
   r.solver = "greedy";
   if(n == 0 || r.lower_bound >= r.cover.size()) {
@@ -610,8 +455,6 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     return r;
   }
   if(options.solver == Solver::exact) {
-    std::size_t memberships = 0;
-    for(const Bitset& s : sets) memberships += s.count();
     if(memberships > options.core_memberships) {
       internal::solve_by_core(n, sets, options, start, deadline, r);
       return r;
@@ -663,5 +506,8 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
 } // namespace Set_cover
 } // namespace Separation_lower_bound_2
 } // namespace CGAL
+
+// the core strategy of solve(), in its own header
+#include <CGAL/Separation_lower_bound_2/internal/Set_cover_core.h>
 
 #endif // CGAL_SEPARATION_LOWER_BOUND_2_SET_COVER_H
