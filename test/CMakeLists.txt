@@ -163,6 +163,16 @@ divsep_cli_test(lower_bound_check_bound 0 "-DSTDOUT_MATCH=lower bound: 3 .exact 
   -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --check bound)
 divsep_cli_test(lower_bound_check_word 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--check must be full, bound or auto"
   -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --check sometimes)
+# a subset of the contacts: labelled, checked, and bad counts refused
+divsep_cli_test(lower_bound_max_contacts 0
+  "-DSTDOUT_MATCH=contact points: 40,.*contact subset: 40 of the [0-9]+ sampled contacts.*lower bound: [1-3] .*certificate: checked exactly"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --max-contacts 40)
+divsep_cli_test(lower_bound_grow_contacts 0
+  "-DSTDOUT_MATCH=contact subset: [0-9]+ of the 163 sampled contacts, [0-9]+ rounds? .--grow-contacts.: the cover's motions free all 163, so the bound is the minimum cover of them all.*lower bound: 3 .exact minimum cover.*certificate: checked exactly"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grow-contacts --max-contacts 20)
+divsep_cli_test(lower_bound_bad_max_contacts 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--max-contacts must be at least 1"
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --max-contacts 0)
+divsep_cli_test(lower_bound_bad_max_contacts_text 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --max-contacts many)
 divsep_cli_test(lower_bound_files 0
   "-DEXPECT_FILES=${OUT}/lb.json@@${OUT}/lb.svg@@${OUT}/arr.svg"
   -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --json ${OUT}/lb.json --all-sets --svg ${OUT}/lb.svg --arrangement-svg ${OUT}/arr.svg)

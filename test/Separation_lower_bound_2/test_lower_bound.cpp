@@ -303,9 +303,21 @@ TEST_CASE("set cover: the exact solver matches exhaustive search; bounds are val
         CHECK(r.lp_bound <= opt);
       }
     }
-    if(SC::has_lp_solver()) { // no quick search: the LP first, then the search bounded by its dual at every node
+    { // no quick search: the levels without a dual settle every instance, the LP never needed
       SC::Options o;
       o.quick_search_seconds = 0;
+      o.level_search_seconds = 60;
+      const SC::Result r = SC::solve(n, sets, o);
+      CHECK(r.optimal);
+      CHECK(r.cover.size() == opt);
+      CHECK(SC::is_cover(n, sets, r.cover));
+      CHECK_FALSE(r.has_lp);
+      CHECK(r.search_bound <= opt);
+    }
+    if(SC::has_lp_solver()) { // no quick search, no levels without a dual: the LP first, then the search bounded by its dual
+      SC::Options o;
+      o.quick_search_seconds = 0;
+      o.level_search_seconds = 0;
       const SC::Result r = SC::solve(n, sets, o);
       CHECK(r.optimal);
       CHECK(r.cover.size() == opt);
@@ -394,9 +406,10 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
       node_lps += bnb.node_lps();
       tried += bnb.node_duals_tried();
     }
-    // solve() without the quick search: the LP, then the levels
+    // solve() without the quick search and without the levels without a dual: the LP, then the levels
     SC::Options o;
     o.quick_search_seconds = 0;
+    o.level_search_seconds = 0;
     const SC::Result r = SC::solve(n, sets, o);
     CHECK(r.optimal);
     CHECK(r.cover.size() == opt);
@@ -420,7 +433,8 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
       for(std::size_t u = 1; u <= n; ++u) sets[v - 1][u - 1] = __builtin_popcountll(u & v) % 2 == 1;
     if(q == 4) REQUIRE(exhaustive_minimum(n, sets) == q);
     SC::Options o;
-    o.quick_search_seconds = 0; // the LP, then the levels
+    o.quick_search_seconds = 0;
+    o.level_search_seconds = 0; // the LP, then the levels
     const SC::Result r = SC::solve(n, sets, o);
     CHECK(r.optimal);
     CHECK(r.cover.size() == q);
@@ -428,6 +442,13 @@ TEST_CASE("set cover: the search by levels proves each level it finishes", "[set
       CHECK(r.lp_bound == 2);
       CHECK(r.search_bound == q - 1); // levels 2 .. q - 2 finished without a cover; the last found one of q
     }
+    o.level_search_seconds = 60; // the levels without a dual, no LP
+    const SC::Result w = SC::solve(n, sets, o);
+    CHECK(w.optimal);
+    CHECK(w.cover.size() == q);
+    CHECK_FALSE(w.has_lp);
+    CHECK(w.search_bound >= q - 1); // the levels below q - 1 (or q, from a greedy cover of q + 1) finished without a cover
+    CHECK(w.search_bound <= q);
     // the levels one by one: none below q finds a cover
     const std::vector<std::size_t> greedy = SC::greedy_cover(n, sets);
     for(std::size_t t = 1; t < q; ++t) {
@@ -917,6 +938,16 @@ TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 see
     // at the fixpoint: nothing dominated is left on what is left
     CHECK(SC::undominated_elements(red.elements.size(), left).size() == red.elements.size());
     CHECK(SC::maximal_sets(left).size() == left.size());
+    { // on a maximal family, saying so changes nothing
+      std::vector<SLB::Bitset> maximal;
+      for(std::size_t i : SC::maximal_sets(sets)) maximal.push_back(sets[i]);
+      const SC::Reduction a = SC::reduce(n, maximal);
+      const SC::Reduction b = SC::reduce(n, maximal, (std::chrono::steady_clock::time_point::max)(), std::size_t(1) << 22, true);
+      CHECK(a.rounds == b.rounds);
+      CHECK(a.elements == b.elements);
+      CHECK(a.sets == b.sets);
+      CHECK(a.restricted == b.restricted);
+    }
     // every element left out is in every kept set holding some kept element (its dominator)
     for(std::size_t b = 0; b < n; ++b) {
       if(std::binary_search(red.elements.begin(), red.elements.end(), b)) continue;
@@ -933,7 +964,9 @@ TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 see
         SC::Options o;
         o.solver = solver;
         o.reduce = reduce;
-        o.quick_search_seconds = trial % 2 ? 0 : 0.25; // odd trials: the LP, then the levels
+        // odd trials: no quick search; then, one in two, no levels without a dual either (the LP, then the levels)
+        o.quick_search_seconds = trial % 2 ? 0 : 0.25;
+        o.level_search_seconds = trial % 4 == 1 ? 0 : 1;
         const SC::Result r = SC::solve(n, sets, o);
         CHECK(SC::is_cover(n, sets, r.cover));
         CHECK(r.lower_bound <= opt);
@@ -953,6 +986,7 @@ TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 see
     SC::Options core;
     core.core_memberships = 0;
     core.quick_search_seconds = trial % 2 ? 0 : 0.25;
+    core.level_search_seconds = trial % 4 == 1 ? 0 : 1;
     const SC::Result c = SC::solve(n, sets, core);
     CHECK(c.optimal);
     CHECK(c.cover.size() == opt);
@@ -1051,6 +1085,143 @@ TEST_CASE("set cover reduction: bundled shapes, the same bound and minimum with 
     CHECK(v.complete == (v.contacts_checked == c.contacts.size()));
     if(!v.complete) CHECK(v.contacts_checked < c.contacts.size());
   }
+}
+
+TEST_CASE("contact subsets: labelled, checked, never above the bound of all the contacts", "[lower-bound][subset]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "mammoth", "four_notch"}) {
+    INFO(name);
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const auto full = checked_lower_bound(p, SLB::Lower_bound_options());
+    REQUIRE(full.cover.optimal);
+    CHECK(full.sampled_ids.empty());
+    CHECK(full.contacts_sampled == full.contacts.size());
+    const std::size_t n = full.contacts.size();
+    for(std::size_t m : {std::size_t(1), std::size_t(7), n / 3, n / 2, n - 1}) {
+      INFO(m << " of " << n);
+      SLB::Lower_bound_options o;
+      o.max_contacts = m;
+      const auto r = checked_lower_bound(p, o);
+      REQUIRE(r.contacts.size() == m);
+      CHECK(r.contacts_sampled == n);
+      REQUIRE(r.sampled_ids.size() == m);
+      CHECK(r.sampled_ids == SLB::evenly_spaced_ids(n, m));
+      for(std::size_t i = 0; i < m; ++i) { // the sampled contacts themselves, renumbered
+        const auto& c = r.contacts[i];
+        const auto& f = full.contacts[r.sampled_ids[i]];
+        CHECK(c.id == i);
+        CHECK(c.point == f.point);
+        CHECK(c.kind == f.kind);
+        CHECK(c.normals == f.normals);
+      }
+      CHECK(r.cover.optimal);
+      CHECK(r.lower_bound <= full.lower_bound);
+      // the full minimum cover's motions free every contact of the subset: its minimum is at most theirs
+      for(const auto& c : r.contacts) {
+        bool freed = false;
+        for(std::size_t s : full.cover.cover) freed = freed || SLB::is_feasible(c, full.maximal_motions[s]);
+        CHECK(freed);
+      }
+      // the same subset named by its ids, in any order: the same family and bound
+      SLB::Lower_bound_options by_ids;
+      by_ids.contact_ids = r.sampled_ids;
+      std::reverse(by_ids.contact_ids.begin(), by_ids.contact_ids.end());
+      by_ids.max_contacts = 2; // the explicit ids take precedence
+      const auto q = checked_lower_bound(p, by_ids);
+      CHECK(q.sampled_ids == r.sampled_ids);
+      CHECK(as_id_sets(q.maximal_sets) == as_id_sets(r.maximal_sets));
+      CHECK(q.lower_bound == r.lower_bound);
+      std::ostringstream os;
+      SLB::write_lower_bound_json(os, r);
+      CHECK_THAT(os.str(), Catch::Contains("\"contact_subset\": {\"sampled\": " + std::to_string(n) + ", \"used\": " + std::to_string(m)));
+    }
+    // a subset of all of them, or more than there are, is the full run
+    SLB::Lower_bound_options all;
+    all.max_contacts = n + 5;
+    const auto a = checked_lower_bound(p, all);
+    CHECK(a.sampled_ids.empty());
+    CHECK(as_id_sets(a.maximal_sets) == as_id_sets(full.maximal_sets));
+    std::ostringstream os;
+    SLB::write_lower_bound_json(os, a);
+    CHECK_THAT(os.str(), Catch::Contains("\"contact_subset\": null"));
+    // bad ids: out of range, repeated
+    SLB::Lower_bound_options bad;
+    bad.contact_ids = {0, n};
+    CHECK_THROWS_AS(SLB::compute_lower_bound_2(p, bad), SLB::Invalid_input);
+    bad.contact_ids = {1, 0, 1};
+    CHECK_THROWS_AS(SLB::compute_lower_bound_2(p, bad), SLB::Invalid_input);
+  }
+  // the checker holds a subset's ids to what they claim
+  const Pair p = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/mammoth.wkt");
+  SLB::Lower_bound_options o;
+  o.max_contacts = 30;
+  const auto r = checked_lower_bound(p, o);
+  auto bad = r;
+  std::swap(bad.sampled_ids[0], bad.sampled_ids[1]);
+  CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("not increasing"));
+  bad = r;
+  bad.sampled_ids.back() = r.contacts_sampled;
+  CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
+  bad = r;
+  bad.sampled_ids.pop_back();
+  CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("differ in number"));
+  bad = r;
+  bad.sampled_contacts[r.sampled_ids[3]].point = bad.sampled_contacts[r.sampled_ids[4]].point;
+  CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("contact 3 is not sampled contact"));
+  CHECK(SLB::evenly_spaced_ids(10, 4) == std::vector<std::size_t>{0, 2, 5, 7});
+  CHECK(SLB::evenly_spaced_ids(3, 8) == std::vector<std::size_t>{0, 1, 2});
+  CHECK(SLB::evenly_spaced_ids(5, 0).empty());
+}
+
+TEST_CASE("contact subsets grown until the cover frees every contact: the bound of all the contacts", "[lower-bound][subset]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "mammoth", "four_notch"}) {
+    INFO(name);
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const auto full = checked_lower_bound(p, SLB::Lower_bound_options());
+    REQUIRE(full.cover.optimal);
+    const std::size_t n = full.contacts.size();
+    for(std::size_t m : {std::size_t(4), n / 4, n / 2}) {
+      INFO("from " << m << " of " << n);
+      SLB::Lower_bound_options o;
+      o.max_contacts = m;
+      o.grow_contacts = true;
+      const auto r = checked_lower_bound(p, o);
+      CHECK(r.cover.optimal);
+      CHECK(r.lower_bound == full.lower_bound); // the subset's minimum, once its cover frees everything, is the full one
+      CHECK(r.contact_rounds >= 1);
+      if(r.sampled_ids.empty()) continue; // grown to every contact: the full run itself
+      REQUIRE(r.frees_all_sampled);
+      CHECK(r.sampled_contacts.size() == n);
+      for(const auto& c : full.contacts) { // every contact freed by a motion of the cover, by the reference predicate
+        bool freed = false;
+        for(std::size_t s : r.cover.cover) freed = freed || SLB::is_feasible(c, r.maximal_motions[s]);
+        CHECK(freed);
+      }
+      std::ostringstream os;
+      SLB::write_lower_bound_json(os, r);
+      CHECK_THAT(os.str(), Catch::Contains("\"rounds\": " + std::to_string(r.contact_rounds) + ", \"frees_all_sampled\": true"));
+    }
+  }
+  // a claim the cover does not make good is refused
+  const Pair p = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/mammoth.wkt");
+  SLB::Lower_bound_options o;
+  o.max_contacts = 4;
+  const auto r = checked_lower_bound(p, o);
+  REQUIRE_FALSE(r.frees_all_sampled);
+  REQUIRE(r.cover.optimal);
+  auto bad = r;
+  bad.frees_all_sampled = true;
+  CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("is freed by no motion of the cover"));
+  o.grow_contacts = true;
+  const auto g = checked_lower_bound(p, o);
+  REQUIRE(g.frees_all_sampled);
+  bad = g;
+  bad.cover.optimal = false;
+  CHECK_THAT(SLB::verify_lower_bound_2(bad).problem, Catch::Contains("not proven minimum"));
+  bad = g;
+  bad.sampled_contacts.clear();
+  CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
 }
 
 TEST_CASE("certificates: a bound on the reduced instance rests on its contacts", "[lower-bound][certificate][reduction]")

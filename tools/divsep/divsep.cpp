@@ -338,6 +338,10 @@ int command_lower_bound(const std::vector<std::string>& args)
     ("max-memory", po::value<double>(), "MiB of resident memory for the candidate phase; beyond, the run stops (exit 4)")
     ("quiet,q", "no progress line on stderr (shown only when stderr is a terminal)")
     ("threads", po::value<std::size_t>()->default_value(0), "threads of the line walk (engine lines); 0: one per core. The output is the same for any number")
+    ("max-contacts", po::value<long long>(), "use only this many of the sampled contacts, evenly spaced along A (a valid bound, "
+                                                "possibly below that of all the contacts; the output says so)")
+    ("grow-contacts", "start from a subset (--max-contacts, default 1000) and add the contacts its cover's motions do not free, "
+                      "until they free every one: the bound is then the minimum of all the contacts")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
     ("no-reduction", "solve the cover as it is, without leaving out dominated contacts and sets first")
     ("check", po::value<std::string>()->default_value("auto"), "certificate check: full (every membership of every maximal set) | bound "
@@ -366,6 +370,12 @@ int command_lower_bound(const std::vector<std::string>& args)
   o.cover.time_limit_seconds = vm["time-limit"].as<double>();
   o.cover.always_lp = vm.count("with-lp") > 0;
   o.cover.reduce = vm.count("no-reduction") == 0;
+  if(vm.count("max-contacts")) {
+    const long long m = vm["max-contacts"].as<long long>();
+    if(m < 1) throw Usage_error("--max-contacts must be at least 1");
+    o.max_contacts = static_cast<std::size_t>(m);
+  }
+  o.grow_contacts = vm.count("grow-contacts") > 0;
   o.threads = vm["threads"].as<std::size_t>();
   if(o.threads > 1024) throw Usage_error("--threads must be at most 1024");
   const std::string engine = vm.count("engine") ? vm["engine"].as<std::string>() : (method == "graphical" ? "lines" : "cones");
@@ -406,7 +416,7 @@ int command_lower_bound(const std::vector<std::string>& args)
   }
   if(!check.complete) { // only what the checked contacts prove is claimed
     r.lower_bound = check.bound;
-    if(check.bound < r.cover.cover.size()) r.cover.optimal = false;
+    if(check.bound < r.cover.cover.size()) r.cover.optimal = r.frees_all_sampled = false;
     if(r.cover.search_bound > check.bound) r.cover.search_bound = 0;
   }
   std::cout << "instance: " << input << "\n"
@@ -414,6 +424,15 @@ int command_lower_bound(const std::vector<std::string>& args)
             << "contact points: " << r.contacts.size() << ", normal lines: " << r.lines
             << ", arrangement vertices: " << r.arrangement_vertices << "\n"
             << "candidate motions: " << r.candidate_motions << ", maximal sets: " << r.maximal_sets.size() << "\n";
+  if(!r.sampled_ids.empty()) {
+    std::cout << "contact subset: " << r.contacts.size() << " of the " << r.contacts_sampled << " sampled contacts"
+              << (o.grow_contacts ? ", " + std::to_string(r.contact_rounds) + (r.contact_rounds == 1 ? " round" : " rounds") + " (--grow-contacts)"
+                                  : std::string(", evenly spaced (--max-contacts)"));
+    if(r.frees_all_sampled)
+      std::cout << ": the cover's motions free all " << r.contacts_sampled << ", so the bound is the minimum cover of them all\n";
+    else
+      std::cout << ": the bound holds, but rests on these alone\n";
+  }
   if(!r.cover.kernel.empty())
     std::cout << (r.cover.solver.compare(0, 4, "core") == 0 ? "core: " : "reduced: ") << r.cover.kernel.size()
               << (r.cover.solver.compare(0, 4, "core") == 0 ? " contacts (the bound rests on them), " : " contacts (the others dominated), ")

@@ -101,12 +101,7 @@ Maximal_family_2<K> maximal_family_of(std::size_t number_of_contacts, Enumerate 
   index.clear();
   const std::size_t count = stored.size();
   out.distinct = count;
-  std::vector<std::size_t> size(count, 0);
-  for(std::size_t i = 0; i < count; ++i)
-    for(std::size_t w = 0; w < W; ++w) size[i] += static_cast<std::size_t>(internal::bit_count(words(i)[w]));
-  std::vector<std::size_t> order(count);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+  const std::vector<std::size_t> order = internal::by_decreasing_size(count, W, words);
   auto stopped = [&](std::size_t k) { return (k & 4095) == 4095 && stop && stop(); };
   bool dominance_stopped = false;
   const std::vector<std::size_t> kept = enumerated_sets_are_maximal

@@ -59,6 +59,14 @@ struct Options
   /// With `Solver::exact`: seconds of search before the LP bound is brought in (then the search
   /// resumes for the rest of the time limit, every node bounded by the LP dual raised by dual ascent).
   double quick_search_seconds = 0.25;
+  /// `Solver::exact`, when the quick search did not finish: seconds of the search level by level
+  /// without a dual (covers of as many sets as the bound proven so far, then one more, ...) before
+  /// the LP. A level it finishes without a cover raises the bound by one (`Result::search_bound`).
+  double level_search_seconds = 1.0;
+  /// The caller knows that no set lies inside another (a maximal family, as
+  /// `compute_lower_bound_2()` gives): the reduction (`reduce()`) does not check the sets again
+  /// when no element is dominated. Default false.
+  bool sets_are_maximal = false;
   /// With `Solver::exact`, on families with more memberships than this (sum of the set sizes) the
   /// LP comes first, then the search: its set-up alone takes seconds there.
   std::size_t lp_first_memberships = std::size_t(1) << 26;
@@ -352,26 +360,35 @@ void solve_from(std::size_t n, const std::vector<Bitset>& sets, const Options& o
       r.nodes += bnb.nodes();
       return finished;
     };
-    // With the dual, the search goes level by level: level t searches only for covers of t sets
-    // or fewer, and one that ends without finding any proves the bound t + 1 (the LP bound is
-    // often more than one below the optimum; each lower level is searched far faster than the
-    // last, t = best - 1, the search for a better cover). The lower levels have half the time
-    // left; a level stopped by it leaves the rest to the search for a better cover.
-    auto by_levels = [&] {
-      const double levels_end = elapsed() + seconds_left() / 2; // seconds from the start
+    // Level by level: level t searches only for covers of t sets or fewer, and one that ends
+    // without finding any proves the bound t + 1; the levels stop at `levels_until` (seconds from
+    // the start), found or not. Then, unless that proves the incumbent optimal, the search for a
+    // better cover, to `until`. Returns true when the incumbent is proven optimal.
+    auto levels_then_search = [&](const internal::Integer_dual* d, double levels_until, double until) {
       for(std::size_t t = r.lower_bound; t + 1 < r.cover.size(); ++t) {
-        bnb.restart(r.lower_bound, levels_end - elapsed(), &dual);
+        bnb.restart(r.lower_bound, levels_until - elapsed(), d);
         if(!collect(bnb.run(t))) break;
-        if(r.cover.size() <= t) return true; // found at level t: optimal, the levels below are done
+        if(r.cover.size() <= t) break; // found at level t: optimal, the levels below are done
         r.lower_bound = r.search_bound = t + 1;
         r.timings.to_bound = elapsed();
       }
       if(r.lower_bound >= r.cover.size()) return true;
-      if(seconds_left() <= 0) return false;
-      bnb.restart(r.lower_bound, seconds_left(), &dual);
+      if(until - elapsed() <= 0) return false;
+      bnb.restart(r.lower_bound, until - elapsed(), d);
       return collect(bnb.run());
     };
+    // With the dual, the search goes level by level (the LP bound is often more than one below the
+    // optimum; each lower level is searched far faster than the last, t = best - 1, the search for
+    // a better cover). The lower levels have half the time left; a level stopped by it leaves the
+    // rest to the search for a better cover.
+    auto by_levels = [&] { return levels_then_search(&dual, elapsed() + seconds_left() / 2, options.time_limit_seconds); };
     bool finished = r.has_lp ? by_levels() : collect(bnb.run());
+    // then the levels without a dual, briefly: a cover as small as the bound proven so far, or
+    // the levels and the search for a better cover finished, end the search without the LP
+    if(!finished && !r.has_lp) {
+      const double until = elapsed() + (std::max)(0.0, (std::min)(options.level_search_seconds, seconds_left()));
+      finished = levels_then_search(nullptr, until, until);
+    }
     if(!finished && !r.has_lp) {
       // then the LP bound, and the search again with the dual bounding every node, for the time left
       run_lp();
@@ -412,8 +429,9 @@ rest is done on what is left, every answer mapped back to the family (`Result::k
 elements kept).
 
 With `Solver::exact`: the independent elements; a short
-branch and bound (`Options::quick_search_seconds`); if it does not finish, the certified LP
-bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent
+branch and bound (`Options::quick_search_seconds`); if it does not finish, the same search level
+by level without a dual, briefly (`Options::level_search_seconds`; the levels are described
+below); if that does not finish either, the certified LP bound, then the branch and bound again, every node bounded by the LP dual raised by dual ascent
 (the sets that dual shows to be in no cover within the node's budget are excluded below the node,
 reduced-cost fixing, and the search branches on the element in the fewest sets left; the
 children of a node partition its covers, and the nodes with up to `Options::node_lp_depth` sets
@@ -465,7 +483,7 @@ inline Result solve(std::size_t n, const std::vector<Bitset>& sets, const Option
     return r;
   }
   const auto t = std::chrono::steady_clock::now();
-  Reduction reduction = reduce(n, sets, deadline);
+  Reduction reduction = reduce(n, sets, deadline, std::size_t(1) << 22, options.sets_are_maximal);
   r.timings.reduction = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   if(reduction.rounds == 0) {
     internal::solve_from(n, sets, options, start, deadline, r);

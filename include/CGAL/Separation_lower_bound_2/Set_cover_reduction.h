@@ -73,11 +73,8 @@ inline std::vector<std::size_t> maximal_sets(const std::vector<Bitset>& sets)
   std::vector<std::uint64_t> words;
   words.reserve(sets.size() * W);
   for(const Bitset& s : sets) internal::append_words(s, words);
-  std::vector<std::size_t> size(sets.size()), order(sets.size());
-  for(std::size_t i = 0; i < sets.size(); ++i) size[i] = sets[i].count();
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
-  std::vector<std::size_t> kept = internal::undominated_in_order(n, W, order, [&](std::size_t i) { return words.data() + i * W; });
+  auto set_words = [&](std::size_t i) { return words.data() + i * W; };
+  std::vector<std::size_t> kept = internal::undominated_in_order(n, W, internal::by_decreasing_size(sets.size(), W, set_words), set_words);
   std::sort(kept.begin(), kept.end());
   return kept;
 }
@@ -177,11 +174,14 @@ for the copy of the family a round makes (the fixpoint is then not reached).
 
 When `deadline` passes, the rounds finished by then are returned (`stopped`; none: the family
 itself, all elements and sets, `restricted` empty).
+
+With `sets_are_maximal` (no set lies inside another, as in a maximal family), a first round that
+leaves out no element ends the reduction at once: the sets are not checked again.
 \pre every element is in some set.
 */
 inline Reduction reduce(std::size_t n, const std::vector<Bitset>& sets,
                         std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
-                        std::size_t large_family_words = std::size_t(1) << 22)
+                        std::size_t large_family_words = std::size_t(1) << 22, bool sets_are_maximal = false)
 {
   Reduction r;
   r.elements.resize(n);
@@ -192,7 +192,7 @@ inline Reduction reduce(std::size_t n, const std::vector<Bitset>& sets,
   for(;;) {
     const std::vector<std::size_t> kept = undominated_elements(r.elements.size(), *current, deadline);
     if(std::chrono::steady_clock::now() >= deadline) { r.stopped = true; break; }
-    if(kept.size() == r.elements.size() && r.rounds > 0) break; // the sets are maximal on them already
+    if(kept.size() == r.elements.size() && (r.rounds > 0 || sets_are_maximal)) break; // the sets are maximal on them already
     // on a large family a round leaving out few elements would not pay for its copy of the family
     const std::size_t words = current->size() * ((r.elements.size() + 63) / 64);
     if(words > large_family_words && kept.size() > r.elements.size() - r.elements.size() / 8) break;

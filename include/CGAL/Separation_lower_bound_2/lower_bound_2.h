@@ -13,6 +13,7 @@
 #include <CGAL/Separation_lower_bound_2/Twist_cone_arrangement_2.h>
 #include <CGAL/Separation_lower_bound_2/internal/Filtered_feasibility.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <functional>
@@ -71,6 +72,23 @@ struct Lower_bound_options
   /// `line_walk` only: threads of the walk (`Normal_line_walk_2::set_threads()`; 0, the default:
   /// one per core, one below 128 normal lines). The result is the same for any number.
   std::size_t threads = 0;
+  /// The work bounded by contacts: when nonzero and below the number sampled, only this many of
+  /// the sampled contacts are used, evenly spaced along the boundary of A (`evenly_spaced_ids()`).
+  /// A subset of the contacts still gives a valid lower bound for the whole pair, never above the
+  /// bound of all of them (a cover of all the contacts is one of the subset), but possibly below
+  /// it. The result says so (`Lower_bound_2::sampled_ids`). Default 0: all the contacts.
+  std::size_t max_contacts = 0;
+  /// An explicit subset: the ids, in the full sampling of `sample_contact_points()`, of the
+  /// contacts to use (any order, no repeats); when not empty it takes precedence over
+  /// `max_contacts`. Default: empty (all the contacts, or `max_contacts` of them).
+  std::vector<std::size_t> contact_ids;
+  /// With a subset (`max_contacts`, `contact_ids`; neither: 1000 contacts evenly spaced): when
+  /// the subset's minimum cover is found and its motions do not free every sampled contact, the
+  /// contacts they leave are added to the subset (at most as many as it holds, evenly spaced among
+  /// them) and the bound computed again, until the cover's motions free every sampled contact
+  /// (`Lower_bound_2::frees_all_sampled`: the bound is then the minimum cover of all of them, as
+  /// without a subset) or the deadline stops a round (the last finished round is returned).
+  bool grow_contacts = false;
   Set_cover::Options cover;                          ///< solver and time limit
   /// The end of the whole computation: the line walk stops between two lines (the other engines
   /// after their enumeration), the maximal family's dominance filter and motions every 4096 sets,
@@ -103,7 +121,22 @@ struct Lower_bound_2
   Candidate_engine engine = Candidate_engine::line_walk; ///< the engine that enumerated the candidates
   Vertex_model vertex_model = Vertex_model::strong;      ///< how convex vertices were modelled
   std::size_t points_per_edge = 3;                       ///< K, points per contact segment
-  std::vector<Contact_point_2<K>> contacts;              ///< the contact points, by id
+  /// the contact points used, by id (`contacts[i].id == i`): all those sampled, or the subset
+  /// of `Lower_bound_options::max_contacts` or `contact_ids`
+  std::vector<Contact_point_2<K>> contacts;
+  std::size_t contacts_sampled = 0;      ///< the contact points sampled (`contacts.size()` unless a subset was used)
+  /// A subset of the contacts was used: for each contact used, its id in the full sampling
+  /// (increasing); empty when all the sampled contacts were used. The bound then holds for the
+  /// whole pair but rests on these contacts only.
+  std::vector<std::size_t> sampled_ids;
+  /// With a subset: all the sampled contacts (`sampled_ids` index them); empty otherwise.
+  std::vector<Contact_point_2<K>> sampled_contacts;
+  /// With a subset whose cover is a proven minimum: the cover's motions free every sampled contact
+  /// (each contact is feasible for one of them). The minimum cover of all the sampled contacts is
+  /// then at most the cover's size, and at least the subset's minimum, which it is: `lower_bound`
+  /// is the minimum of all of them. Checked by `verify_lower_bound_2()`.
+  bool frees_all_sampled = false;
+  std::size_t contact_rounds = 1;       ///< rounds of `Lower_bound_options::grow_contacts` (1 without)
   std::size_t lines = 0;                 ///< distinct normal lines (= distinct great circles of the cone arrangement)
   std::size_t arrangement_vertices = 0;  ///< vertices of the engine's arrangement (finite vertices in the plane, or on the sphere)
   std::size_t candidate_motions = 0;     ///< candidate motions examined
@@ -140,10 +173,50 @@ struct Lower_bound_2
   }
 };
 
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+`m` of the ids 0, ..., n - 1, evenly spaced: floor(i n / m) for i = 0, ..., m - 1 (all of them
+when m >= n). The subset `Lower_bound_options::max_contacts` selects.
+*/
+inline std::vector<std::size_t> evenly_spaced_ids(std::size_t n, std::size_t m)
+{
+  if(m > n) m = n;
+  std::vector<std::size_t> ids(m);
+  for(std::size_t i = 0; i < m; ++i) ids[i] = static_cast<std::size_t>((static_cast<unsigned long long>(i) * n) / m);
+  return ids;
+}
+
 namespace internal {
 inline double seconds_since(std::chrono::steady_clock::time_point t)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// keeps the contacts of `options`' subset (if any) in `r.contacts`, renumbered, and records their
+// ids in the full sampling
+template <class K>
+void keep_subset(Lower_bound_2<K>& r, const Lower_bound_options& options)
+{
+  const std::size_t n = r.contacts.size();
+  r.contacts_sampled = n;
+  std::vector<std::size_t> keep = options.contact_ids;
+  if(!keep.empty()) {
+    std::sort(keep.begin(), keep.end());
+    if(keep.back() >= n)
+      throw Invalid_input("contact id " + std::to_string(keep.back()) + " is out of range: " + std::to_string(n) + " contacts are sampled");
+    if(std::adjacent_find(keep.begin(), keep.end()) != keep.end()) throw Invalid_input("a contact id is listed twice");
+  } else if(options.max_contacts != 0 && options.max_contacts < n)
+    keep = evenly_spaced_ids(n, options.max_contacts);
+  if(keep.empty() || keep.size() == n) return; // all of them
+  std::vector<Contact_point_2<K>> kept;
+  kept.reserve(keep.size());
+  for(std::size_t id : keep) {
+    kept.push_back(r.contacts[id]);
+    kept.back().id = kept.size() - 1;
+  }
+  r.sampled_contacts = std::move(r.contacts);
+  r.contacts = std::move(kept);
+  r.sampled_ids = std::move(keep);
 }
 } // namespace internal
 
@@ -161,6 +234,7 @@ void solve_cover(Lower_bound_2<K>& r, Maximal_family_2<K>&& family, const Lower_
   r.maximal_motions = std::move(family.motions);
   r.maximal_sets = std::move(family.sets);
   Set_cover::Options cover = options.cover;
+  cover.sets_are_maximal = true; // (a maximal family)
   if(options.deadline != (std::chrono::steady_clock::time_point::max)()) {
     const double left = std::chrono::duration<double>(options.deadline - t).count();
     cover.time_limit_seconds = (std::min)(cover.time_limit_seconds, (std::max)(0.0, left * options.cover_share));
@@ -170,25 +244,10 @@ void solve_cover(Lower_bound_2<K>& r, Maximal_family_2<K>&& family, const Lower_
   r.timings.cover = internal::seconds_since(t);
 }
 
-/*!
-\ingroup PkgSeparationLowerBound2Ref
+namespace internal {
 
-The lower bound, exactly: contact points sampled with `options.points_per_edge` per
-contact segment, the candidate motions of `options.engine` with their exact feasible
-sets, reduced to the maximal sets, then minimum set cover.
-- graphical method (paper Section II-A, Algorithm 1): rotations about the vertices
-  of the arrangement of the normal lines, plus translations (`line_walk`, `arrangement`);
-- linear-algebraic method (Section II-B, Algorithm 2): twists at the vertices of the
-  arrangement of great circles m . u = 0 on the sphere (`cone_arrangement`), or at the
-  null spaces of all pairs of rows (`null_space`).
-
-Both methods give the same maximal sets, hence the same bound and the same kind of
-certificate; `verify_lower_bound_2()` validates either.
-
-\throws Invalid_input if `options.points_per_edge < 2`.
-*/
 template <class K>
-Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const Lower_bound_options& options = Lower_bound_options())
+Lower_bound_2<K> lower_bound_once(const Interlocked_pair_2<K>& pair, const Lower_bound_options& options)
 {
   const auto t0 = std::chrono::steady_clock::now();
   Lower_bound_2<K> r;
@@ -197,6 +256,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   r.vertex_model = options.vertex_model;
   r.points_per_edge = options.points_per_edge;
   r.contacts = sample_contact_points(pair, options.points_per_edge, options.vertex_model);
+  internal::keep_subset(r, options);
   r.timings.contacts = internal::seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   auto stop = [&](const char* where) {
@@ -251,6 +311,86 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   if(!family.complete || past_deadline("candidates")) return stop("candidates");
   solve_cover(r, std::move(family), options);
   if(r.cover.cover.empty() && !r.contacts.empty()) return stop("cover"); // stopped before its first cover
+  r.timings.total = internal::seconds_since(t0);
+  return r;
+}
+
+// the sampled contacts (of `r.sampled_contacts`) freed by no motion of `r`'s cover
+template <class K>
+std::vector<std::size_t> not_freed_by_cover(const Lower_bound_2<K>& r)
+{
+  const std::size_t n = r.sampled_contacts.size();
+  const Filtered_feasibility<K> feasible(r.sampled_contacts);
+  std::vector<std::size_t> left(n);
+  for(std::size_t c = 0; c < n; ++c) left[c] = c;
+  for(std::size_t s : r.cover.cover) {
+    std::vector<char> freed(left.size(), 0);
+    feasible.for_each(r.maximal_motions[s], left, [&](std::size_t k, std::size_t, bool can_move) { freed[k] = can_move; });
+    std::vector<std::size_t> still;
+    for(std::size_t k = 0; k < left.size(); ++k)
+      if(!freed[k]) still.push_back(left[k]);
+    left.swap(still);
+  }
+  return left;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+The lower bound, exactly: contact points sampled with `options.points_per_edge` per
+contact segment, the candidate motions of `options.engine` with their exact feasible
+sets, reduced to the maximal sets, then minimum set cover.
+- graphical method (paper Section II-A, Algorithm 1): rotations about the vertices
+  of the arrangement of the normal lines, plus translations (`line_walk`, `arrangement`);
+- linear-algebraic method (Section II-B, Algorithm 2): twists at the vertices of the
+  arrangement of great circles m . u = 0 on the sphere (`cone_arrangement`), or at the
+  null spaces of all pairs of rows (`null_space`).
+
+Both methods give the same maximal sets, hence the same bound and the same kind of
+certificate; `verify_lower_bound_2()` validates either.
+
+With `options.max_contacts` or `options.contact_ids`, only a subset of the sampled contacts is
+used (`Lower_bound_2::sampled_ids`): the bound is still valid for the pair, and never above the
+bound of all the contacts. With `options.grow_contacts` as well, the subset grows until the
+cover's motions free every sampled contact: the bound is then the minimum cover of all of them
+(`Lower_bound_2::frees_all_sampled`), often found long before the whole family would be.
+
+\throws Invalid_input if `options.points_per_edge < 2`, or if `options.contact_ids` holds an id
+out of range or twice.
+*/
+template <class K>
+Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const Lower_bound_options& options = Lower_bound_options())
+{
+  if(!options.grow_contacts) return internal::lower_bound_once(pair, options);
+  const auto t0 = std::chrono::steady_clock::now();
+  Lower_bound_options o = options;
+  if(o.contact_ids.empty() && o.max_contacts == 0) o.max_contacts = 1000;
+  Lower_bound_2<K> r = internal::lower_bound_once(pair, o);
+  for(std::size_t round = 1;; ++round) {
+    r.contact_rounds = round;
+    if(!r.complete || r.sampled_ids.empty() || !r.cover.optimal) break;
+    const std::vector<std::size_t> left = internal::not_freed_by_cover(r);
+    if(left.empty()) {
+      r.frees_all_sampled = true;
+      break;
+    }
+    // the contacts left, at most as many as the subset holds, evenly spaced among them, with their
+    // neighbours along A (the next cover's motions tend to fail next to this one's)
+    std::vector<char> in(r.contacts_sampled, 0);
+    for(std::size_t id : r.sampled_ids) in[id] = 1;
+    const std::size_t reach = 2;
+    for(std::size_t k : evenly_spaced_ids(left.size(), (std::min)(left.size(), r.sampled_ids.size())))
+      for(std::size_t c = left[k] - (std::min)(left[k], reach); c <= left[k] + reach && c < in.size(); ++c) in[c] = 1;
+    std::vector<std::size_t> ids;
+    for(std::size_t c = 0; c < in.size(); ++c)
+      if(in[c]) ids.push_back(c);
+    o.contact_ids = std::move(ids);
+    Lower_bound_2<K> next = internal::lower_bound_once(pair, o);
+    if(!next.complete) break; // stopped: the last finished round stands
+    r = std::move(next);
+  }
   r.timings.total = internal::seconds_since(t0);
   return r;
 }
@@ -320,6 +460,27 @@ std::string structure_problem(const Lower_bound_2<K>& r)
     if(r.maximal_sets[i].size() != n) return "maximal set " + std::to_string(i) + " has the wrong universe";
   for(std::size_t s : r.cover.cover)
     if(s >= r.maximal_sets.size()) return "a cover set is out of range";
+  if(!r.sampled_ids.empty()) {
+    if(r.sampled_ids.size() != n) return "the subset's sampled ids and the contacts differ in number";
+    for(std::size_t i = 0; i < n; ++i)
+      if((i > 0 && r.sampled_ids[i] <= r.sampled_ids[i - 1]) || r.sampled_ids[i] >= r.contacts_sampled)
+        return "the subset's sampled ids are not increasing ids of the sampled contacts";
+    if(!r.sampled_contacts.empty()) {
+      if(r.sampled_contacts.size() != r.contacts_sampled) return "the sampled contacts and their count differ";
+      for(std::size_t i = 0; i < n; ++i) {
+        const auto& a = r.contacts[i];
+        const auto& b = r.sampled_contacts[r.sampled_ids[i]];
+        if(a.point != b.point || a.kind != b.kind || a.normals != b.normals)
+          return "contact " + std::to_string(i) + " is not sampled contact " + std::to_string(r.sampled_ids[i]);
+      }
+    }
+  }
+  if(r.frees_all_sampled) {
+    if(r.sampled_ids.empty() || r.sampled_contacts.empty()) return "'frees every sampled contact' is claimed without the sampled contacts";
+    if(!r.cover.optimal) return "'frees every sampled contact' is claimed for a cover not proven minimum";
+    const std::vector<std::size_t> left = not_freed_by_cover(r);
+    if(!left.empty()) return "sampled contact " + std::to_string(left.front()) + " is freed by no motion of the cover";
+  }
   return {};
 }
 

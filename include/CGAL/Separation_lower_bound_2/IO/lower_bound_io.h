@@ -83,6 +83,11 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
      << ",\n  \"vertex_model\": " << quote(to_string(r.vertex_model)) << ",\n  \"points_per_edge\": " << r.points_per_edge
      << ",\n  \"contacts\": ";
   write_contacts(os, r.contacts);
+  os << ",\n  \"contact_subset\": ";
+  if(r.sampled_ids.empty()) os << "null";
+  else
+    os << "{\"sampled\": " << r.contacts_sampled << ", \"used\": " << r.contacts.size() << ", \"rounds\": " << r.contact_rounds
+       << ", \"frees_all_sampled\": " << (r.frees_all_sampled ? "true" : "false") << ", \"sampled_ids\": " << ids(r.sampled_ids) << "}";
   os << ",\n  \"normal_lines\": " << r.lines << ",\n  \"arrangement_vertices\": " << r.arrangement_vertices
      << ",\n  \"candidate_motions\": " << r.candidate_motions << ",\n  \"distinct_sets\": " << r.distinct_sets
      << ",\n  \"maximal_sets\": " << r.maximal_sets.size() << ",\n  \"cover\": {\n    \"solver\": " << quote(r.cover.solver)
@@ -204,7 +209,9 @@ void write_lower_bound_svg(std::ostream& os, const Interlocked_pair_2<K>& pair, 
   svg.label(16, 22, title, 15, "#111", "bold");
   svg.label(16, 42,
             "lower bound " + std::to_string(r.lower_bound) + (r.cover.optimal ? " (exact minimum cover)" : " (proven bound)") +
-              ", " + std::to_string(r.contacts.size()) + " contact points, " + std::to_string(r.maximal_sets.size()) +
+              ", " + std::to_string(r.contacts.size()) + " contact points" +
+              (r.sampled_ids.empty() ? std::string() : " (a subset of the " + std::to_string(r.contacts_sampled) + " sampled)") +
+              ", " + std::to_string(r.maximal_sets.size()) +
               " maximal sets, " + to_string(r.vertex_model) + " vertex model, K = " + std::to_string(r.points_per_edge),
             12, "#333");
   svg.write(os);

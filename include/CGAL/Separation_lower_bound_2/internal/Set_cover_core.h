@@ -132,11 +132,7 @@ std::pair<std::vector<Bitset>, std::vector<std::size_t>> maximal_restrictions(co
   }
   keys.clear();
   keys.shrink_to_fit();
-  std::vector<std::size_t> size(count, 0), order(count);
-  for(std::size_t i = 0; i < count; ++i)
-    for(std::size_t w = 0; w < K; ++w) size[i] += static_cast<std::size_t>(Separation_lower_bound_2::internal::bit_count(words(i)[w]));
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+  const std::vector<std::size_t> order = Separation_lower_bound_2::internal::by_decreasing_size(count, K, words);
   // the restriction of the set that held restriction i's first set last time (none the first time)
   auto hint = [&](std::size_t i) -> std::size_t {
     if(state.holders.empty()) return count;
@@ -261,6 +257,7 @@ void solve_by_core(std::size_t n, const std::vector<Bitset>& sets, const Options
     if(stopped) break;
     Options sub = options;
     sub.core_memberships = (std::numeric_limits<std::size_t>::max)();
+    sub.sets_are_maximal = true; // (the distinct maximal restrictions)
     sub.time_limit_seconds = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
     if(sub.time_limit_seconds <= 0) break;
     const Result q = solve(core.size(), family.first, sub);

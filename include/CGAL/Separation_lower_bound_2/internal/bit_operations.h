@@ -7,8 +7,10 @@
 // Bit counts and a 128-bit product, with the compiler's builtins where it has them (GCC, Clang)
 // and portable code elsewhere; the sets of a family (word arrays) inside no other set.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 #if !defined(__SIZEOF_INT128__)
@@ -61,6 +63,21 @@ void for_each_bit(const std::uint64_t* words, std::size_t W, F f)
 {
   for(std::size_t w = 0; w < W; ++w)
     for(std::uint64_t x = words[w]; x != 0; x &= x - 1) f(w * 64 + static_cast<std::size_t>(lowest_bit(x)));
+}
+
+// 0, ..., count - 1 by decreasing number of bits in their `W` words (`words(i)`), ties in index
+// order: the order in which undominated_in_order() visits a family.
+template <class Words>
+std::vector<std::size_t> by_decreasing_size(std::size_t count, std::size_t W, Words words)
+{
+  std::vector<std::size_t> size(count, 0), order(count);
+  for(std::size_t i = 0; i < count; ++i) {
+    const std::uint64_t* p = words(i);
+    for(std::size_t w = 0; w < W; ++w) size[i] += static_cast<std::size_t>(bit_count(p[w]));
+  }
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+  return order;
 }
 
 // Of sets given as `W` words each (`words(i)`, elements below `n`), visited in `order` (a set can
