@@ -24,6 +24,7 @@
 #include <chrono>
 #include <optional>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -473,6 +474,78 @@ TEST_CASE("planner: a verified plan on every bundled shape", "[upper]")
   o.merge = true;
   o.margin = FT(1) / FT(4);
   checked_upper_bound(cavity, o);
+}
+
+namespace {
+
+// the SVG's width and height, and every point of its paths' M and L commands
+struct Svg_points
+{
+  double width = 0, height = 0;
+  std::vector<std::pair<double, double>> points;
+  explicit Svg_points(const std::string& svg)
+  {
+    std::smatch m;
+    if(std::regex_search(svg, m, std::regex("<svg [^>]*width=\"([0-9.]+)\" height=\"([0-9.]+)\""))) {
+      width = std::stod(m[1]);
+      height = std::stod(m[2]);
+    }
+    const std::regex point("[ML](-?[0-9.]+) (-?[0-9.]+)");
+    for(auto it = std::sregex_iterator(svg.begin(), svg.end(), point); it != std::sregex_iterator(); ++it)
+      points.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+  }
+  bool all_in_view() const
+  {
+    for(const auto& p : points)
+      if(p.first < 0 || p.first > width || p.second < 0 || p.second > height) return false;
+    return !points.empty();
+  }
+};
+
+} // namespace
+
+TEST_CASE("figures: a piece drawn as one outline, the decomposition's squares in view", "[upper][svg]")
+{
+  // two triangles of one piece sharing an edge: its outline is the square's four edges, not six
+  DP::Plan_2<K> plan;
+  plan.box = K::Iso_rectangle_2(Point(-4, -4), Point(8, 8));
+  auto polygon = [](std::vector<Point> v) { return CGAL::Polygon_2<K>(v.begin(), v.end()); };
+  plan.atomic = polygon({Point(5, 5), Point(6, 5), Point(6, 6)});
+  DP::Piece_2<K> piece{0, {}};
+  piece.parts.push_back(polygon({Point(0, 0), Point(2, 0), Point(2, 2)}));
+  piece.parts.push_back(polygon({Point(0, 0), Point(2, 2), Point(0, 2)}));
+  plan.pieces.push_back(piece);
+  std::ostringstream os;
+  DP::write_pieces_svg(os, plan, "two triangles");
+  const std::string svg = os.str();
+  const std::size_t outline = svg.find("fill=\"none\" stroke=\"#37474f\"");
+  REQUIRE(outline != std::string::npos);
+  const std::string d = svg.substr(outline, svg.find("/>", outline) - outline);
+  CHECK(std::count(d.begin(), d.end(), 'M') == 4); // the shared diagonal is not drawn
+  CHECK(Svg_points(svg).all_in_view());
+  // the decomposition figure of every bundled shape: the squares (exit squares outside the box too) in view
+  for(const char* name : {"cavity", "spiral", "mammoth"}) {
+    INFO(name);
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    DP::Upper_bound_options<K> none;
+    none.grouping = DP::Grouping::none;
+    const auto ub = DP::upper_bound_2(pair, none);
+    REQUIRE(ub.verification.valid);
+    REQUIRE_FALSE(ub.grid.tree.empty());
+    std::ostringstream dec;
+    DP::write_decomposition_svg(dec, pair, ub.plan.box, ub.decomposition, ub.transit_squares, &ub.grid, name);
+    const Svg_points p(dec.str());
+    CHECK(p.all_in_view());
+    bool outside_box = false; // some square reaches beyond the box: the view is wider than the box's
+    const CGAL::Bbox_2 box = ub.plan.box.bbox();
+    for(std::size_t k : ub.grid.tree)
+      for(const auto& q : ub.transit_squares[k].square)
+        outside_box = outside_box || q.x() < box.xmin() || q.x() > box.xmax() || q.y() < box.ymin() || q.y() > box.ymax();
+    CHECK(outside_box);
+    std::ostringstream pieces;
+    DP::write_pieces_svg(pieces, ub.plan, name);
+    CHECK(Svg_points(pieces.str()).all_in_view());
+  }
 }
 
 TEST_CASE("planner: the leaves shapes of Theorem 3", "[upper]")

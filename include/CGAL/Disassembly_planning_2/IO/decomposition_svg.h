@@ -20,7 +20,8 @@ namespace Disassembly_planning_2 {
 \ingroup PkgDisassemblyPlanning2Ref
 SVG figure in the spirit of the paper's Fig. 7-8: the convex cells of box - A (full ones
 shaded), A, and the transit squares of the grid's spanning tree (each square in the cell it
-enters, its mirror dashed), the tree's smallest square in red. Display only, in `double`.
+enters, its mirror dashed), the tree's smallest square in red. The view holds the box and every
+square shown (the exit squares reach beyond the box). Display only, in `double`.
 */
 template <class K>
 void write_decomposition_svg(std::ostream& os, const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
@@ -30,7 +31,13 @@ void write_decomposition_svg(std::ostream& os, const Separation_lower_bound_2::I
 {
   using Separation_lower_bound_2::internal::to_double_ring;
   typedef std::vector<std::pair<double, double>> Ring;
-  const CGAL::Bbox_2 b = box.bbox();
+  std::vector<std::size_t> shown;
+  if(grid) shown = grid->tree;
+  // the view: the box and every square shown (exit squares lie outside the box)
+  CGAL::Bbox_2 b = box.bbox();
+  for(std::size_t k : shown)
+    for(const auto* q : {&squares[k].square, &squares[k].mirror})
+      for(const auto& p : *q) b += p.bbox();
   const double border = 0.03 * (std::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
   Separation_lower_bound_2::Svg_canvas svg(b.xmin() - border, b.ymin() - border, b.xmax() + border, b.ymax() + border, width_px, 56);
   for(const auto& c : d.cells) svg.rings({to_double_ring(c.polygon)}, c.full ? "#dcebf7" : "#ffffff", "#6c9ec4", 0.8);
@@ -40,8 +47,6 @@ void write_decomposition_svg(std::ostream& os, const Separation_lower_bound_2::I
     for(const auto& p : q) r.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
     return r;
   };
-  std::vector<std::size_t> shown;
-  if(grid) shown = grid->tree;
   std::size_t smallest = shown.empty() ? 0 : shown.front();
   for(std::size_t k : shown)
     if(squares[k].axis_aligned_side < squares[smallest].axis_aligned_side) smallest = k;

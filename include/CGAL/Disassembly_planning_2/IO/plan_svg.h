@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,12 +39,30 @@ Separation_lower_bound_2::Svg_canvas plan_canvas(const Plan_2<K>& plan, double b
   return Separation_lower_bound_2::Svg_canvas(b.xmin() - border, b.ymin() - border, b.xmax() + border, b.ymax() + border, width_px, 56);
 }
 
+// A piece as one shape: its parts filled (their seams in the fill's own colour), then its
+// outline: the edges of its parts that no other part of it has the other way round (compared
+// exactly; an edge that meets a neighbour's only in part is drawn).
 template <class K>
 void draw_piece_path(Separation_lower_bound_2::Svg_canvas& svg, const Piece_2<K>& piece, const std::string& fill, const std::string& extra)
 {
+  typedef typename K::Point_2 Point;
   std::vector<std::vector<std::pair<double, double>>> rings;
   for(const auto& part : piece.parts) rings.push_back(Separation_lower_bound_2::internal::to_double_ring(part));
-  svg.rings(rings, fill, "#37474f", 0.25, extra);
+  svg.rings(rings, fill, fill, 0.6, extra);
+  auto less = [](const std::pair<Point, Point>& a, const std::pair<Point, Point>& b) {
+    const CGAL::Comparison_result c = CGAL::compare_xy(a.first, b.first);
+    return c == CGAL::SMALLER || (c == CGAL::EQUAL && CGAL::compare_xy(a.second, b.second) == CGAL::SMALLER);
+  };
+  std::set<std::pair<Point, Point>, decltype(less)> edges(less);
+  for(const auto& part : piece.parts)
+    for(std::size_t i = 0; i < part.size(); ++i) edges.insert({part[i], part[(i + 1) % part.size()]});
+  std::ostringstream d;
+  for(const auto& e : edges)
+    if(!edges.count({e.second, e.first}))
+      d << "M" << svg.fmt(svg.px(CGAL::to_double(e.first.x()))) << " " << svg.fmt(svg.py(CGAL::to_double(e.first.y()))) << " L"
+        << svg.fmt(svg.px(CGAL::to_double(e.second.x()))) << " " << svg.fmt(svg.py(CGAL::to_double(e.second.y()))) << " ";
+  if(!d.str().empty())
+    svg.raw() << "<path fill=\"none\" stroke=\"#37474f\" stroke-width=\"0.5\" stroke-linecap=\"round\" " << extra << " d=\"" << d.str() << "\"/>\n";
 }
 
 template <class K>
@@ -59,7 +79,8 @@ void draw_frame(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K>& plan
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
 SVG figure of a plan's pieces in place, each in its own colour (the paper's Fig. 10), with A
-and the box (dashed). Display only, in `double`.
+and the box (dashed). A piece is drawn as one shape: its convex parts filled, and one outline
+around them (the edges two of its parts share are left out). Display only, in `double`.
 */
 template <class K>
 void write_pieces_svg(std::ostream& os, const Plan_2<K>& plan, const std::string& title, const std::string& subtitle = "",
