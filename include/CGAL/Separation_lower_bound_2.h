@@ -29,6 +29,7 @@ the Theorem 3 shape generator and the SVG figures.
 #include <CGAL/Separation_lower_bound_2/Twist_cone_arrangement_2.h>
 #include <CGAL/Separation_lower_bound_2/generate_leaves_2.h>
 #include <CGAL/Separation_lower_bound_2/lower_bound_2.h>
+#include <CGAL/Separation_lower_bound_2/verify_lower_bound_2.h>
 #include <CGAL/Separation_lower_bound_2/IO/JSON.h>
 #include <CGAL/Separation_lower_bound_2/IO/SVG.h>
 #include <CGAL/Separation_lower_bound_2/IO/WKT.h>
