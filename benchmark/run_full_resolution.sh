@@ -65,9 +65,10 @@ row() {
   echo "K = 3, exact cover, the certificate check of the default \`--check auto\`). 'used': all the sampled contacts, or the"
   echo "M of \`--max-contacts M\`, evenly spaced along A (a valid bound for the whole outline, never above that of all the"
   echo "contacts); 'grown': \`--grow-contacts\`, from 1000 contacts grown until the cover's motions free every sampled contact"
-  echo "(the bound is then the minimum cover of all of them; 'contacts' counts those of the last round, 'cover s' that round's"
-  echo "cover, 'candidates s' its walk). 'core': the contacts the bound rests on and the distinct maximal sets on them (families this large are"
-  echo "solved on a core of contacts); 'checked on': the contacts on which every maximal set's membership was re-checked"
+  echo "(the bound is then the minimum cover of all of them; 'contacts' and 'maximal sets' count those of the last round,"
+  echo "'candidates s' and 'cover s' are summed over the rounds). 'core': the contacts the bound rests on and the distinct"
+  echo "maximal sets on them (families this large are solved on a core of contacts; or the contacts and sets the reduction"
+  echo "left); 'checked on': the contacts on which every maximal set's membership was re-checked"
   echo "exactly. Seconds per phase from the output's seconds line; wall and peak memory from /usr/bin/time."
   echo
   echo "| outline | vertices | used | contacts | maximal sets | core contacts / sets | lower bound | cover | proven minimum | candidates s | cover s | wall s | peak MiB | exit | checked on |"

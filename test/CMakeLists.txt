@@ -170,6 +170,13 @@ divsep_cli_test(lower_bound_max_contacts 0
 divsep_cli_test(lower_bound_grow_contacts 0
   "-DSTDOUT_MATCH=contact subset: [0-9]+ of the 163 sampled contacts, [0-9]+ rounds? .--grow-contacts.: the cover's motions free all 163, so the bound is the minimum cover of them all.*lower bound: 3 .exact minimum cover.*certificate: checked exactly"
   -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grow-contacts --max-contacts 20)
+divsep_cli_test(lower_bound_grow_neighbours 0
+  "-DSTDOUT_MATCH=contact subset: [0-9]+ of the 163 sampled contacts, [0-9]+ rounds? .--grow-contacts.: the cover's motions free all 163.*lower bound: 3 .exact minimum cover.*certificate: checked exactly"
+  -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grow-contacts --max-contacts 20 --grow-neighbours 1)
+divsep_cli_test(lower_bound_bad_grow_neighbours 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--grow-neighbours must be at least 0"
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --grow-contacts --grow-neighbours -1)
+divsep_cli_test(lower_bound_grow_neighbours_alone 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--grow-neighbours needs --grow-contacts"
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --grow-neighbours 3)
 divsep_cli_test(lower_bound_bad_max_contacts 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--max-contacts must be at least 1"
   -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --max-contacts 0)
 divsep_cli_test(lower_bound_bad_max_contacts_text 2 -DONE_LINE_STDERR=ON -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --max-contacts many)

@@ -922,6 +922,36 @@ TEST_CASE("set cover reduction: maximal sets of families whose elements are in h
   }
 }
 
+TEST_CASE("set cover reduction: a round leaving out few elements of a large family keeps its sets unchecked", "[set-cover][reduction]")
+{
+  // checked_family_words 0: every family counts as large; each element planted as a copy of another
+  // is dominated, and fewer than 1/8 of them are: the round leaves them out, the sets restricted
+  // but not checked again (some then inside others), and the reduction ends there
+  std::mt19937 rng(29);
+  for(int trial = 0; trial < 20; ++trial) {
+    const std::size_t n = 40 + trial, m = 60 + 5 * trial;
+    std::vector<SLB::Bitset> sets = bernoulli_family(rng, n, m, 0.2 + 0.01 * trial);
+    for(auto& s : sets) s[1] = s[0]; // element 1 dominated by element 0 (a tie: the first kept)
+    for(auto& s : sets) s[7] = s[7] || s[3]; // element 7 dominated by element 3
+    INFO("trial " << trial);
+    const SC::Reduction full = SC::reduce(n, sets);
+    const SC::Reduction quick = SC::reduce(n, sets, (std::chrono::steady_clock::time_point::max)(), std::size_t(1) << 22, false, 0);
+    REQUIRE(quick.rounds == 1);
+    CHECK(!std::binary_search(quick.elements.begin(), quick.elements.end(), std::size_t(1)));
+    CHECK(quick.elements.size() + quick.elements.size() / 8 >= n); // few left out
+    CHECK(quick.sets.size() == sets.size()); // none left out
+    CHECK(quick.restricted == SC::restricted(sets, quick.elements));
+    SC::Options plain;
+    plain.reduce = false;
+    const std::size_t opt = SC::solve(n, sets, plain).cover.size();
+    CHECK(SC::solve(quick.elements.size(), quick.restricted, plain).cover.size() == opt);
+    CHECK(SC::solve(full.elements.size(), full.rounds > 0 ? full.restricted : sets, plain).cover.size() == opt);
+    const SC::Result reduced = SC::solve(n, sets); // (reduced by default)
+    CHECK(reduced.optimal);
+    CHECK(reduced.cover.size() == opt);
+  }
+}
+
 TEST_CASE("set cover reduction: the same minimum as exhaustive search on 300 seeded instances", "[set-cover][reduction]")
 {
   std::mt19937 rng(11);
@@ -1181,11 +1211,13 @@ TEST_CASE("contact subsets grown until the cover frees every contact: the bound 
     const auto full = checked_lower_bound(p, SLB::Lower_bound_options());
     REQUIRE(full.cover.optimal);
     const std::size_t n = full.contacts.size();
-    for(std::size_t m : {std::size_t(4), n / 4, n / 2}) {
-      INFO("from " << m << " of " << n);
+    for(std::size_t m : {std::size_t(4), n / 4, n / 2})
+    for(std::size_t reach : {std::size_t(0), std::size_t(2), SLB::Lower_bound_options().grow_neighbours}) {
+      INFO("from " << m << " of " << n << ", neighbours " << reach);
       SLB::Lower_bound_options o;
       o.max_contacts = m;
       o.grow_contacts = true;
+      o.grow_neighbours = reach;
       const auto r = checked_lower_bound(p, o);
       CHECK(r.cover.optimal);
       CHECK(r.lower_bound == full.lower_bound); // the subset's minimum, once its cover frees everything, is the full one
@@ -1222,6 +1254,45 @@ TEST_CASE("contact subsets grown until the cover frees every contact: the bound 
   bad = g;
   bad.sampled_contacts.clear();
   CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
+}
+
+TEST_CASE("a subset's minimum cover exchanged for one whose motions free more of the sampled contacts", "[lower-bound][subset]")
+{
+  std::size_t cases = 0, improved = 0;
+  for(const char* name : {"cavity", "spiral", "dumbbell", "mammoth", "four_notch"}) {
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    for(std::size_t m : {std::size_t(3), std::size_t(6), std::size_t(12), std::size_t(25)}) {
+      INFO(name << ", " << m << " contacts");
+      SLB::Lower_bound_options o;
+      o.max_contacts = m;
+      const auto r = checked_lower_bound(p, o);
+      if(r.sampled_ids.empty() || !r.cover.optimal) continue;
+      ++cases;
+      const std::vector<std::size_t> before = SLB::internal::not_freed_by_cover(r);
+      auto x = r;
+      const std::vector<std::size_t> left = SLB::internal::exchange_for_freeing(x, (std::chrono::steady_clock::time_point::max)());
+      CHECK(x.cover.cover.size() == r.cover.cover.size()); // still a minimum cover of the subset
+      CHECK(SC::is_cover(m, x.maximal_sets, x.cover.cover));
+      CHECK(SLB::verify_lower_bound_2(x).valid);
+      CHECK(left.size() <= before.size());
+      if(left.size() < before.size()) ++improved;
+      // what it returns is what the reference predicate says of the new cover
+      std::vector<std::size_t> reference;
+      for(std::size_t c = 0; c < x.sampled_contacts.size(); ++c) {
+        bool freed = false;
+        for(std::size_t s : x.cover.cover) freed = freed || SLB::is_feasible(x.sampled_contacts[c], x.maximal_motions[s]);
+        if(!freed) reference.push_back(c);
+      }
+      CHECK(left == reference);
+      // past its deadline: the cover as it was
+      auto y = r;
+      CHECK(SLB::internal::exchange_for_freeing(y, std::chrono::steady_clock::now()) == before);
+      CHECK(y.cover.cover == r.cover.cover);
+    }
+  }
+  INFO(improved << " of " << cases << " covers improved");
+  CHECK(cases >= 10);
+  CHECK(improved >= 1); // the exchange does something on these shapes
 }
 
 TEST_CASE("certificates: a bound on the reduced instance rests on its contacts", "[lower-bound][certificate][reduction]")

@@ -342,6 +342,8 @@ int command_lower_bound(const std::vector<std::string>& args)
                                                 "possibly below that of all the contacts; the output says so)")
     ("grow-contacts", "start from a subset (--max-contacts, default 1000) and add the contacts its cover's motions do not free, "
                       "until they free every one: the bound is then the minimum of all the contacts")
+    ("grow-neighbours", po::value<long long>(), "with --grow-contacts: the sampled contacts on each side along A that join the subset "
+                                                 "with each contact left (default 24)")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
     ("no-reduction", "solve the cover as it is, without leaving out dominated contacts and sets first")
     ("check", po::value<std::string>()->default_value("auto"), "certificate check: full (every membership of every maximal set) | bound "
@@ -376,6 +378,12 @@ int command_lower_bound(const std::vector<std::string>& args)
     o.max_contacts = static_cast<std::size_t>(m);
   }
   o.grow_contacts = vm.count("grow-contacts") > 0;
+  if(vm.count("grow-neighbours")) {
+    const long long g = vm["grow-neighbours"].as<long long>();
+    if(g < 0) throw Usage_error("--grow-neighbours must be at least 0");
+    if(!o.grow_contacts) throw Usage_error("--grow-neighbours needs --grow-contacts");
+    o.grow_neighbours = static_cast<std::size_t>(g);
+  }
   o.threads = vm["threads"].as<std::size_t>();
   if(o.threads > 1024) throw Usage_error("--threads must be at most 1024");
   const std::string engine = vm.count("engine") ? vm["engine"].as<std::string>() : (method == "graphical" ? "lines" : "cones");

@@ -170,7 +170,11 @@ kept elements no two of which share a kept set share no set of the family.
 
 On a family of more than `large_family_words` words (32 MiB by default), a round that would leave
 out fewer than 1/8 of the elements ends the reduction instead: a saving that small does not pay
-for the copy of the family a round makes (the fixpoint is then not reached).
+for the copy of the family a round makes (the fixpoint is then not reached). On a family of more
+than `checked_family_words` words (2 MiB by default), such a round leaves out its elements but
+does not check the sets again (`maximal_sets()` there takes seconds and would leave out few of
+them): the reduction ends with the sets restricted, some possibly inside others. The minimum is
+the same either way.
 
 When `deadline` passes, the rounds finished by then are returned (`stopped`; none: the family
 itself, all elements and sets, `restricted` empty).
@@ -181,8 +185,14 @@ leaves out no element ends the reduction at once: the sets are not checked again
 */
 inline Reduction reduce(std::size_t n, const std::vector<Bitset>& sets,
                         std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
-                        std::size_t large_family_words = std::size_t(1) << 22, bool sets_are_maximal = false)
+                        std::size_t large_family_words = std::size_t(1) << 22, bool sets_are_maximal = false,
+                        std::size_t checked_family_words = std::size_t(1) << 18)
 {
+  auto all_indices = [](std::size_t m) {
+    std::vector<std::size_t> all(m);
+    std::iota(all.begin(), all.end(), std::size_t(0));
+    return all;
+  };
   Reduction r;
   r.elements.resize(n);
   std::iota(r.elements.begin(), r.elements.end(), std::size_t(0));
@@ -195,9 +205,13 @@ inline Reduction reduce(std::size_t n, const std::vector<Bitset>& sets,
     if(kept.size() == r.elements.size() && (r.rounds > 0 || sets_are_maximal)) break; // the sets are maximal on them already
     // on a large family a round leaving out few elements would not pay for its copy of the family
     const std::size_t words = current->size() * ((r.elements.size() + 63) / 64);
-    if(words > large_family_words && kept.size() > r.elements.size() - r.elements.size() / 8) break;
+    const bool few_left_out = kept.size() > r.elements.size() - r.elements.size() / 8;
+    if(words > large_family_words && few_left_out) break;
     std::vector<Bitset> on_kept = restricted(*current, kept);
-    const std::vector<std::size_t> maximal = maximal_sets(on_kept);
+    // on a family this size the sets' check (maximal_sets()) costs seconds; after a round leaving
+    // out few elements it would leave out few sets: the sets are kept as they are, the fixpoint not reached
+    const bool check_sets = !(words > checked_family_words && few_left_out);
+    const std::vector<std::size_t> maximal = check_sets ? maximal_sets(on_kept) : all_indices(on_kept.size());
     if(kept.size() == r.elements.size() && maximal.size() == on_kept.size()) break;
     if(std::chrono::steady_clock::now() >= deadline) { r.stopped = true; break; }
     std::vector<std::size_t> elements, set_ids;
@@ -212,6 +226,7 @@ inline Reduction reduce(std::size_t n, const std::vector<Bitset>& sets,
     r.restricted.swap(next);
     current = &r.restricted;
     ++r.rounds;
+    if(!check_sets) break;
   }
   return r;
 }

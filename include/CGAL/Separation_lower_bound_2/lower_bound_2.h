@@ -82,12 +82,19 @@ struct Lower_bound_options
   /// `max_contacts`. Default: empty (all the contacts, or `max_contacts` of them).
   std::vector<std::size_t> contact_ids;
   /// With a subset (`max_contacts`, `contact_ids`; neither: 1000 contacts evenly spaced): when
-  /// the subset's minimum cover is found and its motions do not free every sampled contact, the
-  /// contacts they leave are added to the subset (at most as many as it holds, evenly spaced among
-  /// them) and the bound computed again, until the cover's motions free every sampled contact
-  /// (`Lower_bound_2::frees_all_sampled`: the bound is then the minimum cover of all of them, as
-  /// without a subset) or the deadline stops a round (the last finished round is returned).
+  /// the subset's minimum cover is found, its sets are exchanged for others of the subset's
+  /// maximal sets while that keeps a cover and frees more of the sampled contacts; if its motions
+  /// still do not free every sampled contact, the contacts they leave are added to the subset
+  /// (at most as many as it holds, evenly spaced among them, each with `grow_neighbours` sampled
+  /// contacts on either side) and the bound computed again, until the cover's motions free every
+  /// sampled contact (`Lower_bound_2::frees_all_sampled`: the bound is then the minimum cover of
+  /// all of them, as without a subset) or the deadline stops a round (the last finished round is
+  /// returned). The timings are summed over the rounds.
   bool grow_contacts = false;
+  /// With `grow_contacts`: the sampled contacts on each side, along the boundary, that join the
+  /// subset with a contact left (a cover's motions that fail at a contact tend to fail at its
+  /// neighbours; wider neighbourhoods mean fewer, larger rounds).
+  std::size_t grow_neighbours = 24;
   Set_cover::Options cover;                          ///< solver and time limit
   /// The end of the whole computation: the line walk stops between two lines (the other engines
   /// after their enumeration), the maximal family's dominance filter and motions every 4096 sets,
@@ -333,6 +340,76 @@ std::vector<std::size_t> not_freed_by_cover(const Lower_bound_2<K>& r)
   return left;
 }
 
+// The sets of `r`'s cover (a minimum cover of the subset) exchanged one at a time for other
+// maximal sets holding what the others leave of the subset, for the one whose motion fails at the
+// fewest of the sampled contacts the others do not free, while that is fewer: still a minimum
+// cover of the subset, whose motions free more of the sampled contacts. Stops at `deadline` (the
+// cover is one at every step). Returns the sampled contacts its motions do not free, increasing
+// (what `not_freed_by_cover()` gives for the new cover).
+template <class K>
+std::vector<std::size_t> exchange_for_freeing(Lower_bound_2<K>& r, std::chrono::steady_clock::time_point deadline)
+{
+  const std::size_t N = r.sampled_contacts.size(), n = r.contacts.size(), k = r.cover.cover.size();
+  const Filtered_feasibility<K> feasible(r.sampled_contacts);
+  auto ids_of = [](const Bitset& b) {
+    std::vector<std::size_t> ids;
+    for(std::size_t c = b.find_first(); c != Bitset::npos; c = b.find_next(c)) ids.push_back(c);
+    return ids;
+  };
+  // the contacts of `on` motion `s` frees (in `freed`), or none once it fails at `limit` of them
+  // (tried 256 at a time: most sets fail early)
+  std::vector<std::size_t> chunk;
+  auto freed_by = [&](std::size_t s, const std::vector<std::size_t>& on, std::size_t limit, Bitset& freed) {
+    freed.reset();
+    std::size_t fails = 0;
+    for(std::size_t first = 0; first < on.size() && fails < limit; first += 256) {
+      chunk.assign(on.begin() + first, on.begin() + (std::min)(on.size(), first + 256));
+      feasible.for_each(r.maximal_motions[s], chunk, [&](std::size_t, std::size_t c, bool can_move) {
+        if(can_move) freed.set(c);
+        else ++fails;
+      });
+    }
+    return fails;
+  };
+  Bitset everything(N);
+  everything.set();
+  const std::vector<std::size_t> all = ids_of(everything);
+  std::vector<Bitset> freed(k, Bitset(N));
+  for(std::size_t j = 0; j < k; ++j) freed_by(r.cover.cover[j], all, N + 1, freed[j]);
+  auto not_freed = [&] {
+    Bitset left = everything;
+    for(const Bitset& f : freed) left -= f;
+    return left;
+  };
+  Bitset f(N);
+  for(bool improved = k > 1; improved && not_freed().any();) {
+    improved = false;
+    for(std::size_t j = 0; j < k; ++j) {
+      Bitset need(n), missing = everything; // what the others leave, of the subset and of the sampled contacts
+      need.set();
+      for(std::size_t i = 0; i < k; ++i)
+        if(i != j) {
+          need -= r.maximal_sets[r.cover.cover[i]];
+          missing -= freed[i];
+        }
+      const std::vector<std::size_t> missing_ids = ids_of(missing);
+      std::size_t fewest = missing_ids.size() - (freed[j] & missing).count();
+      for(std::size_t s = 0; s < r.maximal_sets.size() && fewest > 0; ++s) {
+        if((s & 1023) == 0 && std::chrono::steady_clock::now() >= deadline) return ids_of(not_freed());
+        if(s == r.cover.cover[j] || !need.is_subset_of(r.maximal_sets[s])) continue;
+        const std::size_t fails = freed_by(s, missing_ids, fewest, f);
+        if(fails < fewest) {
+          fewest = fails;
+          r.cover.cover[j] = s;
+          freed_by(s, all, N + 1, freed[j]); // all it frees, the others' too (they may be exchanged next)
+          improved = true;
+        }
+      }
+    }
+  }
+  return ids_of(not_freed());
+}
+
 } // namespace internal
 
 /*!
@@ -367,10 +444,12 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   Lower_bound_options o = options;
   if(o.contact_ids.empty() && o.max_contacts == 0) o.max_contacts = 1000;
   Lower_bound_2<K> r = internal::lower_bound_once(pair, o);
+  typename Lower_bound_2<K>::Timings sum = r.timings; // over the rounds
+  double reduction = r.cover.timings.reduction;
   for(std::size_t round = 1;; ++round) {
     r.contact_rounds = round;
     if(!r.complete || r.sampled_ids.empty() || !r.cover.optimal) break;
-    const std::vector<std::size_t> left = internal::not_freed_by_cover(r);
+    const std::vector<std::size_t> left = internal::exchange_for_freeing(r, options.deadline);
     if(left.empty()) {
       r.frees_all_sampled = true;
       break;
@@ -379,7 +458,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
     // neighbours along A (the next cover's motions tend to fail next to this one's)
     std::vector<char> in(r.contacts_sampled, 0);
     for(std::size_t id : r.sampled_ids) in[id] = 1;
-    const std::size_t reach = 2;
+    const std::size_t reach = options.grow_neighbours;
     for(std::size_t k : evenly_spaced_ids(left.size(), (std::min)(left.size(), r.sampled_ids.size())))
       for(std::size_t c = left[k] - (std::min)(left[k], reach); c <= left[k] + reach && c < in.size(); ++c) in[c] = 1;
     std::vector<std::size_t> ids;
@@ -387,9 +466,16 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
       if(in[c]) ids.push_back(c);
     o.contact_ids = std::move(ids);
     Lower_bound_2<K> next = internal::lower_bound_once(pair, o);
+    sum.contacts += next.timings.contacts;
+    sum.arrangement += next.timings.arrangement;
+    sum.candidates += next.timings.candidates;
+    sum.cover += next.timings.cover;
+    reduction += next.cover.timings.reduction;
     if(!next.complete) break; // stopped: the last finished round stands
     r = std::move(next);
   }
+  r.timings = sum;
+  r.cover.timings.reduction = reduction;
   r.timings.total = internal::seconds_since(t0);
   return r;
 }
