@@ -207,10 +207,11 @@ inline Reduction reduce(std::size_t n, const std::vector<Bitset>& sets,
     const std::size_t words = current->size() * ((r.elements.size() + 63) / 64);
     const bool few_left_out = kept.size() > r.elements.size() - r.elements.size() / 8;
     if(words > large_family_words && few_left_out) break;
-    std::vector<Bitset> on_kept = restricted(*current, kept);
     // on a family this size the sets' check (maximal_sets()) costs seconds; after a round leaving
     // out few elements it would leave out few sets: the sets are kept as they are, the fixpoint not reached
     const bool check_sets = !(words > checked_family_words && few_left_out);
+    if(!check_sets && kept.size() == r.elements.size()) break; // nothing to leave out, nor to check
+    std::vector<Bitset> on_kept = restricted(*current, kept);
     const std::vector<std::size_t> maximal = check_sets ? maximal_sets(on_kept) : all_indices(on_kept.size());
     if(kept.size() == r.elements.size() && maximal.size() == on_kept.size()) break;
     if(std::chrono::steady_clock::now() >= deadline) { r.stopped = true; break; }
