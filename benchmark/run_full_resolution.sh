@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The lower bound on outlines at full resolution (examples/data/real-hires: 1,853-2,839 vertices):
-# `divsep lower-bound` as a user runs it, wall clock from start to exit (certificate check
-# included) and peak memory from /usr/bin/time; writes benchmark/RESULTS-full-resolution.md.
-# Then the same with `--max-contacts M` for each M of SUBSETS (default "300 1000 3000"; empty: none),
-# and with `--grow-contacts` (unless NO_GROW is set).
+# `divsep lower-bound` as a user runs it (above 3000 contacts it grows a subset unasked), wall
+# clock from start to exit (certificate check included) and peak memory from /usr/bin/time;
+# writes benchmark/RESULTS-full-resolution.md. Then the same with `--all-contacts` (the complete
+# family at once), with `--max-contacts M` for each M of SUBSETS (default "300 1000 3000"; empty:
+# none), and with `--grow-contacts` (unless NO_GROW is set).
 #   bash benchmark/run_full_resolution.sh [TIME_LIMIT] [WKT...]   (default 120 s; the three outlines)
 # DIVSEP=path/to/divsep runs that binary instead of building build/bin/divsep.
 set -euo pipefail
@@ -49,7 +50,7 @@ row() {
     cov=$(sed -n 's/^seconds: .*, cover \([0-9.e+-]*\) .*/\1/p' "$work/out")
     checked=$(grep '^certificate:' "$work/out" | sed 's/^certificate: //; s/ (of.*//; s/;.*//')
     local rounds
-    rounds=$(sed -n 's/^contact subset: .*, \([0-9]*\) rounds\{0,1\} (--grow-contacts).*/\1/p' "$work/out")
+    rounds=$(sed -n 's/^contact subset: .*, \([0-9]*\) rounds\{0,1\} (\(--grow-contacts\|grown unasked\).*/\1/p' "$work/out")
     [ -n "$rounds" ] && used="$used, $rounds rounds"
     grep -q "so the bound is the minimum cover of them all" "$work/out" && used="$used, frees all"
     echo "| $name | $vertices | $used | ${contacts}${sampled:+ of $sampled} | $sets | ${core:--} | $bound | $best (greedy $cover) | $proven | $cand | $cov | $wall | $((kib / 1024)) | $code | $checked |"
@@ -61,10 +62,11 @@ row() {
 }
 {
   results_header "Lower bound at full resolution" "${DIVSEP_SET:+DIVSEP=$DIVSEP }${SUBSETS+SUBSETS=\"$SUBSETS\" }bash benchmark/run_full_resolution.sh $limit ${files[*]}"
-  echo "Each row: \`/usr/bin/time divsep lower-bound FILE --time-limit $limit --quiet [--max-contacts M]\` (strong model,"
-  echo "K = 3, exact cover, the certificate check of the default \`--check auto\`). 'used': all the sampled contacts, or the"
-  echo "M of \`--max-contacts M\`, evenly spaced along A (a valid bound for the whole outline, never above that of all the"
-  echo "contacts); 'grown': \`--grow-contacts\`, from 1000 contacts grown until the cover's motions free every sampled contact"
+  echo "Each row: \`/usr/bin/time divsep lower-bound FILE --time-limit $limit --quiet [OPTION]\` (strong model,"
+  echo "K = 3, exact cover, the certificate check of the default \`--check auto\`). 'used': 'default', no option (above"
+  echo "3000 sampled contacts a subset grown unasked, as \`--grow-contacts\`); 'all': \`--all-contacts\`, every sampled contact"
+  echo "at once; M: \`--max-contacts M\`, M contacts evenly spaced along A (a valid bound for the whole outline, never above"
+  echo "that of all the contacts); 'grown': \`--grow-contacts\`, from 1000 contacts grown until the cover's motions free every sampled contact"
   echo "(the bound is then the minimum cover of all of them; 'contacts' and 'maximal sets' count those of the last round,"
   echo "'candidates s' and 'cover s' are summed over the rounds). 'core': the contacts the bound rests on and the distinct"
   echo "maximal sets on them (families this large are solved on a core of contacts; or the contacts and sets the reduction"
@@ -74,7 +76,10 @@ row() {
   echo "| outline | vertices | used | contacts | maximal sets | core contacts / sets | lower bound | cover | proven minimum | candidates s | cover s | wall s | peak MiB | exit | checked on |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   for f in "${files[@]}"; do
-    row "$f" all
+    row "$f" default
+  done
+  for f in "${files[@]}"; do
+    row "$f" all --all-contacts
   done
   for m in $subsets; do
     for f in "${files[@]}"; do

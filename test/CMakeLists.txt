@@ -173,6 +173,13 @@ divsep_cli_test(lower_bound_grow_contacts 0
 divsep_cli_test(lower_bound_grow_neighbours 0
   "-DSTDOUT_MATCH=contact subset: [0-9]+ of the 163 sampled contacts, [0-9]+ rounds? .--grow-contacts.: the cover's motions free all 163.*lower bound: 3 .exact minimum cover.*certificate: checked exactly"
   -- lower-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grow-contacts --max-contacts 20 --grow-neighbours 1)
+divsep_cli_test(lower_bound_grown_unasked 0
+  "-DSTDOUT_MATCH=contact subset: [0-9]+ of the 4957 sampled contacts, [0-9]+ rounds? .grown unasked above 3000 contacts; --all-contacts: all at once.: the cover's motions free all 4957, so the bound is the minimum cover of them all.*lower bound: 3 .exact minimum cover.*certificate: checked exactly"
+  -- lower-bound ${DIVSEP_DATA_DIR}/real-hires/dolphin.wkt)
+divsep_cli_test(lower_bound_all_contacts 0 "-DSTDOUT_MATCH=contact points: 22,.*lower bound: 2 .exact minimum cover"
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --all-contacts)
+divsep_cli_test(lower_bound_all_contacts_and_subset 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--all-contacts excludes --grow-contacts and --max-contacts"
+  -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --all-contacts --max-contacts 10)
 divsep_cli_test(lower_bound_bad_grow_neighbours 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--grow-neighbours must be at least 0"
   -- lower-bound ${DIVSEP_DATA_DIR}/cavity.wkt --grow-contacts --grow-neighbours -1)
 divsep_cli_test(lower_bound_grow_neighbours_alone 2 -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=--grow-neighbours needs --grow-contacts"

@@ -1256,6 +1256,69 @@ TEST_CASE("contact subsets grown until the cover frees every contact: the bound 
   CHECK_FALSE(SLB::verify_lower_bound_2(bad).valid);
 }
 
+TEST_CASE("contact subsets grown without being asked above grow_above contacts, else all of them", "[lower-bound][subset]")
+{
+  for(const char* name : {"cavity", "spiral", "dumbbell", "mammoth", "four_notch"}) {
+    INFO(name);
+    const Pair p = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    SLB::Lower_bound_options o;
+    const auto full = checked_lower_bound(p, o); // below 3000 contacts: all of them
+    REQUIRE(full.sampled_ids.empty());
+    REQUIRE_FALSE(full.grown_automatically);
+    const std::size_t n = full.contacts.size();
+    o.grow_above = n - 1;
+    o.grow_from = n / 4;
+    const auto r = checked_lower_bound(p, o);
+    CHECK(r.lower_bound == full.lower_bound);
+    CHECK(r.cover.optimal);
+    if(!r.sampled_ids.empty()) { // the growth proved the minimum of all the contacts
+      CHECK(r.grown_automatically);
+      CHECK(r.frees_all_sampled);
+      std::ostringstream os;
+      SLB::write_lower_bound_json(os, r);
+      CHECK_THAT(os.str(), Catch::Contains("\"frees_all_sampled\": true, \"grown_automatically\": true"));
+    } else { // else the complete run
+      CHECK_FALSE(r.grown_automatically);
+      CHECK(r.maximal_sets == full.maximal_sets);
+    }
+    o.grow_above = n; // not above: all of them
+    const auto same = checked_lower_bound(p, o);
+    CHECK(same.sampled_ids.empty());
+    CHECK(same.maximal_sets == full.maximal_sets);
+    o.grow_above = 0; // never
+    CHECK(checked_lower_bound(p, o).sampled_ids.empty());
+  }
+  const Pair p = SLB::read_interlocked_pair_wkt_file<K>(DIVSEP_DATA_DIR "/mammoth.wkt");
+  SLB::Lower_bound_options o;
+  o.grow_above = 10;
+  o.grow_from = 20;
+  o.max_contacts = 40; // a subset asked for: no growth
+  auto r = checked_lower_bound(p, o);
+  CHECK(r.contacts.size() == 40);
+  CHECK(r.contact_rounds == 1);
+  CHECK_FALSE(r.grown_automatically);
+  // a greedy cover not proven minimum ends the growth (after a round or two here): the complete run follows
+  o.max_contacts = 0;
+  o.cover.solver = SLB::Set_cover::Solver::greedy;
+  SLB::Lower_bound_options greedy_all = o;
+  greedy_all.grow_above = 0;
+  const auto all = checked_lower_bound(p, greedy_all);
+  r = checked_lower_bound(p, o);
+  CHECK(r.sampled_ids.empty());
+  CHECK_FALSE(r.grown_automatically);
+  CHECK(r.lower_bound == all.lower_bound);
+  // ... and when that one is stopped, the grown round's bound stands, on its subset
+  int runs = 0;
+  o.monitor = [&](const char* phase, double) { return std::string(phase) != "contacts" || ++runs < 2; };
+  r = checked_lower_bound(p, o);
+  CHECK(runs >= 2); // (a greedy cover proven minimum lets the growth go on: a round may be the one stopped)
+  CHECK(r.complete);
+  CHECK(r.grown_automatically);
+  CHECK(r.contacts.size() == 20);
+  CHECK_FALSE(r.frees_all_sampled);
+  CHECK(r.lower_bound <= all.lower_bound);
+}
+
 TEST_CASE("a subset's minimum cover exchanged for one whose motions free more of the sampled contacts", "[lower-bound][subset]")
 {
   std::size_t cases = 0, improved = 0;

@@ -344,6 +344,8 @@ int command_lower_bound(const std::vector<std::string>& args)
                       "until they free every one: the bound is then the minimum of all the contacts")
     ("grow-neighbours", po::value<long long>(), "with --grow-contacts: the sampled contacts on each side along A that join the subset "
                                                  "with each contact left (default 24)")
+    ("all-contacts", "never grow a subset unasked: without this, above 3000 sampled contacts the run grows one as --grow-contacts "
+                     "does (the same bound when it proves it, else all the contacts at once follow)")
     ("with-lp", "with --cover exact: also certify the LP bound when the search proves the optimum")
     ("no-reduction", "solve the cover as it is, without leaving out dominated contacts and sets first")
     ("check", po::value<std::string>()->default_value("auto"), "certificate check: full (every membership of every maximal set) | bound "
@@ -378,6 +380,10 @@ int command_lower_bound(const std::vector<std::string>& args)
     o.max_contacts = static_cast<std::size_t>(m);
   }
   o.grow_contacts = vm.count("grow-contacts") > 0;
+  if(vm.count("all-contacts")) {
+    if(o.grow_contacts || o.max_contacts) throw Usage_error("--all-contacts excludes --grow-contacts and --max-contacts");
+    o.grow_above = 0;
+  }
   if(vm.count("grow-neighbours")) {
     const long long g = vm["grow-neighbours"].as<long long>();
     if(g < 0) throw Usage_error("--grow-neighbours must be at least 0");
@@ -434,8 +440,11 @@ int command_lower_bound(const std::vector<std::string>& args)
             << "candidate motions: " << r.candidate_motions << ", maximal sets: " << r.maximal_sets.size() << "\n";
   if(!r.sampled_ids.empty()) {
     std::cout << "contact subset: " << r.contacts.size() << " of the " << r.contacts_sampled << " sampled contacts"
-              << (o.grow_contacts ? ", " + std::to_string(r.contact_rounds) + (r.contact_rounds == 1 ? " round" : " rounds") + " (--grow-contacts)"
-                                  : std::string(", evenly spaced (--max-contacts)"));
+              << (o.grow_contacts || r.grown_automatically
+                    ? ", " + std::to_string(r.contact_rounds) + (r.contact_rounds == 1 ? " round" : " rounds") +
+                        (r.grown_automatically ? " (grown unasked above " + std::to_string(o.grow_above) + " contacts; --all-contacts: all at once)"
+                                               : std::string(" (--grow-contacts)"))
+                    : std::string(", evenly spaced (--max-contacts)"));
     if(r.frees_all_sampled)
       std::cout << ": the cover's motions free all " << r.contacts_sampled << ", so the bound is the minimum cover of them all\n";
     else

@@ -81,7 +81,7 @@ struct Lower_bound_options
   /// contacts to use (any order, no repeats); when not empty it takes precedence over
   /// `max_contacts`. Default: empty (all the contacts, or `max_contacts` of them).
   std::vector<std::size_t> contact_ids;
-  /// With a subset (`max_contacts`, `contact_ids`; neither: 1000 contacts evenly spaced): when
+  /// With a subset (`max_contacts`, `contact_ids`; neither: `grow_from` contacts evenly spaced): when
   /// the subset's minimum cover is found, its sets are exchanged for others of the subset's
   /// maximal sets while that keeps a cover and frees more of the sampled contacts; if its motions
   /// still do not free every sampled contact, the contacts they leave are added to the subset
@@ -95,6 +95,17 @@ struct Lower_bound_options
   /// subset with a contact left (a cover's motions that fail at a contact tend to fail at its
   /// neighbours; wider neighbourhoods mean fewer, larger rounds).
   std::size_t grow_neighbours = 24;
+  /// Growth without being asked: when neither a subset (`max_contacts`, `contact_ids`) nor
+  /// `grow_contacts` is given and more than this many contacts are sampled, the run grows a
+  /// subset as `grow_contacts` does, from `grow_from` contacts. If the growth ends with the cover's
+  /// motions freeing every sampled contact, its bound is the minimum cover of all of them, as the
+  /// complete run's would be (`Lower_bound_2::grown_automatically`); if not (a round's cover not a
+  /// proven minimum, or the deadline), the complete run follows with what the deadline leaves, and
+  /// if that one cannot finish either, the grown run's bound (valid, resting on its subset) is
+  /// returned. 0: never (always the complete run unless a subset is asked for).
+  std::size_t grow_above = 3000;
+  /// The contacts a grown subset starts from when no subset is given (evenly spaced along A).
+  std::size_t grow_from = 1000;
   Set_cover::Options cover;                          ///< solver and time limit
   /// The end of the whole computation: the line walk stops between two lines (the other engines
   /// after their enumeration), the maximal family's dominance filter and motions every 4096 sets,
@@ -143,6 +154,8 @@ struct Lower_bound_2
   /// is the minimum of all of them. Checked by `verify_lower_bound_2()`.
   bool frees_all_sampled = false;
   std::size_t contact_rounds = 1;       ///< rounds of `Lower_bound_options::grow_contacts` (1 without)
+  /// The subset was grown without being asked (`Lower_bound_options::grow_above`)
+  bool grown_automatically = false;
   std::size_t lines = 0;                 ///< distinct normal lines (= distinct great circles of the cone arrangement)
   std::size_t arrangement_vertices = 0;  ///< vertices of the engine's arrangement (finite vertices in the plane, or on the sphere)
   std::size_t candidate_motions = 0;     ///< candidate motions examined
@@ -412,37 +425,15 @@ std::vector<std::size_t> exchange_for_freeing(Lower_bound_2<K>& r, std::chrono::
 
 } // namespace internal
 
-/*!
-\ingroup PkgSeparationLowerBound2Ref
+namespace internal {
 
-The lower bound, exactly: contact points sampled with `options.points_per_edge` per
-contact segment, the candidate motions of `options.engine` with their exact feasible
-sets, reduced to the maximal sets, then minimum set cover.
-- graphical method (paper Section II-A, Algorithm 1): rotations about the vertices
-  of the arrangement of the normal lines, plus translations (`line_walk`, `arrangement`);
-- linear-algebraic method (Section II-B, Algorithm 2): twists at the vertices of the
-  arrangement of great circles m . u = 0 on the sphere (`cone_arrangement`), or at the
-  null spaces of all pairs of rows (`null_space`).
-
-Both methods give the same maximal sets, hence the same bound and the same kind of
-certificate; `verify_lower_bound_2()` validates either.
-
-With `options.max_contacts` or `options.contact_ids`, only a subset of the sampled contacts is
-used (`Lower_bound_2::sampled_ids`): the bound is still valid for the pair, and never above the
-bound of all the contacts. With `options.grow_contacts` as well, the subset grows until the
-cover's motions free every sampled contact: the bound is then the minimum cover of all of them
-(`Lower_bound_2::frees_all_sampled`), often found long before the whole family would be.
-
-\throws Invalid_input if `options.points_per_edge < 2`, or if `options.contact_ids` holds an id
-out of range or twice.
-*/
+// compute_lower_bound_2() with `options.grow_contacts`
 template <class K>
-Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const Lower_bound_options& options = Lower_bound_options())
+Lower_bound_2<K> grown_lower_bound(const Interlocked_pair_2<K>& pair, const Lower_bound_options& options)
 {
-  if(!options.grow_contacts) return internal::lower_bound_once(pair, options);
   const auto t0 = std::chrono::steady_clock::now();
   Lower_bound_options o = options;
-  if(o.contact_ids.empty() && o.max_contacts == 0) o.max_contacts = 1000;
+  if(o.contact_ids.empty() && o.max_contacts == 0) o.max_contacts = (std::max)(options.grow_from, std::size_t(1));
   Lower_bound_2<K> r = internal::lower_bound_once(pair, o);
   typename Lower_bound_2<K>::Timings sum = r.timings; // over the rounds
   double reduction = r.cover.timings.reduction;
@@ -478,6 +469,55 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
   r.cover.timings.reduction = reduction;
   r.timings.total = internal::seconds_since(t0);
   return r;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSeparationLowerBound2Ref
+
+The lower bound, exactly: contact points sampled with `options.points_per_edge` per
+contact segment, the candidate motions of `options.engine` with their exact feasible
+sets, reduced to the maximal sets, then minimum set cover.
+- graphical method (paper Section II-A, Algorithm 1): rotations about the vertices
+  of the arrangement of the normal lines, plus translations (`line_walk`, `arrangement`);
+- linear-algebraic method (Section II-B, Algorithm 2): twists at the vertices of the
+  arrangement of great circles m . u = 0 on the sphere (`cone_arrangement`), or at the
+  null spaces of all pairs of rows (`null_space`).
+
+Both methods give the same maximal sets, hence the same bound and the same kind of
+certificate; `verify_lower_bound_2()` validates either.
+
+With `options.max_contacts` or `options.contact_ids`, only a subset of the sampled contacts is
+used (`Lower_bound_2::sampled_ids`): the bound is still valid for the pair, and never above the
+bound of all the contacts. With `options.grow_contacts` as well, the subset grows until the
+cover's motions free every sampled contact: the bound is then the minimum cover of all of them
+(`Lower_bound_2::frees_all_sampled`), often found long before the whole family would be.
+Without a subset, on more than `options.grow_above` sampled contacts (3000), the run grows one
+all the same, and falls back to all the contacts at once if the growth does not end with that
+proof (`Lower_bound_options::grow_above`, `Lower_bound_2::grown_automatically`).
+
+\throws Invalid_input if `options.points_per_edge < 2`, or if `options.contact_ids` holds an id
+out of range or twice.
+*/
+template <class K>
+Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const Lower_bound_options& options = Lower_bound_options())
+{
+  if(options.grow_contacts) return internal::grown_lower_bound(pair, options);
+  if(options.grow_above == 0 || options.max_contacts != 0 || !options.contact_ids.empty() ||
+     sample_contact_points(pair, options.points_per_edge, options.vertex_model).size() <= options.grow_above)
+    return internal::lower_bound_once(pair, options);
+  const auto t0 = std::chrono::steady_clock::now();
+  Lower_bound_options o = options;
+  o.grow_contacts = true;
+  Lower_bound_2<K> grown = internal::grown_lower_bound(pair, o);
+  grown.grown_automatically = true;
+  if(!grown.frees_all_sampled) {
+    Lower_bound_2<K> all = internal::lower_bound_once(pair, options);
+    if(all.complete || !grown.complete) grown = std::move(all);
+  }
+  grown.timings.total = internal::seconds_since(t0); // the growth and the complete run, if any
+  return grown;
 }
 
 } // namespace Separation_lower_bound_2

@@ -87,7 +87,8 @@ void write_lower_bound_json(std::ostream& os, const Lower_bound_2<K>& r, bool wi
   if(r.sampled_ids.empty()) os << "null";
   else
     os << "{\"sampled\": " << r.contacts_sampled << ", \"used\": " << r.contacts.size() << ", \"rounds\": " << r.contact_rounds
-       << ", \"frees_all_sampled\": " << (r.frees_all_sampled ? "true" : "false") << ", \"sampled_ids\": " << ids(r.sampled_ids) << "}";
+       << ", \"frees_all_sampled\": " << (r.frees_all_sampled ? "true" : "false")
+       << ", \"grown_automatically\": " << (r.grown_automatically ? "true" : "false") << ", \"sampled_ids\": " << ids(r.sampled_ids) << "}";
   os << ",\n  \"normal_lines\": " << r.lines << ",\n  \"arrangement_vertices\": " << r.arrangement_vertices
      << ",\n  \"candidate_motions\": " << r.candidate_motions << ",\n  \"distinct_sets\": " << r.distinct_sets
      << ",\n  \"maximal_sets\": " << r.maximal_sets.size() << ",\n  \"cover\": {\n    \"solver\": " << quote(r.cover.solver)
