@@ -523,6 +523,25 @@ TEST_CASE("figures: a piece drawn as one outline, the decomposition's squares in
   const std::string d = svg.substr(outline, svg.find("/>", outline) - outline);
   CHECK(std::count(d.begin(), d.end(), 'M') == 4); // the shared diagonal is not drawn
   CHECK(Svg_points(svg).all_in_view());
+  CHECK(svg.find("class=\"path\"") == std::string::npos); // no moves: no path
+  // a piece leaving in three moves (up, right, then far out) has its path drawn, up to the view's edge;
+  // a piece leaving in one move has none
+  plan.moves = {{0, K::Vector_2(0, 3)}, {0, K::Vector_2(4, 0)}, {0, K::Vector_2(100, 0)}};
+  DP::Piece_2<K> straight{1, {polygon({Point(-3, -3), Point(-2, -3), Point(-2, -2), Point(-3, -2)})}};
+  plan.pieces.push_back(straight);
+  plan.moves.push_back({1, K::Vector_2(-50, 0)});
+  std::ostringstream with_path;
+  DP::write_pieces_svg(with_path, plan, "three moves");
+  const std::string ps = with_path.str();
+  const std::size_t at = ps.find("class=\"path\"");
+  REQUIRE(at != std::string::npos);
+  CHECK(ps.find("class=\"path\"", at + 1) == std::string::npos); // one path only
+  const std::string pd = ps.substr(at, ps.find("/>", at) - at);
+  CHECK(std::count(pd.begin(), pd.end(), 'L') == 3); // the start, then after each move (the last one cut at the view's edge)
+  CHECK(Svg_points(ps).all_in_view());
+  std::ostringstream no_paths;
+  DP::write_pieces_svg(no_paths, plan, "three moves", "", 800, 0);
+  CHECK(no_paths.str().find("class=\"path\"") == std::string::npos);
   // the decomposition figure of every bundled shape: the squares (exit squares outside the box too) in view
   for(const char* name : {"cavity", "spiral", "mammoth"}) {
     INFO(name);

@@ -609,11 +609,15 @@ int command_upper_bound(const std::vector<std::string>& args)
   for(const auto& c : r.decomposition.cells) full += c.full ? 1 : 0;
   auto w_text = [](const FT& w) { return SLB::to_exact_string(w) + " (~" + std::to_string(CGAL::to_double(w)) + ")"; };
   const auto& s = r.timings;
-  std::cout << "instance: " << input << "\n"
-            << "convex polygons: " << r.decomposition.cells.size() << " (" << full << " full, from " << r.decomposition.triangles
-            << " triangles), transit squares: " << r.transit_squares.size() << " (both ways, and to the exit)\n"
-            << "grid widths: " << w_text(narrowest) << " to " << w_text(widest)
-            << (r.cell_width != 0 ? " (the paper's single grid, shared with the grouped cells)\n" : " (one grid per polygon; the paper's single grid: " + w_text(r.grid.width) + ")\n");
+  const bool grid = !r.decomposition.cells.empty(); // else the stages before the grid plan took everything
+  std::cout << "instance: " << input << "\n";
+  if(grid)
+    std::cout << "convex polygons: " << r.decomposition.cells.size() << " (" << full << " full, from " << r.decomposition.triangles
+              << " triangles), transit squares: " << r.transit_squares.size() << " (both ways, and to the exit)\n"
+              << "grid widths: " << w_text(narrowest) << " to " << w_text(widest)
+              << (r.cell_width != 0 ? " (the paper's single grid, shared with the grouped cells)\n" : " (one grid per polygon; the paper's single grid: " + w_text(r.grid.width) + ")\n");
+  else
+    std::cout << "grid: none (nothing was left for the grid plan)\n";
   std::cout << "pieces per stage:";
   if(r.grouping == DP::Grouping::peel || r.grouping == DP::Grouping::paths) {
     std::cout << " peeling " << r.peel_regions << " (in " << r.peels.size() << " peels, directions";
@@ -657,8 +661,10 @@ int command_upper_bound(const std::vector<std::string>& args)
   if(vm.count("svg")) {
     auto f = open_output(vm["svg"].as<std::string>());
     DP::write_pieces_svg(f, r.plan, name + ": upper bound " + std::to_string(r.pieces()) + " pieces",
-                         std::to_string(r.moves()) + " moves, verified exactly; grid widths ~" + std::to_string(CGAL::to_double(narrowest)) +
-                           " to ~" + std::to_string(CGAL::to_double(widest)));
+                         std::to_string(r.moves()) + " moves, verified exactly" +
+                           (grid ? "; grid widths ~" + std::to_string(CGAL::to_double(narrowest)) + " to ~" + std::to_string(CGAL::to_double(widest))
+                                 : std::string()) +
+                           "; lines: multi-move paths");
   }
   if(vm.count("decomposition-svg")) {
     auto f = open_output(vm["decomposition-svg"].as<std::string>());

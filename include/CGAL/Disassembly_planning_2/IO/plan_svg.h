@@ -30,13 +30,20 @@ inline std::string piece_color(std::size_t k)
   return c;
 }
 
-// the canvas: the box and, around it, room for the pieces once they are out
+// the view: the box and, around it, room for the pieces once they are out
 template <class K>
-Separation_lower_bound_2::Svg_canvas plan_canvas(const Plan_2<K>& plan, double border_fraction, double width_px)
+CGAL::Bbox_2 plan_view(const Plan_2<K>& plan, double border_fraction)
 {
   const CGAL::Bbox_2 b = plan.box.bbox();
   const double border = border_fraction * (std::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
-  return Separation_lower_bound_2::Svg_canvas(b.xmin() - border, b.ymin() - border, b.xmax() + border, b.ymax() + border, width_px, 56);
+  return CGAL::Bbox_2(b.xmin() - border, b.ymin() - border, b.xmax() + border, b.ymax() + border);
+}
+
+template <class K>
+Separation_lower_bound_2::Svg_canvas plan_canvas(const Plan_2<K>& plan, double border_fraction, double width_px)
+{
+  const CGAL::Bbox_2 v = plan_view(plan, border_fraction);
+  return Separation_lower_bound_2::Svg_canvas(v.xmin(), v.ymin(), v.xmax(), v.ymax(), width_px, 56);
 }
 
 // A piece as one shape: its parts filled (their seams in the fill's own colour), then its
@@ -65,6 +72,86 @@ void draw_piece_path(Separation_lower_bound_2::Svg_canvas& svg, const Piece_2<K>
     svg.raw() << "<path fill=\"none\" stroke=\"#37474f\" stroke-width=\"0.5\" stroke-linecap=\"round\" " << extra << " d=\"" << d.str() << "\"/>\n";
 }
 
+// per piece id, the piece's index in `plan.pieces` (pieces.size() for ids no piece has)
+template <class K>
+std::vector<std::size_t> index_by_id(const Plan_2<K>& plan)
+{
+  std::vector<std::size_t> index_of_id;
+  for(std::size_t k = 0; k < plan.pieces.size(); ++k) {
+    if(plan.pieces[k].id >= index_of_id.size()) index_of_id.resize(plan.pieces[k].id + 1, plan.pieces.size());
+    index_of_id[plan.pieces[k].id] = k;
+  }
+  return index_of_id;
+}
+
+// The paths of the pieces that leave in more than one move, at most `max_paths` of them (the
+// largest first): a polyline per piece from the centroid of its largest part through the
+// translations after each of its moves, up to where it leaves `view`, a dot where it starts, in
+// a darker shade of its colour. Returns how many were drawn.
+template <class K>
+std::size_t draw_paths(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K>& plan, const CGAL::Bbox_2& view, std::size_t max_paths)
+{
+  const std::vector<std::size_t> index_of_id = index_by_id(plan);
+  std::vector<std::vector<std::pair<double, double>>> offsets(plan.pieces.size()); // after each move, in units
+  for(const auto& mv : plan.moves) {
+    if(mv.piece >= index_of_id.size() || index_of_id[mv.piece] == plan.pieces.size()) continue;
+    auto& o = offsets[index_of_id[mv.piece]];
+    const std::pair<double, double> last = o.empty() ? std::make_pair(0.0, 0.0) : o.back();
+    o.push_back({last.first + CGAL::to_double(mv.translation.x()), last.second + CGAL::to_double(mv.translation.y())});
+  }
+  std::vector<std::pair<double, std::size_t>> chosen; // (area, piece) of the pieces with several moves
+  std::vector<std::pair<double, double>> start(plan.pieces.size());
+  for(std::size_t k = 0; k < plan.pieces.size(); ++k) {
+    if(offsets[k].size() < 2) continue;
+    double area = 0, largest = -1;
+    for(const auto& part : plan.pieces[k].parts) {
+      const double a = std::abs(CGAL::to_double(part.area()));
+      area += a;
+      if(a > largest && part.size() > 0) {
+        largest = a;
+        double x = 0, y = 0;
+        for(const auto& q : part.vertices()) {
+          x += CGAL::to_double(q.x());
+          y += CGAL::to_double(q.y());
+        }
+        start[k] = {x / static_cast<double>(part.size()), y / static_cast<double>(part.size())};
+      }
+    }
+    if(largest >= 0) chosen.push_back({area, k});
+  }
+  std::stable_sort(chosen.begin(), chosen.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  if(chosen.size() > max_paths) chosen.resize(max_paths);
+  for(const auto& c : chosen) {
+    const std::size_t k = c.second;
+    const double h = std::fmod(static_cast<double>(k) * 137.508, 360.0);
+    char color[40];
+    std::snprintf(color, sizeof color, "hsl(%.0f,70%%,30%%)", h);
+    const auto [x0, y0] = start[k];
+    std::ostringstream d;
+    d << "M" << svg.fmt(svg.px(x0)) << " " << svg.fmt(svg.py(y0));
+    double ax = x0, ay = y0; // inside the view
+    for(const auto& o : offsets[k]) {
+      const double bx = x0 + o.first, by = y0 + o.second;
+      // the part of the segment a-b up to where it leaves the view
+      double t = 1;
+      auto limit = [&](double from, double delta, double lo, double hi) {
+        if(delta > 0 && from + t * delta > hi) t = (hi - from) / delta;
+        if(delta < 0 && from + t * delta < lo) t = (lo - from) / delta;
+      };
+      limit(ax, bx - ax, view.xmin(), view.xmax());
+      limit(ay, by - ay, view.ymin(), view.ymax());
+      t = (std::max)(t, 0.0);
+      d << " L" << svg.fmt(svg.px(ax + t * (bx - ax))) << " " << svg.fmt(svg.py(ay + t * (by - ay)));
+      if(t < 1) break;
+      ax = bx;
+      ay = by;
+    }
+    svg.raw() << "<path class=\"path\" fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.2\" stroke-linejoin=\"round\" d=\"" << d.str()
+              << "\"/>\n<circle cx=\"" << svg.fmt(svg.px(x0)) << "\" cy=\"" << svg.fmt(svg.py(y0)) << "\" r=\"2\" fill=\"" << color << "\"/>\n";
+  }
+  return chosen.size();
+}
+
 template <class K>
 void draw_frame(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K>& plan)
 {
@@ -80,15 +167,20 @@ void draw_frame(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K>& plan
 \ingroup PkgDisassemblyPlanning2Ref
 SVG figure of a plan's pieces in place, each in its own colour (the paper's Fig. 10), with A
 and the box (dashed). A piece is drawn as one shape: its convex parts filled, and one outline
-around them (the edges two of its parts share are left out). Display only, in `double`.
+around them (the edges two of its parts share are left out). The pieces that leave in more than
+one move have their path drawn over them, at most `max_paths` of them (the largest by area; 0:
+none): a polyline in a darker shade of the piece's colour, from a dot at the centroid of its
+largest part through where that point is after each move (the last move, out of the box, runs
+off the figure). Display only, in `double`.
 */
 template <class K>
 void write_pieces_svg(std::ostream& os, const Plan_2<K>& plan, const std::string& title, const std::string& subtitle = "",
-                      double width_px = 800)
+                      double width_px = 800, std::size_t max_paths = 100)
 {
   Separation_lower_bound_2::Svg_canvas svg = internal::plan_canvas(plan, 0.03, width_px);
   for(std::size_t k = 0; k < plan.pieces.size(); ++k) internal::draw_piece_path(svg, plan.pieces[k], internal::piece_color(k), "");
   internal::draw_frame(svg, plan);
+  internal::draw_paths(svg, plan, internal::plan_view(plan, 0.03), max_paths);
   svg.label(16, 22, title, 14, "#111", "bold");
   if(!subtitle.empty()) svg.label(16, 40, subtitle, 12);
   svg.write(os);
@@ -108,11 +200,7 @@ void write_plan_animation_svg(std::ostream& os, const Plan_2<K>& plan, const std
   const double dt = plan.moves.empty() ? seconds_per_move
                                        : (std::min)(seconds_per_move, max_seconds / static_cast<double>(plan.moves.size()));
   // each piece's moves: when they start and the offsets (pixels) after each
-  std::vector<std::size_t> index_of_id;
-  for(std::size_t k = 0; k < plan.pieces.size(); ++k) {
-    if(plan.pieces[k].id >= index_of_id.size()) index_of_id.resize(plan.pieces[k].id + 1, plan.pieces.size());
-    index_of_id[plan.pieces[k].id] = k;
-  }
+  const std::vector<std::size_t> index_of_id = internal::index_by_id(plan);
   struct Track { std::vector<double> times; std::vector<std::pair<double, double>> at; };
   std::vector<Track> tracks(plan.pieces.size());
   for(std::size_t m = 0; m < plan.moves.size(); ++m) {

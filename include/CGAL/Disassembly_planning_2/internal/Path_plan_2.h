@@ -39,6 +39,7 @@ struct Path_candidate
   bool dead = false; // nothing of what is left follows it
   std::optional<CGAL::Polygon_with_holes_2<K>> piece;
   typename K::FT area = 0;
+  typename K::FT region_area = 0; // of the region of the path peel the piece was cut from
   CGAL::Bbox_2 reach;
 };
 
@@ -130,16 +131,30 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2
     std::vector<CGAL::Polygon_2<K>> in_the_way;
     for(const PWH& o : rest)
       for(auto& t : triangles_of(o)) in_the_way.push_back(std::move(t));
-    const std::vector<std::size_t> blockers = path_blockers(triangles_of(piece), moves, in_the_way);
+    const std::vector<CGAL::Polygon_2<K>> piece_parts = triangles_of(piece);
+    const std::vector<std::size_t> blockers = path_blockers(piece_parts, moves, in_the_way);
     if(blockers.empty()) return piece;
     if(round == rounds) break;
-    // the points of the piece whose path meets a blocker: the blockers swept backwards along the path
+    // the points of the piece whose path meets a blocker: the blockers swept backwards along the
+    // path (those missing the piece's interior cut nothing off)
+    std::vector<Convex<K>> convex;
+    std::vector<CGAL::Bbox_2> part_boxes;
+    for(const auto& t : piece_parts) {
+      convex.emplace_back(t.vertices_begin(), t.vertices_end());
+      part_boxes.push_back(t.bbox());
+    }
+    const CGAL::Bbox_2 piece_box = piece.outer_boundary().bbox();
     std::vector<CGAL::Polygon_2<K>> shadows;
     for(std::size_t b : blockers) {
       Convex<K> at(in_the_way[b].vertices_begin(), in_the_way[b].vertices_end());
       for(const Vector& m : moves) {
         const Convex<K> s = swept_hull<K>(at, -m);
-        shadows.push_back(CGAL::Polygon_2<K>(s.begin(), s.end()));
+        const CGAL::Bbox_2 sb = bbox_of<K>(s);
+        bool cuts = false;
+        if(CGAL::do_overlap(sb, piece_box))
+          for(std::size_t t = 0; t < convex.size() && !cuts; ++t)
+            cuts = CGAL::do_overlap(sb, part_boxes[t]) && !interiors_disjoint<K>(s, convex[t]);
+        if(cuts) shadows.push_back(CGAL::Polygon_2<K>(s.begin(), s.end()));
         for(auto& q : at) q = q - m;
       }
     }
@@ -189,6 +204,7 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
     std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining, peel.regions[r], cand.moves, cand.area);
     if(!piece) continue;
     cand.area = area_of(*piece);
+    cand.region_area = peel.areas[r];
     cand.piece = std::move(piece);
   }
   const double e = 1e-9 * (1 + (CGAL::max)((CGAL::max)(std::abs(cand.reach.xmin()), std::abs(cand.reach.xmax())),
@@ -233,8 +249,12 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
     std::size_t best = cands.size();
     for(std::size_t i = 0; i < cands.size(); ++i)
       if(cands[i].piece && (best == cands.size() || cands[i].area > cands[best].area)) best = i;
-    if(best == cands.size()) {
-      // nothing can go: probes in the cells not probed yet
+    // a sliver (less than 1/8 of the region it is cut from: most of that region is blocked)
+    // does not go: the cells not probed yet get probes, and if those find nothing better the
+    // stage ends (slivers cut from slivers grow ever thinner, their coordinates ever longer)
+    const bool sliver = best < cands.size() && cands[best].area * 8 < cands[best].region_area;
+    if(best == cands.size() || sliver) {
+      // nothing (or only a sliver) can go: probes in the cells not probed yet
       if(fresh) break;
       check_deadline(deadline, "path peeling (the probes' escape paths)");
       for(auto& c : probe_paths(atomic, atomic_parts, left(), box, max_probes, probed, deadline)) cands.push_back(std::move(c));
