@@ -6,6 +6,7 @@
 
 #include <CGAL/Separation_lower_bound_2/Candidate_motions_2.h>
 #include <CGAL/Separation_lower_bound_2/internal/exact_value.h>
+#include <CGAL/Separation_lower_bound_2/internal/ordered_pipeline.h>
 
 #include <CGAL/Interval_nt.h>
 
@@ -13,17 +14,13 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <iterator>
 #include <map>
-#include <mutex>
 #include <numeric>
 #include <thread>
 #include <unordered_map>
@@ -378,86 +375,21 @@ private:
   };
 
   // Calls work(i, scratch, direct) for the i-th distinct line, i = 0, 1, ..., and done(i) after
-  // it, on the calling thread and in order. With one thread both run on the calling thread
-  // (direct: true, work may report itself); with more, work runs on worker threads at most
-  // m_window lines ahead of done (direct: false). Stops before a line at the deadline or when the
-  // monitor (called from this thread, before each line) says so; rethrows a worker's exception.
+  // it, on the calling thread and in order (`internal::run_ordered()`: with more than one
+  // thread, work runs on worker threads at most m_window lines ahead of done). Stops before a
+  // line at the deadline or when the monitor (called from this thread, before each line) says so.
   template <class Work, class Done>
   void run_lines(Work work, Done done) const
   {
-    const std::size_t n = m_line_list.size(), threads = worker_threads();
+    const std::size_t n = m_line_list.size();
     auto fraction = [&](std::size_t i) {
       return (static_cast<double>(m_pass) + static_cast<double>(i) / static_cast<double>((std::max)(n, std::size_t(1)))) / static_cast<double>(m_passes);
     };
-    auto past_deadline = [&] { return std::chrono::steady_clock::now() >= m_deadline; };
-    if(threads <= 1) {
-      Line_scratch scratch(*this, 0);
-      for(std::size_t i = 0; i < n; ++i) {
-        if(past_deadline() || (m_monitor && !m_monitor(fraction(i)))) { m_stopped = true; return; }
-        work(i, scratch, true);
-        done(i);
-      }
-      return;
-    }
-    std::mutex mutex;
-    std::condition_variable line_done, slot_free;
-    std::size_t next = 0, consumed = 0;
-    std::vector<char> finished(n, 0);
-    bool stop = false;
-    std::exception_ptr failure;
-    auto worker = [&](std::size_t w) {
-      try {
-        Line_scratch scratch(*this, w);
-        for(;;) {
-          std::size_t i;
-          {
-            std::unique_lock<std::mutex> lock(mutex);
-            slot_free.wait(lock, [&] { return stop || next >= n || next < consumed + m_window; });
-            if(stop || next >= n) return;
-            i = next++;
-          }
-          if(past_deadline()) {
-            std::lock_guard<std::mutex> lock(mutex);
-            stop = true;
-            line_done.notify_all();
-            slot_free.notify_all();
-            return;
-          }
-          work(i, scratch, false);
-          std::lock_guard<std::mutex> lock(mutex);
-          finished[i] = 1;
-          line_done.notify_all();
-        }
-      } catch(...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if(!failure) failure = std::current_exception();
-        stop = true;
-        line_done.notify_all();
-        slot_free.notify_all();
-      }
-    };
-    std::vector<std::thread> pool;
-    for(std::size_t w = 0; w < threads; ++w) pool.emplace_back(worker, w);
-    for(std::size_t i = 0; i < n; ++i) {
-      const bool go_on = !m_monitor || m_monitor(fraction(i));
-      std::unique_lock<std::mutex> lock(mutex);
-      if(!go_on) stop = true;
-      line_done.wait(lock, [&] { return stop || finished[i]; });
-      if(stop) break;
-      lock.unlock();
-      done(i);
-      lock.lock();
-      consumed = i + 1;
-      slot_free.notify_all();
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      if(consumed < n) stop = true;
-      slot_free.notify_all();
-    }
-    for(std::thread& t : pool) t.join();
-    if(failure) std::rethrow_exception(failure);
-    if(consumed < n) m_stopped = true;
+    if(!internal::run_ordered(
+         n, worker_threads(), m_window, [&](std::size_t w) { return Line_scratch(*this, w); }, work, done,
+         [&](std::size_t i) { return !m_monitor || m_monitor(fraction(i)); },
+         [&] { return std::chrono::steady_clock::now() >= m_deadline; }))
+      m_stopped = true;
   }
 
   // Walks line k (a line's first constraint), calling vertex(k, key, first_line, state) at each
