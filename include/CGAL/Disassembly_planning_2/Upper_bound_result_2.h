@@ -52,7 +52,7 @@ Algorithm 1), `paths` (directional peeling, then path peeling (\ref secDPPathPee
 along escape paths of several moves, then as `peel` for what is left; the `peel` plan is made too
 and the one with fewer pieces kept, `peel` on a tie), `best` (`none`, `paper`
 and `peel`, the plan with the fewest pieces; `paths` is not part of it yet, its search for paths
-takes minutes on outlines of a hundred vertices).
+can take minutes on outlines of a hundred vertices: `benchmark/RESULTS-paths.md`).
 */
 enum class Grouping { none, paper, peel, paths, best };
 
