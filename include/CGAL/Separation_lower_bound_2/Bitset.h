@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace CGAL {
 namespace Separation_lower_bound_2 {
@@ -21,6 +22,18 @@ struct Bitset_hash
 {
   std::size_t operator()(const Bitset& b) const { return boost::hash_value(b); } ///< the hash of `b`
 };
+
+namespace internal {
+
+// the indices of the bits set in `b`, increasing
+inline std::vector<std::size_t> ids_of(const Bitset& b)
+{
+  std::vector<std::size_t> ids;
+  for(std::size_t i = b.find_first(); i != Bitset::npos; i = b.find_next(i)) ids.push_back(i);
+  return ids;
+}
+
+} // namespace internal
 
 } // namespace Separation_lower_bound_2
 } // namespace CGAL

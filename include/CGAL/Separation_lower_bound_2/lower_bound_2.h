@@ -184,12 +184,7 @@ struct Lower_bound_2
   Timings timings; ///< see `Timings`
 
   /// The contact ids of maximal set `i`.
-  std::vector<std::size_t> ids(std::size_t i) const
-  {
-    std::vector<std::size_t> r;
-    for(std::size_t j = maximal_sets[i].find_first(); j != Bitset::npos; j = maximal_sets[i].find_next(j)) r.push_back(j);
-    return r;
-  }
+  std::vector<std::size_t> ids(std::size_t i) const { return internal::ids_of(maximal_sets[i]); }
 };
 
 /*!
@@ -364,11 +359,6 @@ std::vector<std::size_t> exchange_for_freeing(Lower_bound_2<K>& r, std::chrono::
 {
   const std::size_t N = r.sampled_contacts.size(), n = r.contacts.size(), k = r.cover.cover.size();
   const Filtered_feasibility<K> feasible(r.sampled_contacts);
-  auto ids_of = [](const Bitset& b) {
-    std::vector<std::size_t> ids;
-    for(std::size_t c = b.find_first(); c != Bitset::npos; c = b.find_next(c)) ids.push_back(c);
-    return ids;
-  };
   // the contacts of `on` motion `s` frees (in `freed`), or none once it fails at `limit` of them
   // (tried 256 at a time: most sets fail early)
   std::vector<std::size_t> chunk;
@@ -422,10 +412,6 @@ std::vector<std::size_t> exchange_for_freeing(Lower_bound_2<K>& r, std::chrono::
   }
   return ids_of(not_freed());
 }
-
-} // namespace internal
-
-namespace internal {
 
 // compute_lower_bound_2() with `options.grow_contacts`
 template <class K>
@@ -508,9 +494,7 @@ Lower_bound_2<K> compute_lower_bound_2(const Interlocked_pair_2<K>& pair, const 
      sample_contact_points(pair, options.points_per_edge, options.vertex_model).size() <= options.grow_above)
     return internal::lower_bound_once(pair, options);
   const auto t0 = std::chrono::steady_clock::now();
-  Lower_bound_options o = options;
-  o.grow_contacts = true;
-  Lower_bound_2<K> grown = internal::grown_lower_bound(pair, o);
+  Lower_bound_2<K> grown = internal::grown_lower_bound(pair, options);
   grown.grown_automatically = true;
   if(!grown.frees_all_sampled) {
     Lower_bound_2<K> all = internal::lower_bound_once(pair, options);

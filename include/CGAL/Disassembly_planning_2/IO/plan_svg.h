@@ -21,10 +21,13 @@ namespace Disassembly_planning_2 {
 
 namespace internal {
 
-// a colour per piece: golden-angle hues, so that neighbours differ
+// piece k's hue: golden angles, so that neighbours differ
+inline double piece_hue(std::size_t k) { return std::fmod(static_cast<double>(k) * 137.508, 360.0); }
+
+// a colour per piece
 inline std::string piece_color(std::size_t k)
 {
-  const double h = std::fmod(static_cast<double>(k) * 137.508, 360.0);
+  const double h = piece_hue(k);
   char c[48];
   std::snprintf(c, sizeof c, "hsl(%.0f,62%%,%s)", h, k % 2 ? "62%" : "72%");
   return c;
@@ -87,9 +90,9 @@ std::vector<std::size_t> index_by_id(const Plan_2<K>& plan)
 // The paths of the pieces that leave in more than one move, at most `max_paths` of them (the
 // largest first): a polyline per piece from the centroid of its largest part through the
 // translations after each of its moves, up to where it leaves `view`, a dot where it starts, in
-// a darker shade of its colour. Returns how many were drawn.
+// a darker shade of its colour.
 template <class K>
-std::size_t draw_paths(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K>& plan, const CGAL::Bbox_2& view, std::size_t max_paths)
+void draw_paths(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K>& plan, const CGAL::Bbox_2& view, std::size_t max_paths)
 {
   const std::vector<std::size_t> index_of_id = index_by_id(plan);
   std::vector<std::vector<std::pair<double, double>>> offsets(plan.pieces.size()); // after each move, in units
@@ -123,9 +126,8 @@ std::size_t draw_paths(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K
   if(chosen.size() > max_paths) chosen.resize(max_paths);
   for(const auto& c : chosen) {
     const std::size_t k = c.second;
-    const double h = std::fmod(static_cast<double>(k) * 137.508, 360.0);
     char color[40];
-    std::snprintf(color, sizeof color, "hsl(%.0f,70%%,30%%)", h);
+    std::snprintf(color, sizeof color, "hsl(%.0f,70%%,30%%)", piece_hue(k));
     const auto [x0, y0] = start[k];
     std::ostringstream d;
     d << "M" << svg.fmt(svg.px(x0)) << " " << svg.fmt(svg.py(y0));
@@ -149,7 +151,6 @@ std::size_t draw_paths(Separation_lower_bound_2::Svg_canvas& svg, const Plan_2<K
     svg.raw() << "<path class=\"path\" fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.2\" stroke-linejoin=\"round\" d=\"" << d.str()
               << "\"/>\n<circle cx=\"" << svg.fmt(svg.px(x0)) << "\" cy=\"" << svg.fmt(svg.py(y0)) << "\" r=\"2\" fill=\"" << color << "\"/>\n";
   }
-  return chosen.size();
 }
 
 template <class K>
