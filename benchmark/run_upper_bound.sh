@@ -47,11 +47,14 @@ out=benchmark/RESULTS-upper-bound.md
   echo "grouped cells with multi-step paths if that makes fewer pieces, then the grid plan: regions in peels + grouped"
   echo "pieces + grid components); both followed by merging (a piece merges into an earlier adjacent one that it can"
   echo "follow; the counts before merging, then how many pieces merged away; pieces = connected regions after merging);"
-  echo "the best; the paper's Table II; our exact lower bound (package 1, strong model, K = 3); best / lower; seconds of"
-  echo "each plan including its exact verification (the grouped ones include the plan without grouping they start from); all verified."
+  echo "with path peeling (\`--grouping paths\`, path peeling for at most 10 s after the same peels: the \`paths\` plan's own"
+  echo "count; where it has fewer pieces than \`peel\`: peel regions + pieces along paths + grouped + grid components;"
+  echo "\"stopped\": the 10 s ended path peeling, the plan then depends on the machine's speed);"
+  echo "the best (what \`--grouping best\`, the default, keeps); the paper's Table II; our exact lower bound (package 1, strong model, K = 3); best / lower; seconds of"
+  echo "each plan including its exact verification (the grouped ones include the plan without grouping they start from; \`paths\` the \`peel\` plan it makes too); all verified."
   echo
-  echo "| shape | none | paper | peel | best | paper's Table II | lower bound | best / lower | none s | paper s | peel s | verified |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| shape | none | paper | peel | paths | best | paper's Table II | lower bound | best / lower | none s | paper s | peel s | paths s | verified |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   for f in examples/data/{cavity,spiral,dumbbell,four_notch,mammoth}.wkt examples/data/real/*.wkt build/leaves{3,4,5,6,7,8}.wkt; do
     build/bin/upper_bound_benchmark grouping "$f"
   done

@@ -130,7 +130,7 @@ int plan(int argc, char** argv)
 
 // Grouping: pieces without grouping, with the paper's Algorithm 2 (grouped cells of the single
 // grid + grid components for the rest), with peeling (regions + grouped cells + grid components),
-// the best, our exact lower bound (package 1, default options) and the ratio; the paper's
+// with path peeling (its own plan's count), the best, our exact lower bound (package 1, default options) and the ratio; the paper's
 // Algorithm 2 pieces (Table II) where it has the shape. Every plan verified (upper_bound_2 does).
 int grouping(int argc, char** argv)
 {
@@ -158,13 +158,27 @@ int grouping(int argc, char** argv)
     const auto peel = DP::upper_bound_2(pair, o);
     best = (std::min)(best, peel.pieces());
     valid = valid && peel.verification.valid;
+    // path peeling: the `paths` plan's own count (upper_bound_2 keeps the `peel` plan if it has fewer)
+    o.grouping = DP::Grouping::paths;
+    const auto paths = DP::upper_bound_2(pair, o);
+    valid = valid && paths.verification.valid;
+    std::size_t path_pieces = 0;
+    for(const auto& t : paths.tried)
+      if(t.first == DP::Grouping::paths) path_pieces = t.second;
+    std::string paths_text = path_pieces == 0 ? std::string("too fine") : std::to_string(path_pieces);
+    if(paths.grouping == DP::Grouping::paths)
+      paths_text += " (" + std::to_string(paths.peel_regions) + " + " + std::to_string(paths.path_regions) + " along paths + " +
+                    std::to_string(paths.grid_groups) + " grouped + " + std::to_string(paths.components()) + "; " + std::to_string(paths.merges) + " merged)";
+    if(paths.path_stopped) paths_text += ", stopped";
+    if(path_pieces != 0) best = (std::min)(best, path_pieces);
     const auto lb = SLB::compute_lower_bound_2(pair);
     if(!SLB::verify_lower_bound_2(lb).valid) return 3;
     const std::string table = paper_row(name, pair.atomic().size()).pieces;
-    std::printf("| %s | %zu | %s | %zu (%zu in %zu peels + %zu grouped + %zu; %zu merged) | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %.3f | %s |\n", name.c_str(),
-                none.pieces(), paper_text.c_str(), peel.pieces(), peel.peel_regions, peel.peels.size(), peel.grid_groups, peel.components(), peel.merges, best,
-                table.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)", static_cast<double>(best) / static_cast<double>(lb.lower_bound),
-                none.timings.total, paper_s, peel.timings.total, valid ? "yes" : "NO");
+    std::printf("| %s | %zu | %s | %zu (%zu in %zu peels + %zu grouped + %zu; %zu merged) | %s | %zu | %s | %zu%s | %.2f | %.3f | %.3f | %.3f | %.3f | %s |\n", name.c_str(),
+                none.pieces(), paper_text.c_str(), peel.pieces(), peel.peel_regions, peel.peels.size(), peel.grid_groups, peel.components(), peel.merges,
+                paths_text.c_str(), best, table.c_str(), lb.lower_bound, lb.cover.optimal ? "" : " (proven)",
+                static_cast<double>(best) / static_cast<double>(lb.lower_bound), none.timings.total, paper_s, peel.timings.total, paths.timings.total,
+                valid ? "yes" : "NO");
     std::fflush(stdout);
   }
   return 0;

@@ -224,6 +224,9 @@ divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0
   "-DEXPECT_FILES=${OUT}/paths.json" -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --json ${OUT}/paths.json)
 divsep_cli_test(verify_paths 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/mammoth.wkt ${OUT}/paths.json)
 set_tests_properties(cli_verify_paths PROPERTIES DEPENDS cli_upper_bound_paths)
+divsep_cli_test(upper_bound_path_seconds_zero 0 "-DSTDOUT_MATCH=grouping: peel .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+.; path peeling ended at --path-seconds"
+  -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --path-seconds 0)
+divsep_cli_test(upper_bound_bad_path_seconds 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=path-seconds -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --path-seconds -1)
 divsep_cli_test(upper_bound_paper 0 "-DSTDOUT_MATCH=pieces per stage: grouped cells [0-9]+ .[0-9]+ cells in [0-9]+ rounds: .*grouping: paper .pieces: none [0-9]+ paper [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
   "-DEXPECT_FILES=${OUT}/paper.json" -- upper-bound ${DIVSEP_DATA_DIR}/spiral.wkt --grouping paper --json ${OUT}/paper.json)
 divsep_cli_test(verify_paper 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/spiral.wkt ${OUT}/paper.json)
@@ -258,7 +261,7 @@ divsep_cli_test(lower_bound_long_cover 0 "-DSTDOUT_MATCH=lower bound: 1[4-9].*  
 set_tests_properties(cli_lower_bound_long_cover PROPERTIES DEPENDS cli_generate_leaves14)
 divsep_cli_test(upper_bound_time_limit_zero 4 "-DSTDERR_MATCH=limit reached: the time limit stopped the grid plan .after the convex decomposition. .--time-limit."
   -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit 0)
-divsep_cli_test(upper_bound_time_limit_ample 0 "-DSTDOUT_MATCH=grouping: [a-z]+ .pieces: none [0-9]+ paper [0-9]+ peel [0-9]+.\nupper bound: [0-9]+ pieces.*verified: yes"
+divsep_cli_test(upper_bound_time_limit_ample 0 "-DSTDOUT_MATCH=grouping: [a-z]+ .pieces: none [0-9]+ paper [0-9]+ peel [0-9]+ paths [0-9]+.\nupper bound: [0-9]+ pieces.*verified: yes"
   -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit 600)
 divsep_cli_test(upper_bound_bad_time_limit 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=time-limit -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --time-limit -3)
 

@@ -21,6 +21,7 @@
 
 #include "../support/lower_bound_support.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <random>
@@ -631,7 +632,27 @@ TEST_CASE("planner: bad options and limits are refused clearly", "[upper]")
   CHECK_THROWS_AS(DP::planning_box_2(pair, FT(-1)), SLB::Invalid_input);
   o.margin = 0;
   o.max_components = 10;
+  o.grouping = DP::Grouping::none;
   CHECK_THROWS_AS(DP::upper_bound_2(pair, o), std::length_error);
+  o.grouping = DP::Grouping::paper;
+  CHECK_THROWS_AS(DP::upper_bound_2(pair, o), std::length_error);
+  // too fine a grid for the plan without grouping: the peels still take all of the cavity's B
+  for(DP::Grouping g : {DP::Grouping::peel, DP::Grouping::paths, DP::Grouping::best}) {
+    INFO(DP::to_string(g));
+    o.grouping = g;
+    const DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
+    CHECK(ub.verification.valid);
+    CHECK(DP::verify_plan_2(ub.plan).valid);
+    CHECK(ub.pieces_without_grouping == 0);
+    CHECK(ub.components() == 0);
+    CHECK(ub.pieces() == ub.peel_regions);
+    REQUIRE(!ub.tried.empty());
+    CHECK(ub.tried.front().first != DP::Grouping::none);
+  }
+  // ... but not the spiral's: what they leave needs a grid too
+  const auto spiral = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/spiral.wkt");
+  o.grouping = DP::Grouping::best;
+  CHECK_THROWS_AS(DP::upper_bound_2(spiral, o), std::length_error);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -697,6 +718,7 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
     CHECK(ub.tried.front().first == DP::Grouping::none);
     CHECK(ub.tried.front().second == ub.pieces_without_grouping);
     for(const auto& t : ub.tried) CHECK(ub.pieces() <= t.second);
+    CHECK(std::any_of(ub.tried.begin(), ub.tried.end(), [&](const auto& t) { return t.first == ub.grouping && t.second == ub.pieces(); }));
   }
   return ub;
 }
@@ -753,7 +775,7 @@ TEST_CASE("peeling: verified plans on the bundled shapes, the leaves, odd B, ran
     CHECK(paper.cell_width != 0);
     // best: the fewest pieces of the three
     const auto best = checked_grouped(pair, DP::Grouping::best);
-    CHECK(best.pieces() == (std::min)({peel.pieces(), paper.pieces(), best.pieces_without_grouping}));
+    CHECK(best.pieces() <= (std::min)({peel.pieces(), paper.pieces(), best.pieces_without_grouping})); // paths may make fewer
   }
   for(int n = 3; n <= 8; ++n) {
     INFO("leaves " << n);
@@ -1414,6 +1436,10 @@ TEST_CASE("path peeling: the shadow along a path, the peel's regions, the length
   CHECK_THROWS_AS(DP::lengthened_path_2<K>({}, box), SLB::Invalid_input);
   CHECK_THROWS_AS(DP::lengthened_path_2<K>({Vector(1, 0), Vector(0, 0)}, box), SLB::Invalid_input);
   CHECK(DP::lengthened_path_2<K>({Vector(100, 1)}, box) == std::vector<Vector>{Vector(100, 1)}); // long enough already
+  // lengthened by a power of two: 3/2 to 10 in x needs a factor of 20/3, 8 is taken
+  const CGAL::Iso_rectangle_2<K> ten(0, 0, 10, 4);
+  CHECK(DP::lengthened_path_2<K>({Vector(0, 1), Vector(FT(3) / 2, FT(1) / 7)}, ten) == (std::vector<Vector>{Vector(0, 1), Vector(12, FT(8) / 7)}));
+  CHECK(DP::lengthened_path_2<K>({Vector(0, -1), Vector(FT(1) / 4, -5)}, ten) == (std::vector<Vector>{Vector(0, -1), Vector(FT(1) / 4, -5)})); // 5 + 1 > 4
 }
 
 TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shapes, the leaves, odd B, random polygons", "[upper][paths]")
@@ -1428,10 +1454,20 @@ TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shap
     CHECK(paths.tried[2].first == DP::Grouping::paths);
     CHECK(paths.pieces() == (std::min)(paths.tried[1].second, paths.tried[2].second));
     CHECK(paths.grouping == (paths.tried[2].second < paths.tried[1].second ? DP::Grouping::paths : DP::Grouping::peel));
-    // best leaves paths out
+    // best: paths among the plans it makes, the fewest pieces kept
     const auto best = checked_grouped(pair, DP::Grouping::best);
-    for(const auto& t : best.tried) CHECK(t.first != DP::Grouping::paths);
-    CHECK(best.path_regions == 0);
+    CHECK(std::any_of(best.tried.begin(), best.tried.end(), [](const auto& t) { return t.first == DP::Grouping::paths; }));
+    if(best.grouping != DP::Grouping::paths) CHECK(best.path_regions == 0);
+    // no time for path peeling: the peel plan, whatever the stage would have made
+    DP::Upper_bound_options<K> o;
+    o.grouping = DP::Grouping::paths;
+    o.path_seconds = 0;
+    const auto none_made = DP::upper_bound_2(pair, o);
+    CHECK(none_made.verification.valid);
+    if(none_made.components() + none_made.grid_groups > 0) CHECK(none_made.path_stopped); // the peels left something to it
+    CHECK(none_made.path_regions == 0);
+    CHECK(none_made.pieces() == paths.tried[1].second);
+    CHECK(!paths.path_stopped); // the bundled shapes' path stages end long before 10 s
   }
   for(int n = 3; n <= 8; ++n) {
     INFO("leaves " << n);

@@ -562,8 +562,9 @@ int command_upper_bound(const std::vector<std::string>& args)
     "peel (the material that can leave along a direction without meeting A leaves first, one\n"
     "piece per connected region, greedily over a set of directions; then grouped cells for the\n"
     "rest if that makes fewer pieces); paths (peel, then path peeling: the largest region that\n"
-    "follows an exact escape path of several moves leaves as one piece, greedily); the grid plan\n"
-    "takes what is left.\n"
+    "follows an exact escape path of several moves leaves as one piece, greedily, for at most\n"
+    "--path-seconds); the grid plan takes what is left; best (the default) keeps the plan with\n"
+    "the fewest pieces.\n"
     "The plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
@@ -571,7 +572,8 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("svg", po::value<std::string>(), "write a figure of the pieces (paper Fig. 10)")
     ("decomposition-svg", po::value<std::string>(), "write a figure of the convex polygons and transit squares (Fig. 7-8)")
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
-    ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid; slow on detailed outlines) | best (none, paper and peel; fewest pieces)")
+    ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid) | best (none, paper, peel and paths; fewest pieces)")
+    ("path-seconds", po::value<double>()->default_value(10), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces (the plan then depends on the machine's speed; 0: no path peeling)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
     ("time-limit", po::value<double>(), "seconds for the whole run, verification included; with --grouping best the other groupings get half of what the plan without grouping leaves; nothing verified in time: exit 4")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
@@ -594,6 +596,8 @@ int command_upper_bound(const std::vector<std::string>& args)
   else if(grouping == "paths") o.grouping = DP::Grouping::paths;
   else if(grouping == "best") o.grouping = DP::Grouping::best;
   else throw Usage_error("--grouping must be none, paper, peel, paths or best, not '" + grouping + "'");
+  o.path_seconds = vm["path-seconds"].as<double>();
+  if(!(o.path_seconds >= 0) || !(o.path_seconds < 1e9)) throw Usage_error("--path-seconds must be >= 0 (and below 1e9)");
   if(vm.count("time-limit")) {
     const double limit = vm["time-limit"].as<double>();
     if(!(limit >= 0) || !(limit < 1e9)) throw Usage_error("--time-limit must be >= 0 (and below 1e9)");
@@ -643,9 +647,11 @@ int command_upper_bound(const std::vector<std::string>& args)
   std::cout << "grouping: " << DP::to_string(r.grouping);
   if(!r.tried.empty()) {
     std::cout << " (pieces:";
+    if(r.tried.front().first != DP::Grouping::none) std::cout << " none: grid too fine;";
     for(const auto& t : r.tried) std::cout << " " << DP::to_string(t.first) << " " << t.second;
     std::cout << ")";
   }
+  if(r.path_stopped) std::cout << "; path peeling ended at --path-seconds";
   for(DP::Grouping g : r.skipped) std::cout << "; " << DP::to_string(g) << " not tried or not finished (--time-limit)";
   if(r.truncated) std::cout << "; rounds of grouped cells or merges ended early (--time-limit)";
   std::cout << "\n"

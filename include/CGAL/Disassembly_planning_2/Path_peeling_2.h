@@ -26,7 +26,8 @@ A path `moves` (translations executed one after another) whose last move is leng
 itself, if needed, so that any point of `box`, translated by the sum of the moves, lies in the
 closed half-plane beyond a side of the box: whatever lies in the box and follows the path is
 gone at its end (\ref secDPPathPeeling). The side is the one the last move heads for along its
-larger coordinate. Exact.
+larger coordinate; the last move is multiplied by the smallest power of two that does it (a
+short factor: the coordinates of the shadows along the path stay short). Exact.
 \throws Separation_lower_bound_2::Invalid_input if `moves` is empty or its last move is null.
 */
 template <class K>
@@ -45,7 +46,9 @@ std::vector<typename K::Vector_2> lengthened_path_2(std::vector<typename K::Vect
   const FT sense = vc > 0 ? FT(1) : FT(-1);
   // sense (before + mu v) reaches the side: every point of the box beyond it
   const FT mu = (side - sense * (along_x ? before.x() : before.y())) / (sense * vc);
-  if(mu > 1) moves.back() = v * mu;
+  FT k = 1;
+  while(k < mu) k *= 2;
+  if(k > 1) moves.back() = v * k;
   return moves;
 }
 

@@ -49,10 +49,10 @@ grid component), `paper` (the paper's Algorithm 2: grouped whole cells of the pa
 `grid_grouping_2()` with `Grid_grouping_rule::paper`, Algorithm 1 for what is left), `peel`
 (directional peeling first, then grouped grid cells with multi-step paths for what is left, then
 Algorithm 1), `paths` (directional peeling, then path peeling (\ref secDPPathPeeling): big pieces
-along escape paths of several moves, then as `peel` for what is left; the `peel` plan is made too
-and the one with fewer pieces kept, `peel` on a tie), `best` (`none`, `paper`
-and `peel`, the plan with the fewest pieces; `paths` is not part of it yet, its search for paths
-can take minutes on outlines of a hundred vertices: `benchmark/RESULTS-paths.md`).
+along escape paths of several moves, for at most `Upper_bound_options::path_seconds`, then as
+`peel` for what is left; the `peel` plan is made too, from the same peels, and the one with fewer
+pieces kept, `peel` on a tie), `best` (`none`, `paper`, `peel` and `paths`, the plan with the
+fewest pieces).
 */
 enum class Grouping { none, paper, peel, paths, best };
 
@@ -85,6 +85,11 @@ struct Upper_bound_options
   std::size_t max_grid_cells = 250000;  ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
   std::size_t max_path_pieces = 1000;  ///< with `Grouping::paths`: at most this many pieces made by path peeling (the rest: as `peel`)
   std::size_t path_probes = 64;        ///< with `Grouping::paths`: escape paths searched per round of probes (in the largest convex cells of what is left)
+  /// With `Grouping::paths` (and `best`): path peeling ends after this many seconds (wall clock),
+  /// keeping the pieces made so far (`Upper_bound_2::path_stopped`); what is left goes on as with
+  /// `peel`. Where it ends, the plan depends on the machine's speed. 1e9 or more: no end but
+  /// `max_path_pieces` and `deadline`.
+  double path_seconds = 10;
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
   /*!
   The end of the whole computation, verification included. Every stage looks at the clock: the
@@ -144,12 +149,15 @@ struct Upper_bound_2
   std::size_t grid_groups = 0;                 ///< pieces made of grouped grid cells
   std::size_t grid_cells = 0;                  ///< grid cells they consist of
   std::size_t first_component = 0;             ///< the plan's pieces from here on are the grid components
-  std::size_t pieces_without_grouping = 0;     ///< with grouping: the pieces of the plan without grouping
-  std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first), after merging
+  std::size_t pieces_without_grouping = 0;     ///< with grouping: the pieces of the plan without grouping (0: its grid too fine)
+  std::vector<std::pair<Grouping, std::size_t>> tried; ///< with grouping: the pieces of each plan made (`none` first, unless its grid was too fine), after merging
   std::vector<Grouping> skipped; ///< groupings of `best` not tried, or not finished, within `Upper_bound_options::deadline`
   /// The deadline ended rounds of grouped cells or the merging early in the plan kept (still a
   /// valid plan; without the deadline it might have had fewer pieces).
   bool truncated = false;
+  /// Path peeling ended at `Upper_bound_options::path_seconds` in the `paths` plan made (kept
+  /// or not); without that end it might have made more pieces.
+  bool path_stopped = false;
   std::size_t merges = 0;                      ///< pieces merged into an earlier adjacent one (`merge_pieces_2()`)
   std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
   Plan_verdict verification;                   ///< of `plan` (not run when the options say so)

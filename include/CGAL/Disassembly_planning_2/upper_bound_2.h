@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -84,16 +85,21 @@ region, moved one after another in an order where none blocks a later one (regio
 other in a cycle move together). The direction peeling the most area per region is taken,
 greedily, until no direction peels anything. What is left gets the grid plan above, or, if that
 makes fewer pieces, grouped cells on its single grid (`Grid_grouping_rule::most_per_piece`, the
-peels' regions a landing place too) and the grid plan for the rest. `best` makes the plans
-without grouping, `paper` and `peel`, and keeps the one with the fewest pieces. Every connected
-region counts as a piece (`pieces()`), whether or not it shares a plan entry.
+peels' regions a landing place too) and the grid plan for the rest. With `paths`, path peeling
+(\ref secDPPathPeeling) follows the same peels, for at most `options.path_seconds`, and the
+`peel` plan is made too. `best` makes the plans without grouping, `paper`, `peel` and `paths`,
+and keeps the one with the fewest pieces. Where the grid of the plan without grouping would be
+too fine (`options.max_components`), `peel`, `paths` and `best` still plan what the peels leave
+(`pieces_without_grouping` is then 0). Every connected region counts as a piece (`pieces()`),
+whether or not it shares a plan entry.
 
 Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
 `options.deadline` bounds all of it (see `Upper_bound_options::deadline`).
 
 \throws Invalid_input if some region of box - A cannot reach the exit, the margin is negative,
 or the box reaches beyond `max_planning_coordinate()`.
-\throws std::length_error if the grid would have more than `options.max_components` cells.
+\throws std::length_error if the grid would have more than `options.max_components` cells
+(with `peel`, `paths` and `best`: for what every plan tried leaves to it).
 \throws Time_limit_reached if `options.deadline` passes before a plan is made and verified.
 \throws std::logic_error if the plan does not verify (a bug: please report it).
 */
@@ -104,13 +110,16 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   check_planning_range_2(planning_box_2(pair, options.margin));
   // the plan without grouping first: its grid gives the grouped cells' width, its components
   // the grouped plans' budget (they fall back to no grouping at all where the grid gets too
-  // fine, so they exist whenever it does); only the plan kept is verified
+  // fine); where its grid is too fine, only the peels can make a plan; only the plan kept is verified
   std::string problem;
-  Upper_bound_2<K> none = internal::plan_with<K>(pair, options, Grouping::none, nullptr, problem);
-  if(!problem.empty()) throw std::length_error(problem);
+  Upper_bound_2<K> none = internal::plan_with<K>(pair, options, Grouping::none, nullptr, nullptr, problem);
+  const std::string none_problem = problem;
+  const bool have_none = none_problem.empty();
+  if(!have_none && (options.grouping == Grouping::none || options.grouping == Grouping::paper)) throw std::length_error(problem);
   if(options.grouping == Grouping::none) return internal::verified(std::move(none), options);
   std::vector<Upper_bound_2<K>> plans;
-  std::vector<std::pair<Grouping, std::size_t>> tried{{Grouping::none, none.pieces()}};
+  std::vector<std::pair<Grouping, std::size_t>> tried;
+  if(have_none) tried.push_back({Grouping::none, none.pieces()});
   std::vector<Grouping> skipped;
   // with `best`, the other groupings get half of the time left (the rest: the verification)
   Upper_bound_options<K> grouped = options;
@@ -118,10 +127,14 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     const auto now = std::chrono::steady_clock::now();
     grouped.deadline = options.deadline <= now ? now : now + (options.deadline - now) / 2;
   }
-  // (`best` leaves `paths` out; `paths` makes the `peel` plan too, see `Grouping`)
+  std::optional<internal::Peeled_2<K>> peeled; // shared by `peel` and `paths`
+  double seconds = 0; // of every plan made or tried, the peels counted once
+  bool path_stopped = false;
+  // (`paths` makes the `peel` plan too, see `Grouping`; the paper's single grid is no coarser
+  // than the grid of the plan without grouping)
   for(Grouping g : {Grouping::paper, Grouping::peel, Grouping::paths})
-    if(options.grouping == g || (options.grouping == Grouping::best && g != Grouping::paths) ||
-       (options.grouping == Grouping::paths && g == Grouping::peel)) {
+    if(options.grouping == g || options.grouping == Grouping::best || (options.grouping == Grouping::paths && g == Grouping::peel)) {
+      if(g == Grouping::paper && !have_none) continue;
       const bool needed = options.grouping == g && plans.empty(); // no other plan to fall back on
       if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= grouped.deadline) {
         skipped.push_back(g);
@@ -129,40 +142,49 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
       }
       Upper_bound_2<K> plan;
       try {
-        plan = internal::plan_with(pair, grouped, g, &none, problem);
+        if(g != Grouping::paper && !peeled) {
+          peeled.emplace(internal::peeled_2(pair, grouped));
+          seconds += peeled->out.timings.peeling;
+        }
+        plan = internal::plan_with(pair, grouped, g, have_none ? &none : nullptr, g == Grouping::paper ? nullptr : &*peeled, problem);
       } catch(const Time_limit_reached&) {
         if(needed) throw;
         skipped.push_back(g);
         continue;
       }
+      path_stopped = path_stopped || plan.path_stopped;
       if(!problem.empty()) {
-        if(needed) throw std::length_error(problem); // the paper's single grid too fine
+        if(needed && have_none) throw std::length_error(problem); // the paper's single grid too fine
         continue;
       }
       internal::merged(plan, grouped);
       tried.push_back({g, plan.pieces()});
+      seconds += plan.timings.total;
       plans.push_back(std::move(plan));
     }
-  internal::merged(none, grouped); // after the others took its components as their budget
-  tried.front().second = none.pieces();
+  if(!have_none && plans.empty()) throw std::length_error(none_problem); // the peels did not make the grid coarse enough
+  if(have_none) {
+    internal::merged(none, grouped); // after the others took its components as their budget
+    tried.front().second = none.pieces();
+  }
+  seconds += none.timings.total;
   if(plans.empty()) {
     none.tried = tried;
     none.skipped = skipped;
     none.pieces_without_grouping = none.pieces();
+    none.path_stopped = path_stopped;
     return internal::verified(std::move(none), options);
   }
-  double seconds = none.timings.total;
   std::size_t best = 0;
-  for(std::size_t k = 0; k < plans.size(); ++k) {
-    seconds += plans[k].timings.total;
+  for(std::size_t k = 0; k < plans.size(); ++k)
     if(plans[k].pieces() < plans[best].pieces()) best = k;
-  }
-  const std::size_t without = none.pieces();
-  Upper_bound_2<K> kept = plans[best].pieces() <= without || options.grouping != Grouping::best ? std::move(plans[best]) : std::move(none);
+  const std::size_t without = have_none ? none.pieces() : 0;
+  Upper_bound_2<K> kept = !have_none || plans[best].pieces() <= without || options.grouping != Grouping::best ? std::move(plans[best]) : std::move(none);
   kept.pieces_without_grouping = without;
   kept.tried = std::move(tried);
   kept.skipped = std::move(skipped);
   kept.timings.total = seconds;
+  kept.path_stopped = path_stopped;
   return internal::verified(std::move(kept), options);
 }
 

@@ -10,13 +10,17 @@
 #include <CGAL/Disassembly_planning_2/Path_peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Translation_space_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/Partition_traits_2.h>
 #include <CGAL/ch_graham_andrew.h>
+#include <CGAL/partition_2.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <iterator>
 #include <optional>
 #include <set>
@@ -54,25 +58,70 @@ struct Polygon_less
   }
 };
 
+// The resolution of the probes' paths: the power of two in (s / 2^17, s / 2^16] for
+// the box's longer side s. Any path is sound (the path peel and the blockers decide exactly
+// what follows it), so rounding costs nothing but a little of what fits; unrounded, the points
+// of each path would carry the coordinates of all the cuts before it into the next shadows.
+template <class K>
+typename K::FT snap_step(const CGAL::Iso_rectangle_2<K>& box)
+{
+  typedef typename K::FT FT;
+  const FT target = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin()) / FT(65536);
+  FT s = 1;
+  while(s > target) s /= 2;
+  while(s * 2 <= target) s *= 2;
+  return s;
+}
+
+// `p` rounded to the nearest multiple of `step` in each coordinate
+template <class K>
+typename K::Point_2 snapped(const typename K::Point_2& p, const typename K::FT& step)
+{
+  typedef typename K::FT FT;
+  const FT half(0.5);
+  return typename K::Point_2(FT(static_cast<double>(floor_to_long(p.x() / step + half))) * step,
+                             FT(static_cast<double>(floor_to_long(p.y() / step + half))) * step);
+}
+
+// A in convex parts, fewer than its triangles (the Hertel-Mehlhorn merge, CGAL's
+// approx_convex_partition_2()): the fewer the parts, the fewer the sums a probe's translation
+// space is made of
+template <class K>
+std::vector<CGAL::Polygon_2<K>> merged_convex_parts(CGAL::Polygon_2<K> a)
+{
+  typedef CGAL::Partition_traits_2<K> Traits;
+  if(a.orientation() == CGAL::CLOCKWISE) a.reverse_orientation();
+  std::vector<typename Traits::Polygon_2> parts;
+  CGAL::approx_convex_partition_2(a.vertices_begin(), a.vertices_end(), std::back_inserter(parts), Traits());
+  std::vector<CGAL::Polygon_2<K>> out;
+  for(const auto& p : parts) out.emplace_back(p.vertices_begin(), p.vertices_end());
+  return out;
+}
+
 // Candidate paths for `left`: in each of its full convex cells not in `probed` (the largest
-// first, at most `max_probes`; added to `probed`), the escape path among A alone of a probe: the
+// first, at most `max_probes`, their number in `cells_probed`; added to `probed`), the escape path among A alone of a probe: the
 // cell (of more than 8 vertices: the convex hull of its extreme vertices in x and y), or, where
-// that finds no way out, that shrunk about its vertex centroid by 1/2, 1/4 or 1/8
+// that finds no way out, that shrunk about its vertex centroid by 1/2, 1/4 or 1/8; the path's
+// points rounded to multiples of `snap_step()` where that keeps the path free for the probe
 template <class K>
 std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
                                            const std::vector<CGAL::Polygon_with_holes_2<K>>& left, const CGAL::Iso_rectangle_2<K>& box,
                                            std::size_t max_probes, std::set<std::vector<typename K::Point_2>, Polygon_less<K>>& probed,
-                                           std::chrono::steady_clock::time_point deadline)
+                                           std::chrono::steady_clock::time_point deadline, std::size_t* cells_probed = nullptr)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
   const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, left, box);
+  const FT step = snap_step(box);
   std::vector<std::pair<FT, std::size_t>> cells;
   for(std::size_t c = 0; c < dec.cells.size(); ++c)
     if(dec.cells[c].full && probed.insert({dec.cells[c].polygon.vertices_begin(), dec.cells[c].polygon.vertices_end()}).second)
       cells.push_back({CGAL::abs(dec.cells[c].polygon.area()), c});
   std::stable_sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  // (the cells beyond the first `max_probes`: for later rounds)
+  for(std::size_t k = max_probes; k < cells.size(); ++k) probed.erase({dec.cells[cells[k].second].polygon.vertices_begin(), dec.cells[cells[k].second].polygon.vertices_end()});
   if(cells.size() > max_probes) cells.resize(max_probes);
+  if(cells_probed) *cells_probed = cells.size();
   std::vector<Path_candidate<K>> out;
   for(const auto& cell : cells) {
     // a cell of many vertices stands in for by the hull of its extreme vertices in x and y (in
@@ -95,9 +144,20 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
       check_deadline(deadline, "path peeling (the probes' escape paths)");
       CGAL::Polygon_2<K> probe;
       for(const Point& q : p.vertices()) probe.push_back(c + (q - c) * f);
-      const auto path = Translation_space_2<K>({probe}, atomic_parts, box, deadline).escape_path();
+      const Translation_space_2<K> space({probe}, atomic_parts, box, deadline);
+      const auto path = space.escape_path();
       if(!path) continue;
-      const std::vector<typename K::Vector_2> moves = Translation_space_2<K>::moves_of(*path);
+      // each point rounded where the rounded one keeps both its segments free (a path sliding
+      // along A stays on it: rounded off it, the piece would leave a sliver along A behind)
+      std::vector<Point> points{path->front()};
+      for(std::size_t i = 1; i < path->size(); ++i) {
+        const Point q = snapped<K>((*path)[i], step);
+        const bool keeps = q == (*path)[i] || (space.is_free_segment(points.back(), q) &&
+                                               (i + 1 == path->size() || space.is_free_segment(q, (*path)[i + 1])));
+        const Point& r = keeps ? q : (*path)[i];
+        if(r != points.back()) points.push_back(r);
+      }
+      const std::vector<typename K::Vector_2> moves = Translation_space_2<K>::moves_of(points);
       if(moves.empty()) break;
       Path_candidate<K> cand;
       cand.moves = lengthened_path_2(moves, box);
@@ -114,16 +174,17 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
 // shadows along the path of the triangles of the rest in its way, its largest connected part,
 // again while something is in its way (at most `rounds` times; a part's sweep lies in the
 // region's, so only material in the region's way can be in its way). None when nothing larger
-// than `at_least` is left.
+// than `at_least` is left. Throws Time_limit_reached once `deadline` has passed (asked per round).
 template <class K>
 std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_with_holes_2<K>& region,
                                                        const std::vector<typename K::Vector_2>& moves, const typename K::FT& at_least,
-                                                       int rounds = 4)
+                                                       std::chrono::steady_clock::time_point deadline, int rounds = 4)
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
   typedef typename K::Vector_2 Vector;
   PWH piece = region;
   for(int round = 0; round <= rounds; ++round) {
+    check_deadline(deadline, "path peeling (a piece's blockers)");
     CGAL::Polygon_set_2<K> others = remaining;
     others.difference(piece);
     std::vector<PWH> rest;
@@ -180,9 +241,11 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2
 }
 
 // Evaluates `cand` for what is left (`remaining`): its largest piece that can go now among the
-// first `max_regions` regions of its path peel, and the box they reach.
+// first `max_regions` regions of its path peel, and the box they reach. Throws
+// Time_limit_reached once `deadline` has passed.
 template <class K>
-void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, std::size_t max_regions)
+void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, std::size_t max_regions,
+              std::chrono::steady_clock::time_point deadline)
 {
   cand.stale = false;
   cand.piece.reset();
@@ -201,7 +264,7 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
       cand.reach += moved;
     }
     cand.reach += b;
-    std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining, peel.regions[r], cand.moves, cand.area);
+    std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining, peel.regions[r], cand.moves, cand.area, deadline);
     if(!piece) continue;
     cand.area = area_of(*piece);
     cand.region_area = peel.areas[r];
@@ -217,17 +280,22 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
 // `out.plan` (its moves: the path). The candidates: the escape paths of probes in the convex
 // cells of what is left (`probe_paths()`), more of them (in cells not probed yet) when none
 // moves anything. A candidate is evaluated again only where a piece left within its reach.
-// Ends after `max_pieces` pieces, or when fresh probes move nothing. Returns what is left of
-// `material`. Throws Time_limit_reached once `deadline` has passed.
+// Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
+// `out.path_stopped`; the pieces made so far stay). Returns what is left of `material`, and
+// hands it to `after_piece` (if any) after each piece. Throws Time_limit_reached once
+// `deadline` has passed.
 template <class K>
 std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<K>& atomic,
                                                           const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
                                                           std::size_t max_pieces, std::size_t max_probes, std::size_t max_regions,
-                                                          std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out)
+                                                          std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out,
+                                                          std::chrono::steady_clock::time_point stage_end = (std::chrono::steady_clock::time_point::max)(),
+                                                          const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {})
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
+  const auto limit = (std::min)(deadline, stage_end);
   const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
-  const std::vector<CGAL::Polygon_2<K>> atomic_parts = convex_parts_2(atomic);
+  const std::vector<CGAL::Polygon_2<K>> atomic_parts = merged_convex_parts(atomic);
   CGAL::Polygon_set_2<K> remaining;
   remaining.join(material.begin(), material.end());
   auto left = [&]() {
@@ -238,12 +306,15 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
   std::vector<Path_candidate<K>> cands;
   std::set<std::vector<typename K::Point_2>, Polygon_less<K>> probed;
   bool fresh = false; // probes searched since the last piece
+  std::size_t cells_probed = 0; // by the last round of probes
   std::size_t made = 0;
+  // (a piece goes, and what is left loses it, only between the evaluations that may stop)
+  try {
   while(made < max_pieces && !remaining.is_empty()) {
     for(auto& c : cands)
       if(c.stale) {
-        check_deadline(deadline, "path peeling");
-        evaluate(c, remaining, max_regions);
+        check_deadline(limit, "path peeling");
+        evaluate(c, remaining, max_regions, limit);
       }
     cands.erase(std::remove_if(cands.begin(), cands.end(), [](const Path_candidate<K>& c) { return c.dead; }), cands.end());
     std::size_t best = cands.size();
@@ -254,10 +325,10 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
     // stage ends (slivers cut from slivers grow ever thinner, their coordinates ever longer)
     const bool sliver = best < cands.size() && cands[best].area * 8 < cands[best].region_area;
     if(best == cands.size() || sliver) {
-      // nothing (or only a sliver) can go: probes in the cells not probed yet
-      if(fresh) break;
-      check_deadline(deadline, "path peeling (the probes' escape paths)");
-      for(auto& c : probe_paths(atomic, atomic_parts, left(), box, max_probes, probed, deadline)) cands.push_back(std::move(c));
+      // nothing (or only a sliver) can go: probes in the cells not probed yet, until none is left
+      if(fresh && cells_probed == 0) break;
+      check_deadline(limit, "path peeling (the probes' escape paths)");
+      for(auto& c : probe_paths(atomic, atomic_parts, left(), box, max_probes, probed, limit, &cells_probed)) cands.push_back(std::move(c));
       fresh = true;
       continue;
     }
@@ -269,10 +340,15 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
     ++made;
     fresh = false;
     remaining.difference(piece_region);
+    if(after_piece) after_piece(left());
     const CGAL::Bbox_2 gone = piece_region.outer_boundary().bbox();
     for(auto& c : cands)
       if(CGAL::do_overlap(c.reach, gone)) c.stale = true;
     cands[best].stale = true;
+  }
+  } catch(const Time_limit_reached&) {
+    if(std::chrono::steady_clock::now() >= deadline) throw;
+    out.path_stopped = true;
   }
   return left();
 }

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstddef>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -196,13 +197,40 @@ std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vecto
   return {};
 }
 
-// the plan without grouping (`none` null), or grouped (`paper`, `peel`, `paths`; `none`: the plan
-// without grouping, whose components are the budget of the grid plans after peeling); not
-// verified yet. `problem` tells why there is no plan (the grid too fine for the options' limits):
-// then the plan returned is incomplete.
+// After the peels (`peel_plan()`): the plan so far, the state after each peel (and before the
+// first) and the regions each peel cleared, with its translation; shared by `peel` and `paths`
+template <class K>
+struct Peeled_2
+{
+  Upper_bound_2<K> out;
+  std::vector<Stage_state<K>> states;
+  std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>> cleared;
+};
+
+// the peels of `options` (default: `default_peel_directions()` of A) of B
+template <class K>
+Peeled_2<K> peeled_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options)
+{
+  typedef std::chrono::steady_clock Clock;
+  const auto t = Clock::now();
+  Peeled_2<K> p;
+  p.out.plan.atomic = pair.atomic();
+  p.out.plan.divisible = pair.divisible();
+  p.out.plan.box = planning_box_2(pair, options.margin);
+  p.states = peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, p.out,
+                       &p.cleared, options.deadline);
+  p.out.timings.peeling = std::chrono::duration<double>(Clock::now() - t).count();
+  return p;
+}
+
+// the plan without grouping (`Grouping::none`), or grouped (`paper`, `peel`, `paths`; `none`:
+// the plan without grouping, whose components are the budget of the grid plans after peeling,
+// null if it could not be made; `peeled`: the peels, null to make them here); not verified
+// yet. `problem` tells why there is no plan (the grid too fine for the options' limits): then
+// the plan returned is incomplete. The total seconds leave out those of `peeled`.
 template <class K>
 Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options, Grouping mode,
-                           const Upper_bound_2<K>* none, std::string& problem)
+                           const Upper_bound_2<K>* none, const Peeled_2<K>* peeled, std::string& problem)
 {
   typedef std::chrono::steady_clock Clock;
   typedef CGAL::Polygon_with_holes_2<K> PWH;
@@ -212,34 +240,44 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
   out.plan.atomic = pair.atomic();
   out.plan.divisible = pair.divisible();
   out.plan.box = planning_box_2(pair, options.margin);
-  if(mode == Grouping::none || none == nullptr) {
+  if(mode == Grouping::none) {
     problem = grid_plan(pair.atomic(), {pair.divisible()}, options, out);
-    mode = Grouping::none;
   } else if(mode == Grouping::paper) {
     problem = grouped_grid_plan<K>(pair.atomic(), {pair.divisible()}, {}, Grid_grouping_rule::paper, options, out);
   } else {
-    const auto t = Clock::now();
-    std::vector<std::pair<std::vector<PWH>, typename K::Vector_2>> cleared;
-    std::vector<Stage_state<K>> states =
-      peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, out, &cleared, options.deadline);
-    out.timings.peeling = since(t);
+    std::optional<Peeled_2<K>> own;
+    if(!peeled) peeled = &own.emplace(peeled_2(pair, options));
+    out = peeled->out;
+    std::vector<Stage_state<K>> states = peeled->states;
     if(mode == Grouping::paths && !states.back().left.empty()) {
       // pieces along escape paths for what the straight peels leave, as one more stage
       const auto tp = Clock::now();
-      std::vector<PWH> left = path_peel_plan(pair.atomic(), states.back().left, options.max_path_pieces, options.path_probes, 3, options.deadline, out);
+      const auto stage_end = options.path_seconds < 1e9 ? tp + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.path_seconds))
+                                                         : (Clock::time_point::max)();
+      // (a state after each piece: the grid plan may need some of them undone)
+      path_peel_plan<K>(pair.atomic(), states.back().left, options.max_path_pieces, options.path_probes, 3, options.deadline, out, stage_end,
+                        [&](std::vector<PWH> left) {
+                          states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, std::move(left)});
+                        });
       out.timings.path_peeling = since(tp);
-      states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, std::move(left)});
     }
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
-    // ones undone), down to none
-    const std::size_t budget = (std::min)(options.max_components, 4 * none->components() + 1000); // room for the estimate by polygon boxes
+    // ones undone: of the path pieces, first 1, then 2, 4, ... at once), down to none
+    const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
+                                    : options.max_components;
     Upper_bound_options<K> limited = options;
     limited.max_components = budget;
-    const Upper_bound_2<K> peeled = out;
+    const Upper_bound_2<K> all_stages = out;
+    const std::size_t first_path_state = peeled->states.size(); // states from here on: after a path piece
+    std::size_t undo = 1;
     for(std::size_t k = states.size(); k-- > 0;) {
+      if(k >= first_path_state && k + 1 < states.size()) { // after a path piece, and not the last one
+        if(states.size() - 1 - k < undo) continue;
+        undo *= 2;
+      }
       const Stage_state<K>& st = states[k];
-      out = peeled;
+      out = all_stages;
       out.plan.pieces.resize(st.pieces);
       out.plan.moves.resize(st.moves);
       out.peels.resize(st.peels);
@@ -247,23 +285,25 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       out.peel_regions = st.peel_regions;
       out.path_regions = st.path_regions;
       out.first_component = out.plan.pieces.size();
+      if(k == 0 && !none) { // the plan without grouping, which could not be made
+        problem = "the grid is too fine for B even after " + std::to_string(states.size() - 1) + " stages of peeling";
+        break;
+      }
       problem = st.left.empty() ? std::string() : grid_plan(pair.atomic(), st.left, k == 0 ? options : limited, out);
       if(problem.empty()) break;
     }
     if(!problem.empty()) return out; // too fine even without peels
-    // after all the peels: grouped cells with multi-step paths (into the cleared space, then
+    // after all the stages: grouped cells with multi-step paths (into the cleared space, then
     // on as what cleared it), on the single grid of what is left; kept if fewer pieces
-    if(out.peels.size() == peeled.peels.size() && out.path_regions == peeled.path_regions) {
+    if(out.peels.size() == all_stages.peels.size() && out.path_regions == all_stages.path_regions) { // (no stage undone)
       const std::vector<PWH>& left = states.back().left;
       if(!left.empty() && out.components() > 1) {
-        Upper_bound_2<K> grouped = peeled;
+        Upper_bound_2<K> grouped = all_stages;
         grouped.first_component = grouped.plan.pieces.size();
         // (when the single grid is too fine, nothing is grouped)
-        if(grouped_grid_plan<K>(pair.atomic(), left, cleared, Grid_grouping_rule::most_per_piece, limited, grouped).empty() &&
-           grouped.pieces() < out.pieces()) {
-          grouped.timings.peeling = out.timings.peeling;
+        if(grouped_grid_plan<K>(pair.atomic(), left, peeled->cleared, Grid_grouping_rule::most_per_piece, limited, grouped).empty() &&
+           grouped.pieces() < out.pieces())
           out = std::move(grouped);
-        }
       }
     }
   }
