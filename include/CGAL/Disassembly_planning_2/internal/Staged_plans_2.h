@@ -263,39 +263,53 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     }
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
-    // ones undone: of the path pieces, first 1, then 2, 4, ... at once), down to none
+    // ones undone), down to none. Of the path pieces, the last 1, 2, 4, ... are undone in turn
+    // (slivers they leave can make the grid finer), each with the budget of the fewest pieces
+    // so far, and the plan with the fewest pieces is kept: as soon as one leaves nothing to the
+    // grid, or else after the first that the last peel alone leaves to it.
     const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
                                     : options.max_components;
     Upper_bound_options<K> limited = options;
     limited.max_components = budget;
     const Upper_bound_2<K> all_stages = out;
     const std::size_t first_path_state = peeled->states.size(); // states from here on: after a path piece
-    std::size_t undo = 1;
+    std::optional<Upper_bound_2<K>> kept;
+    std::size_t kept_state = 0, undo = 1;
     for(std::size_t k = states.size(); k-- > 0;) {
-      if(k >= first_path_state && k + 1 < states.size()) { // after a path piece, and not the last one
+      const bool after_path_piece = k >= first_path_state;
+      if(after_path_piece && k + 1 < states.size()) { // not the last one
         if(states.size() - 1 - k < undo) continue;
         undo *= 2;
       }
       const Stage_state<K>& st = states[k];
-      out = all_stages;
-      out.plan.pieces.resize(st.pieces);
-      out.plan.moves.resize(st.moves);
-      out.peels.resize(st.peels);
-      out.peel_region_counts.resize(st.peels);
-      out.peel_regions = st.peel_regions;
-      out.path_regions = st.path_regions;
-      out.first_component = out.plan.pieces.size();
+      Upper_bound_2<K> attempt = all_stages;
+      attempt.plan.pieces.resize(st.pieces);
+      attempt.plan.moves.resize(st.moves);
+      attempt.peels.resize(st.peels);
+      attempt.peel_region_counts.resize(st.peels);
+      attempt.peel_regions = st.peel_regions;
+      attempt.path_regions = st.path_regions;
+      attempt.first_component = attempt.plan.pieces.size();
       if(k == 0 && !none) { // the plan without grouping, which could not be made
-        problem = "the grid is too fine for B even after " + std::to_string(states.size() - 1) + " stages of peeling";
+        if(!kept) problem = "the grid is too fine for B even after " + std::to_string(states.size() - 1) + " stages of peeling";
         break;
       }
-      problem = st.left.empty() ? std::string() : grid_plan(pair.atomic(), st.left, k == 0 ? options : limited, out);
-      if(problem.empty()) break;
+      Upper_bound_options<K> within = k == 0 ? options : limited;
+      if(kept) within.max_components = (std::min)(within.max_components, kept->pieces());
+      const std::string p = st.left.empty() ? std::string() : grid_plan(pair.atomic(), st.left, within, attempt);
+      if(!p.empty() && !kept) problem = p;
+      if(p.empty() && (!kept || attempt.pieces() < kept->pieces())) {
+        kept = std::move(attempt);
+        kept_state = k;
+        problem.clear();
+      }
+      if(st.left.empty() || (!after_path_piece && kept)) break;
     }
-    if(!problem.empty()) return out; // too fine even without peels
+    if(!kept) return out; // too fine even without peels
+    out = std::move(*kept);
     // after all the stages: grouped cells with multi-step paths (into the cleared space, then
     // on as what cleared it), on the single grid of what is left; kept if fewer pieces
-    if(out.peels.size() == all_stages.peels.size() && out.path_regions == all_stages.path_regions) { // (no stage undone)
+    if(kept_state + 1 == states.size()) { // (no stage undone)
       const std::vector<PWH>& left = states.back().left;
       if(!left.empty() && out.components() > 1) {
         Upper_bound_2<K> grouped = all_stages;
