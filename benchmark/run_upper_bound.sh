@@ -11,7 +11,7 @@ out=benchmark/RESULTS-upper-bound.md
   results_header "Upper bound benchmarks (package 2, exact)" "bash benchmark/run_upper_bound.sh"
   echo "## Convex decomposition of box - A (constrained triangulation, then the Hertel-Mehlhorn merge)"
   echo
-  echo "The box: the plan's square around A and B (\`planning_box_2\`, margin 0; the ice block itself for POLYGON input). Grid width w (the manual, "Transit squares and the grid"): half the"
+  echo "The box: the plan's square around A and B (\`planning_box_2\`, margin 0; the ice block itself for POLYGON input). Grid width w (the manual, \"Transit squares and the grid\"): half the"
   echo "smallest axis-aligned transit square on the spanning tree that maximises it, relative to the box side, for the"
   echo "triangles alone and for the merged cells; seconds: decomposition, transit squares and grid (merged)."
   echo

@@ -224,6 +224,11 @@ divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0
   "-DEXPECT_FILES=${OUT}/paths.json" -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --json ${OUT}/paths.json)
 divsep_cli_test(verify_paths 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/mammoth.wkt ${OUT}/paths.json)
 set_tests_properties(cli_verify_paths PROPERTIES DEPENDS cli_upper_bound_paths)
+# real outlines: pieces along paths, verified
+foreach(shape chile kangaroo)
+  divsep_cli_test(upper_bound_paths_${shape} 0 "-DSTDOUT_MATCH=path peeling [1-9][0-9]*, .*grouping: paths .*verified: yes"
+    -- upper-bound ${DIVSEP_DATA_DIR}/real/${shape}.wkt --grouping paths)
+endforeach()
 divsep_cli_test(upper_bound_path_seconds_zero 0 "-DSTDOUT_MATCH=grouping: peel .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+.; path peeling ended at --path-seconds"
   -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --path-seconds 0)
 divsep_cli_test(upper_bound_bad_path_seconds 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=path-seconds -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --path-seconds -1)

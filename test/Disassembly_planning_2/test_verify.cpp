@@ -1436,6 +1436,22 @@ TEST_CASE("path peeling: the shadow along a path, the peel's regions, the length
   CHECK_THROWS_AS(DP::lengthened_path_2<K>({}, box), SLB::Invalid_input);
   CHECK_THROWS_AS(DP::lengthened_path_2<K>({Vector(1, 0), Vector(0, 0)}, box), SLB::Invalid_input);
   CHECK(DP::lengthened_path_2<K>({Vector(100, 1)}, box) == std::vector<Vector>{Vector(100, 1)}); // long enough already
+  // the rounding of the probes' paths: a power of two in (s / 2^17, s / 2^16], to the nearest multiple
+  const FT step = DP::internal::snap_step(box);
+  const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+  CHECK(step * 65536 <= side);
+  CHECK(step * 131072 > side);
+  FT unit = step;
+  while(unit < 1) unit *= 2;
+  while(unit > 1) unit /= 2;
+  CHECK(unit == 1);
+  for(const Point& q : {Point(FT(1) / 3, FT(-5) / 7), Point(FT(1234567) / 1000, 0), Point(-step / 2, step * 3)}) {
+    const Point r = DP::internal::snapped<K>(q, step);
+    CHECK(CGAL::abs(r.x() - q.x()) <= step / 2);
+    CHECK(CGAL::abs(r.y() - q.y()) <= step / 2);
+    CHECK(FT(static_cast<double>(DP::internal::floor_to_long(r.x() / step))) == r.x() / step);
+    CHECK(FT(static_cast<double>(DP::internal::floor_to_long(r.y() / step))) == r.y() / step);
+  }
   // lengthened by a power of two: 3/2 to 10 in x needs a factor of 20/3, 8 is taken
   const CGAL::Iso_rectangle_2<K> ten(0, 0, 10, 4);
   CHECK(DP::lengthened_path_2<K>({Vector(0, 1), Vector(FT(3) / 2, FT(1) / 7)}, ten) == (std::vector<Vector>{Vector(0, 1), Vector(12, FT(8) / 7)}));

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstddef>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -205,6 +206,9 @@ struct Peeled_2
   Upper_bound_2<K> out;
   std::vector<Stage_state<K>> states;
   std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>> cleared;
+  // per state (after the peels): the grid plan of what it leaves, within the budget, once made,
+  // or why there is none (`peel` and `paths` ask for the same ones)
+  mutable std::map<std::size_t, std::pair<std::string, Upper_bound_2<K>>> grid_plans;
 };
 
 // the peels of `options` (default: `default_peel_directions()` of A) of B
@@ -265,8 +269,8 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
     // ones undone), down to none. Of the path pieces, the last 1, 2, 4, ... are undone in turn
     // (slivers they leave can make the grid finer), each with the budget of the fewest pieces
-    // so far, and the plan with the fewest pieces is kept: as soon as one leaves nothing to the
-    // grid, or else after the first that the last peel alone leaves to it.
+    // so far, and the plan with the fewest pieces is kept (as soon as one leaves nothing to the
+    // grid: that one); if none of them fits, the peels alone, as for `peel`.
     const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
                                     : options.max_components;
     Upper_bound_options<K> limited = options;
@@ -277,6 +281,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     std::size_t kept_state = 0, undo = 1;
     for(std::size_t k = states.size(); k-- > 0;) {
       const bool after_path_piece = k >= first_path_state;
+      if(!after_path_piece && kept) break; // a grid plan after path pieces (the peels alone: the `peel` plan)
       if(after_path_piece && k + 1 < states.size()) { // not the last one
         if(states.size() - 1 - k < undo) continue;
         undo *= 2;
@@ -296,14 +301,30 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       }
       Upper_bound_options<K> within = k == 0 ? options : limited;
       if(kept) within.max_components = (std::min)(within.max_components, kept->pieces());
-      const std::string p = st.left.empty() ? std::string() : grid_plan(pair.atomic(), st.left, within, attempt);
+      std::string p;
+      const auto cached = peeled->grid_plans.find(k);
+      if(!after_path_piece && cached != peeled->grid_plans.end()) {
+        p = cached->second.first;
+        if(p.empty() && cached->second.second.components() > within.max_components) p = "over the budget"; // as if made now
+        if(p.empty()) {
+          attempt = cached->second.second;
+          attempt.path_stopped = all_stages.path_stopped;
+          attempt.timings.path_peeling = all_stages.timings.path_peeling;
+        }
+      } else if(!st.left.empty()) {
+        p = grid_plan(pair.atomic(), st.left, within, attempt);
+        if(!after_path_piece && within.max_components == (k == 0 ? options : limited).max_components)
+          peeled->grid_plans.emplace(k, std::make_pair(p, p.empty() ? attempt : Upper_bound_2<K>()));
+      }
       if(!p.empty() && !kept) problem = p;
       if(p.empty() && (!kept || attempt.pieces() < kept->pieces())) {
         kept = std::move(attempt);
         kept_state = k;
         problem.clear();
       }
-      if(st.left.empty() || (!after_path_piece && kept)) break;
+      // (without the plan without grouping, fewer peels are not tried: with less of B gone, the
+      // grid is no coarser, and a failed grid plan at full resolution takes minutes)
+      if(st.left.empty() || (!after_path_piece && (kept || !none))) break;
     }
     if(!kept) return out; // too fine even without peels
     out = std::move(*kept);
