@@ -113,14 +113,13 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
   typedef typename K::Point_2 Point;
   const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, left, box);
   const FT step = snap_step(box);
+  auto ring = [&](std::size_t c) { return std::vector<Point>(dec.cells[c].polygon.vertices_begin(), dec.cells[c].polygon.vertices_end()); };
   std::vector<std::pair<FT, std::size_t>> cells;
   for(std::size_t c = 0; c < dec.cells.size(); ++c)
-    if(dec.cells[c].full && probed.insert({dec.cells[c].polygon.vertices_begin(), dec.cells[c].polygon.vertices_end()}).second)
-      cells.push_back({CGAL::abs(dec.cells[c].polygon.area()), c});
+    if(dec.cells[c].full && probed.count(ring(c)) == 0) cells.push_back({CGAL::abs(dec.cells[c].polygon.area()), c});
   std::stable_sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  // (the cells beyond the first `max_probes`: for later rounds)
-  for(std::size_t k = max_probes; k < cells.size(); ++k) probed.erase({dec.cells[cells[k].second].polygon.vertices_begin(), dec.cells[cells[k].second].polygon.vertices_end()});
-  if(cells.size() > max_probes) cells.resize(max_probes);
+  if(cells.size() > max_probes) cells.resize(max_probes); // (the others: for later rounds)
+  for(const auto& cell : cells) probed.insert(ring(cell.second));
   if(cells_probed) *cells_probed = cells.size();
   std::vector<Path_candidate<K>> out;
   for(const auto& cell : cells) {

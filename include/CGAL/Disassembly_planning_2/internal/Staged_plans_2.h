@@ -286,6 +286,10 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
         if(states.size() - 1 - k < undo) continue;
         undo *= 2;
       }
+      if(k == 0 && !none) { // the plan without grouping, which could not be made
+        if(!kept) problem = "the grid is too fine for B even after " + std::to_string(states.size() - 1) + " stages of peeling";
+        break;
+      }
       const Stage_state<K>& st = states[k];
       Upper_bound_2<K> attempt = all_stages;
       attempt.plan.pieces.resize(st.pieces);
@@ -295,17 +299,14 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       attempt.peel_regions = st.peel_regions;
       attempt.path_regions = st.path_regions;
       attempt.first_component = attempt.plan.pieces.size();
-      if(k == 0 && !none) { // the plan without grouping, which could not be made
-        if(!kept) problem = "the grid is too fine for B even after " + std::to_string(states.size() - 1) + " stages of peeling";
-        break;
-      }
+      // (the peels-only states come only while nothing is kept: their budget is the full one,
+      // as in the `peel` plan, which shares their grid plans)
       Upper_bound_options<K> within = k == 0 ? options : limited;
       if(kept) within.max_components = (std::min)(within.max_components, kept->pieces());
       std::string p;
       const auto cached = peeled->grid_plans.find(k);
       if(!after_path_piece && cached != peeled->grid_plans.end()) {
         p = cached->second.first;
-        if(p.empty() && cached->second.second.components() > within.max_components) p = "over the budget"; // as if made now
         if(p.empty()) {
           attempt = cached->second.second;
           attempt.path_stopped = all_stages.path_stopped;
@@ -313,8 +314,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
         }
       } else if(!st.left.empty()) {
         p = grid_plan(pair.atomic(), st.left, within, attempt);
-        if(!after_path_piece && within.max_components == (k == 0 ? options : limited).max_components)
-          peeled->grid_plans.emplace(k, std::make_pair(p, p.empty() ? attempt : Upper_bound_2<K>()));
+        if(!after_path_piece) peeled->grid_plans.emplace(k, std::make_pair(p, p.empty() ? attempt : Upper_bound_2<K>()));
       }
       if(!p.empty() && !kept) problem = p;
       if(p.empty() && (!kept || attempt.pieces() < kept->pieces())) {
