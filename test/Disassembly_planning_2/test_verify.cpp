@@ -1458,6 +1458,58 @@ TEST_CASE("path peeling: the shadow along a path, the peel's regions, the length
   CHECK(DP::lengthened_path_2<K>({Vector(0, -1), Vector(FT(1) / 4, -5)}, ten) == (std::vector<Vector>{Vector(0, -1), Vector(FT(1) / 4, -5)})); // 5 + 1 > 4
 }
 
+TEST_CASE("path peeling: chordal paths through an L-shaped channel, the shadow within a window", "[upper][paths]")
+{
+  // A: a block with an L-shaped channel of width 2, down from the top and then to the right
+  const CGAL::Polygon_2<K> a = polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(4, 10), Point(4, 4), Point(8, 4), Point(8, 2),
+                                        Point(2, 2), Point(2, 10), Point(0, 10)});
+  const CGAL::Iso_rectangle_2<K> box(Point(-1, -1), Point(11, 11));
+  const DP::internal::Chordal_paths_2<K> chordal(a, box);
+  // from the channel's far end: out through the channel, not straight, ending beyond the box
+  const Point start(7, 3);
+  const auto path = chordal.from(start);
+  REQUIRE(path);
+  REQUIRE(path->size() >= 4);
+  CHECK(path->front() == start);
+  CHECK(!box.has_on_bounded_side(path->back()));
+  CHECK(box.has_on_unbounded_side(path->back()));
+  const std::vector<Vector> moves = DP::Translation_space_2<K>::moves_of(*path);
+  bool turns = false;
+  for(std::size_t i = 1; i < moves.size(); ++i) turns = turns || CGAL::orientation(moves[i - 1], moves[i]) != CGAL::COLLINEAR;
+  CHECK(turns);
+  // a small square about the start follows the path among A (each move's sweep against A's
+  // triangles; B must touch A for a plan, the square does not), and it lies in the path peel of
+  // the channel's material
+  const CGAL::Polygon_2<K> square = rect(FT(69) / 10, FT(29) / 10, FT(71) / 10, FT(31) / 10);
+  CHECK(DP::path_sweep_is_free_2<K>({square}, moves, DP::convex_parts_2(a)));
+  CHECK(!DP::path_sweep_is_free_2<K>({square}, {Vector(0, 20)}, DP::convex_parts_2(a))); // not straight up
+  const CGAL::Polygon_2<K> channel = polygon({Point(2, 2), Point(8, 2), Point(8, 4), Point(4, 4), Point(4, 10), Point(2, 10)});
+  const CGAL::Polygon_set_2<K> full_shadow = DP::path_shadow_2(a, moves);
+  const DP::Path_peel_2<K> peel = DP::path_peel_2(CGAL::Polygon_set_2<K>(channel), full_shadow, moves);
+  CGAL::Polygon_set_2<K> regions;
+  for(const auto& r : peel.regions) regions.join(r);
+  CGAL::Polygon_set_2<K> outside(square);
+  outside.difference(regions);
+  CHECK(outside.is_empty());
+  // the shadow within a window, from A's convex parts (merged or triangles): the same there
+  for(const auto& parts : {DP::internal::merged_convex_parts(a), DP::convex_parts_2(a)}) {
+    for(const CGAL::Iso_rectangle_2<K>& window : {CGAL::Iso_rectangle_2<K>(Point(5, 1), Point(9, 5)), CGAL::Iso_rectangle_2<K>(Point(1, 6), Point(5, 11)), box}) {
+      CGAL::Polygon_2<K> w;
+      for(int i = 0; i < 4; ++i) w.push_back(window.vertex(i));
+      CGAL::Polygon_set_2<K> windowed = DP::internal::windowed_path_shadow(parts, moves, window), whole = full_shadow;
+      windowed.intersection(w);
+      whole.intersection(w);
+      CHECK(same_set(windowed, whole));
+    }
+  }
+  // from the vertical part: up and out; from inside A, or from beyond the box: none
+  const auto up = chordal.from(Point(3, 8));
+  REQUIRE(up);
+  CHECK(up->back().y() > box.ymax());
+  CHECK(!chordal.from(Point(5, 7)));
+  CHECK(!chordal.from(Point(20, 20)));
+}
+
 TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shapes, the leaves, odd B, random polygons", "[upper][paths]")
 {
   for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {

@@ -13,6 +13,7 @@
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/bounding_box.h>
 #include <CGAL/Partition_traits_2.h>
 #include <CGAL/ch_graham_andrew.h>
 #include <CGAL/partition_2.h>
@@ -22,6 +23,7 @@
 #include <cstddef>
 #include <functional>
 #include <iterator>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <utility>
@@ -39,12 +41,14 @@ struct Path_candidate
 {
   std::vector<typename K::Vector_2> moves;
   CGAL::Polygon_set_2<K> shadow;
+  // where the piece is looked for (none: everywhere); the shadow is A's only there
+  std::optional<CGAL::Iso_rectangle_2<K>> window;
   bool stale = true;
   bool dead = false; // nothing of what is left follows it
   std::optional<CGAL::Polygon_with_holes_2<K>> piece;
   typename K::FT area = 0;
   typename K::FT region_area = 0; // of the region of the path peel the piece was cut from
-  CGAL::Bbox_2 reach;
+  std::vector<CGAL::Bbox_2> reach; // per region looked at, per move: the box of its sweep
 };
 
 // exact polygons in a std::set: lexicographic on their vertices
@@ -98,16 +102,166 @@ std::vector<CGAL::Polygon_2<K>> merged_convex_parts(CGAL::Polygon_2<K> a)
   return out;
 }
 
+// A's shadow along `moves` (`path_shadow_2()`) within `window`: the sweeps of A's convex parts
+// `atomic_parts` (the convex hulls of their placements before and after each move) whose boxes
+// meet the window's; what lies in the window outside them follows the path
+template <class K>
+CGAL::Polygon_set_2<K> windowed_path_shadow(const std::vector<CGAL::Polygon_2<K>>& atomic_parts, const std::vector<typename K::Vector_2>& moves,
+                                            const CGAL::Iso_rectangle_2<K>& window)
+{
+  const CGAL::Bbox_2 w = window.bbox();
+  std::vector<CGAL::Polygon_2<K>> hulls;
+  std::vector<Convex<K>> at;
+  for(const auto& c : atomic_parts) at.emplace_back(c.vertices_begin(), c.vertices_end());
+  for(const auto& m : moves)
+    for(auto& c : at) {
+      const Convex<K> h = swept_hull<K>(c, -m);
+      if(CGAL::do_overlap(bbox_of<K>(h), w)) hulls.emplace_back(h.begin(), h.end());
+      for(auto& q : c) q = q - m;
+    }
+  CGAL::Polygon_set_2<K> s;
+  s.join(hulls.begin(), hulls.end());
+  return s;
+}
+
+// Paths along the middle of the corridors of box - A: a constrained Delaunay triangulation of
+// box - A, each face outside A with its neighbour one step nearer to the box's frame (breadth
+// first, in faces, from the faces on the frame). The chordal path from a point runs through
+// the midpoints of the edges it crosses on that way (the chordal axis: in a corridor each edge
+// spans it from wall to wall), thinned where it keeps within an eighth of the local width,
+// then straight out through the frame. Any path is sound (the path peel decides exactly what
+// follows it); the middle of a corridor is where the most material does.
+template <class K>
+class Chordal_paths_2
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  typedef Decomposition_triangulation<K> T;
+  typedef typename T::Face_handle Face_handle;
+  static constexpr std::size_t none = T::none;
+
+public:
+  Chordal_paths_2(const CGAL::Polygon_2<K>& atomic, const CGAL::Iso_rectangle_2<K>& box) : m_box(box)
+  {
+    m_t.insert(atomic, {}, box);
+    m_t.classify(atomic, {});
+    const std::size_t n = m_t.faces.size();
+    m_next.assign(n, none);
+    m_frame_edge.assign(n, -1);
+    std::vector<bool> seen(n, false);
+    std::vector<std::size_t> queue;
+    for(std::size_t k = 0; k < n; ++k)
+      for(int i = 0; i < 3; ++i)
+        if(m_t.cdt.is_infinite(m_t.faces[k]->neighbor(i))) {
+          m_frame_edge[k] = i;
+          if(!seen[k]) queue.push_back(k);
+          seen[k] = true;
+        }
+    for(std::size_t q = 0; q < queue.size(); ++q) {
+      const Face_handle f = m_t.faces[queue[q]];
+      for(int i = 0; i < 3; ++i) {
+        const Face_handle g = f->neighbor(i);
+        if(m_t.cdt.is_infinite(g)) continue;
+        const std::size_t gi = g->info().index;
+        if(gi == none || seen[gi]) continue;
+        seen[gi] = true;
+        m_next[gi] = queue[q];
+        queue.push_back(gi);
+      }
+    }
+    m_reached = std::move(seen);
+  }
+
+  // The chordal path from `p` (a point of box - A), as points p, ..., a point beyond the box;
+  // none if `p` lies in A or no way leads out
+  std::optional<std::vector<Point>> from(const Point& p) const
+  {
+    const Face_handle f0 = m_t.cdt.locate(p);
+    if(m_t.cdt.is_infinite(f0)) return std::nullopt;
+    std::size_t k = f0->info().index;
+    if(k == none || !m_reached[k]) return std::nullopt;
+    std::vector<Point> pts{p};
+    std::vector<FT> tol{0}; // per point: how far the thinned path may pass from it (squared)
+    while(m_next[k] != none) {
+      const Face_handle f = m_t.faces[k];
+      const std::size_t g = m_next[k];
+      int i = 0;
+      while(f->neighbor(i) != m_t.faces[g]) ++i;
+      const Point& u = f->vertex(T::CDT::ccw(i))->point();
+      const Point& v = f->vertex(T::CDT::cw(i))->point();
+      pts.push_back(CGAL::midpoint(u, v));
+      tol.push_back(CGAL::squared_distance(u, v) / FT(64));
+      k = g;
+    }
+    const Face_handle f = m_t.faces[k];
+    const int i = m_frame_edge[k];
+    const Point& u = f->vertex(T::CDT::ccw(i))->point();
+    const Point& v = f->vertex(T::CDT::cw(i))->point();
+    const Point out = CGAL::midpoint(u, v);
+    pts.push_back(out);
+    tol.push_back(0);
+    // straight out across the side of the frame `out` lies on
+    const FT w = m_box.xmax() - m_box.xmin(), h = m_box.ymax() - m_box.ymin();
+    typename K::Vector_2 d(0, 0);
+    if(out.x() == m_box.xmin()) d = typename K::Vector_2(-w, 0);
+    else if(out.x() == m_box.xmax()) d = typename K::Vector_2(w, 0);
+    else if(out.y() == m_box.ymin()) d = typename K::Vector_2(0, -h);
+    else d = typename K::Vector_2(0, h);
+    pts.push_back(out + d);
+    tol.push_back(0);
+    std::vector<bool> keep(pts.size(), false);
+    keep.front() = keep.back() = true;
+    keep[pts.size() - 2] = true;
+    thin(pts, tol, 0, pts.size() - 2, keep);
+    std::vector<Point> out_pts;
+    for(std::size_t j = 0; j < pts.size(); ++j)
+      if(keep[j] && (out_pts.empty() || out_pts.back() != pts[j])) out_pts.push_back(pts[j]);
+    return out_pts;
+  }
+
+private:
+  // Douglas-Peucker between kept points i and j, exact: of the points between them (midpoints,
+  // each with a positive tolerance) the one farthest beyond its tolerance, in the ratio of
+  // squared distance to tolerance, is kept, recursively
+  static void thin(const std::vector<Point>& pts, const std::vector<FT>& tol, std::size_t i, std::size_t j, std::vector<bool>& keep)
+  {
+    if(j <= i + 1) return;
+    std::size_t best = j;
+    FT bd = 0, bt = 1;
+    for(std::size_t k = i + 1; k < j; ++k) {
+      const FT d = pts[i] == pts[j] ? CGAL::squared_distance(pts[k], pts[i]) : CGAL::squared_distance(pts[k], typename K::Segment_2(pts[i], pts[j]));
+      if(d > tol[k] && d * bt > bd * tol[k]) {
+        best = k;
+        bd = d;
+        bt = tol[k];
+      }
+    }
+    if(best == j) return;
+    keep[best] = true;
+    thin(pts, tol, i, best, keep);
+    thin(pts, tol, best, j, keep);
+  }
+
+  T m_t;
+  CGAL::Iso_rectangle_2<K> m_box;
+  std::vector<std::size_t> m_next;
+  std::vector<int> m_frame_edge;
+  std::vector<bool> m_reached;
+};
+
 // Candidate paths for `left`: in each of its full convex cells not in `probed` (the largest
 // first, at most `max_probes`, their number in `cells_probed`; added to `probed`), the escape path among A alone of a probe: the
 // cell (of more than 8 vertices: the convex hull of its extreme vertices in x and y), or, where
 // that finds no way out, that shrunk about its vertex centroid by 1/2, 1/4 or 1/8; the path's
-// points rounded to multiples of `snap_step()` where that keeps the path free for the probe
+// points rounded to multiples of `snap_step()` where that keeps the path free for the probe.
+// With `chordal`: instead, the chordal path of the probe's vertex centroid, with the window
+// about the cell (its box grown by its larger side on every side) and A's shadow within it.
 template <class K>
 std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
                                            const std::vector<CGAL::Polygon_with_holes_2<K>>& left, const CGAL::Iso_rectangle_2<K>& box,
                                            std::size_t max_probes, std::set<std::vector<typename K::Point_2>, Polygon_less<K>>& probed,
-                                           std::chrono::steady_clock::time_point deadline, std::size_t* cells_probed = nullptr)
+                                           std::chrono::steady_clock::time_point deadline, std::size_t* cells_probed = nullptr,
+                                           const Chordal_paths_2<K>* chordal = nullptr)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
@@ -138,6 +292,23 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
       sy += q.y();
     }
     const Point c(sx / FT(static_cast<int>(p.size())), sy / FT(static_cast<int>(p.size())));
+    if(chordal) {
+      check_deadline(deadline, "path peeling (the probes' chordal paths)");
+      if(const auto path = chordal->from(c)) {
+        const std::vector<typename K::Vector_2> moves = Translation_space_2<K>::moves_of(*path);
+        if(!moves.empty()) {
+          Path_candidate<K> cand;
+          cand.moves = lengthened_path_2(moves, box);
+          const auto& cp = dec.cells[cell.second].polygon;
+          const CGAL::Iso_rectangle_2<K> cb = CGAL::bounding_box(cp.vertices_begin(), cp.vertices_end());
+          const FT grow = (CGAL::max)(cb.xmax() - cb.xmin(), cb.ymax() - cb.ymin());
+          cand.window = CGAL::Iso_rectangle_2<K>(cb.xmin() - grow, cb.ymin() - grow, cb.xmax() + grow, cb.ymax() + grow);
+          cand.shadow = windowed_path_shadow(atomic_parts, cand.moves, *cand.window);
+          out.push_back(std::move(cand));
+        }
+      }
+      continue;
+    }
     FT f = 1;
     for(int k = 0; k < 4; ++k, f /= 2) {
       check_deadline(deadline, "path peeling (the probes' escape paths)");
@@ -175,7 +346,7 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
 // region's, so only material in the region's way can be in its way). None when nothing larger
 // than `at_least` is left. Throws Time_limit_reached once `deadline` has passed (asked per round).
 template <class K>
-std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_with_holes_2<K>& region,
+std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::Polygon_2<K>>& remaining_triangles, const CGAL::Polygon_with_holes_2<K>& region,
                                                        const std::vector<typename K::Vector_2>& moves, const typename K::FT& at_least,
                                                        std::chrono::steady_clock::time_point deadline, int rounds = 4)
 {
@@ -184,16 +355,29 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2
   PWH piece = region;
   for(int round = 0; round <= rounds; ++round) {
     check_deadline(deadline, "path peeling (a piece's blockers)");
-    CGAL::Polygon_set_2<K> others = remaining;
-    others.difference(piece);
-    std::vector<PWH> rest;
-    others.polygons_with_holes(std::back_inserter(rest));
-    std::vector<CGAL::Polygon_2<K>> in_the_way;
-    for(const PWH& o : rest)
-      for(auto& t : triangles_of(o)) in_the_way.push_back(std::move(t));
     const std::vector<CGAL::Polygon_2<K>> piece_parts = triangles_of(piece);
-    const std::vector<std::size_t> blockers = path_blockers(piece_parts, moves, in_the_way);
-    if(blockers.empty()) return piece;
+    // the rest of `remaining` in the piece's way, in convex parts: the triangles of what is left
+    // in its way, those that meet the piece's box less the piece
+    const CGAL::Bbox_2 piece_box = piece.outer_boundary().bbox();
+    std::vector<CGAL::Polygon_2<K>> in_the_way;
+    for(std::size_t t : path_blockers(piece_parts, moves, remaining_triangles)) {
+      const CGAL::Polygon_2<K>& tri = remaining_triangles[t];
+      if(!CGAL::do_overlap(tri.bbox(), piece_box)) {
+        in_the_way.push_back(tri);
+        continue;
+      }
+      CGAL::Polygon_set_2<K> rest(tri);
+      rest.difference(piece);
+      std::vector<PWH> rs;
+      rest.polygons_with_holes(std::back_inserter(rs));
+      std::vector<CGAL::Polygon_2<K>> parts;
+      for(const PWH& o : rs)
+        for(auto& q : triangles_of(o)) parts.push_back(std::move(q));
+      for(std::size_t b : path_blockers(piece_parts, moves, parts)) in_the_way.push_back(parts[b]);
+    }
+    if(in_the_way.empty()) return piece;
+    std::vector<std::size_t> blockers(in_the_way.size());
+    std::iota(blockers.begin(), blockers.end(), std::size_t(0));
     if(round == rounds) break;
     // the points of the piece whose path meets a blocker: the blockers swept backwards along the
     // path (those missing the piece's interior cut nothing off)
@@ -203,7 +387,6 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2
       convex.emplace_back(t.vertices_begin(), t.vertices_end());
       part_boxes.push_back(t.bbox());
     }
-    const CGAL::Bbox_2 piece_box = piece.outer_boundary().bbox();
     std::vector<CGAL::Polygon_2<K>> shadows;
     for(std::size_t b : blockers) {
       Convex<K> at(in_the_way[b].vertices_begin(), in_the_way[b].vertices_end());
@@ -243,42 +426,53 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const CGAL::Polygon_set_2
 // first `max_regions` regions of its path peel, and the box they reach. Throws
 // Time_limit_reached once `deadline` has passed.
 template <class K>
-void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, std::size_t max_regions,
+void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, const std::vector<CGAL::Polygon_2<K>>& remaining_triangles, std::size_t max_regions,
               std::chrono::steady_clock::time_point deadline)
 {
   cand.stale = false;
   cand.piece.reset();
   cand.area = 0;
-  cand.reach = CGAL::Bbox_2();
-  const Path_peel_2<K> peel = path_peel_2(remaining, cand.shadow, cand.moves);
+  cand.reach.clear();
+  CGAL::Polygon_set_2<K> clipped;
+  if(cand.window) {
+    clipped = remaining;
+    CGAL::Polygon_2<K> w;
+    for(int i = 0; i < 4; ++i) w.push_back(cand.window->vertex(i));
+    clipped.intersection(w);
+  }
+  const Path_peel_2<K> peel = path_peel_2(cand.window ? clipped : remaining, cand.shadow, cand.moves);
   cand.dead = peel.regions.empty();
   for(std::size_t r = 0; r < peel.regions.size() && r < max_regions && peel.areas[r] > cand.area; ++r) {
-    CGAL::Bbox_2 b = peel.regions[r].outer_boundary().bbox();
+    // the region's box along the path, a box per move (rounded: widened by a unit in the last
+    // place and more, to contain the exact boxes)
+    const CGAL::Bbox_2 b = peel.regions[r].outer_boundary().bbox();
+    double dx = 0, dy = 0;
     typename K::Vector_2 at = CGAL::NULL_VECTOR;
     for(const auto& m : cand.moves) {
       at = at + m;
-      const double dx = CGAL::to_double(at.x()), dy = CGAL::to_double(at.y());
-      // (rounded: widened by a unit in the last place and more, to contain the exact box)
-      const CGAL::Bbox_2 moved(b.xmin() + dx, b.ymin() + dy, b.xmax() + dx, b.ymax() + dy);
-      cand.reach += moved;
+      const double ex = CGAL::to_double(at.x()), ey = CGAL::to_double(at.y());
+      CGAL::Bbox_2 sweep(b.xmin() + (CGAL::min)(dx, ex), b.ymin() + (CGAL::min)(dy, ey), b.xmax() + (CGAL::max)(dx, ex), b.ymax() + (CGAL::max)(dy, ey));
+      const double e = 1e-9 * (1 + (CGAL::max)((CGAL::max)(std::abs(sweep.xmin()), std::abs(sweep.xmax())),
+                                               (CGAL::max)(std::abs(sweep.ymin()), std::abs(sweep.ymax()))));
+      cand.reach.push_back(CGAL::Bbox_2(sweep.xmin() - e, sweep.ymin() - e, sweep.xmax() + e, sweep.ymax() + e));
+      dx = ex;
+      dy = ey;
     }
-    cand.reach += b;
-    std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining, peel.regions[r], cand.moves, cand.area, deadline);
+    std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining_triangles, peel.regions[r], cand.moves, cand.area, deadline);
     if(!piece) continue;
     cand.area = area_of(*piece);
     cand.region_area = peel.areas[r];
     cand.piece = std::move(piece);
   }
-  const double e = 1e-9 * (1 + (CGAL::max)((CGAL::max)(std::abs(cand.reach.xmin()), std::abs(cand.reach.xmax())),
-                                           (CGAL::max)(std::abs(cand.reach.ymin()), std::abs(cand.reach.ymax()))));
-  cand.reach = CGAL::Bbox_2(cand.reach.xmin() - e, cand.reach.ymin() - e, cand.reach.xmax() + e, cand.reach.ymax() + e);
 }
 
 // Path peeling, greedy (\ref secDPPathPeeling): while some region of what is left follows a
 // candidate path with nothing in its way, the largest such piece leaves along it, appended to
 // `out.plan` (its moves: the path). The candidates: the escape paths of probes in the convex
 // cells of what is left (`probe_paths()`), more of them (in cells not probed yet) when none
-// moves anything. A candidate is evaluated again only where a piece left within its reach.
+// moves anything, then, when no cell is left for escape paths, chordal paths of the cells
+// (the number of pieces made before the first round of those in `escape_pieces`, if given).
+// A candidate is evaluated again only where a piece left within its reach.
 // Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
 // `out.path_stopped`; the pieces made so far stay). Returns what is left of `material`, and
 // hands it to `after_piece` (if any) after each piece. Throws Time_limit_reached once
@@ -289,12 +483,14 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
                                                           std::size_t max_pieces, std::size_t max_probes, std::size_t max_regions,
                                                           std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out,
                                                           std::chrono::steady_clock::time_point stage_end = (std::chrono::steady_clock::time_point::max)(),
-                                                          const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {})
+                                                          const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {},
+                                                          std::size_t* escape_pieces = nullptr)
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
   const auto limit = (std::min)(deadline, stage_end);
   const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
   const std::vector<CGAL::Polygon_2<K>> atomic_parts = merged_convex_parts(atomic);
+  const Chordal_paths_2<K> chordal(atomic, box);
   CGAL::Polygon_set_2<K> remaining;
   remaining.join(material.begin(), material.end());
   auto left = [&]() {
@@ -303,17 +499,23 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
     return l;
   };
   std::vector<Path_candidate<K>> cands;
-  std::set<std::vector<typename K::Point_2>, Polygon_less<K>> probed;
+  std::set<std::vector<typename K::Point_2>, Polygon_less<K>> probed, probed_chordal; // cells, by their escape paths / chordal paths
   bool fresh = false; // probes searched since the last piece
   std::size_t cells_probed = 0; // by the last round of probes
   std::size_t made = 0;
   // (a piece goes, and what is left loses it, only between the evaluations that may stop)
   try {
   while(made < max_pieces && !remaining.is_empty()) {
+    std::vector<CGAL::Polygon_2<K>> triangles; // of what is left, once it is asked for
+    bool triangulated = false;
     for(auto& c : cands)
       if(c.stale) {
         check_deadline(limit, "path peeling");
-        evaluate(c, remaining, max_regions, limit);
+        if(!triangulated)
+          for(const PWH& l : left())
+            for(auto& t : triangles_of(l)) triangles.push_back(std::move(t));
+        triangulated = true;
+        evaluate(c, remaining, triangles, max_regions, limit);
       }
     cands.erase(std::remove_if(cands.begin(), cands.end(), [](const Path_candidate<K>& c) { return c.dead; }), cands.end());
     std::size_t best = cands.size();
@@ -327,7 +529,13 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
       // nothing (or only a sliver) can go: probes in the cells not probed yet, until none is left
       if(fresh && cells_probed == 0) break;
       check_deadline(limit, "path peeling (the probes' escape paths)");
-      for(auto& c : probe_paths(atomic, atomic_parts, left(), box, max_probes, probed, limit, &cells_probed)) cands.push_back(std::move(c));
+      const std::vector<PWH> l = left();
+      std::vector<Path_candidate<K>> more = probe_paths(atomic, atomic_parts, l, box, max_probes, probed, limit, &cells_probed);
+      if(cells_probed == 0) {
+        if(probed_chordal.empty() && escape_pieces) *escape_pieces = made;
+        more = probe_paths(atomic, atomic_parts, l, box, max_probes, probed_chordal, limit, &cells_probed, &chordal);
+      }
+      for(auto& c : more) cands.push_back(std::move(c));
       fresh = true;
       continue;
     }
@@ -342,7 +550,11 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
     if(after_piece) after_piece(left());
     const CGAL::Bbox_2 gone = piece_region.outer_boundary().bbox();
     for(auto& c : cands)
-      if(CGAL::do_overlap(c.reach, gone)) c.stale = true;
+      for(const CGAL::Bbox_2& r : c.reach)
+        if(CGAL::do_overlap(r, gone)) {
+          c.stale = true;
+          break;
+        }
     cands[best].stale = true;
   }
   } catch(const Time_limit_reached&) {

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -253,6 +254,8 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     if(!peeled) peeled = &own.emplace(peeled_2(pair, options));
     out = peeled->out;
     std::vector<Stage_state<K>> states = peeled->states;
+    constexpr std::size_t unknown = (std::numeric_limits<std::size_t>::max)();
+    std::size_t escape_pieces = unknown; // path pieces before the first along a chordal path
     if(mode == Grouping::paths && !states.back().left.empty()) {
       // pieces along escape paths for what the straight peels leave, as one more stage
       const auto tp = Clock::now();
@@ -262,13 +265,15 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       path_peel_plan<K>(pair.atomic(), states.back().left, options.max_path_pieces, options.path_probes, 3, options.deadline, out, stage_end,
                         [&](std::vector<PWH> left) {
                           states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, std::move(left)});
-                        });
+                        },
+                        &escape_pieces);
       out.timings.path_peeling = since(tp);
     }
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
-    // ones undone), down to none. Of the path pieces, the last 1, 2, 4, ... are undone in turn
-    // (slivers they leave can make the grid finer), each with the budget of the fewest pieces
+    // ones undone), down to none. Of the path pieces, the last 1, 2, 4, ... are undone in turn,
+    // and as many counted back from the last one along an escape path (slivers they leave can
+    // make the grid finer), each with the budget of the fewest pieces
     // so far, and the plan with the fewest pieces is kept (as soon as one leaves nothing to the
     // grid: that one); if none of them fits, the peels alone, as for `peel`.
     const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
@@ -278,12 +283,18 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     const Upper_bound_2<K> all_stages = out;
     const std::size_t first_path_state = peeled->states.size(); // states from here on: after a path piece
     std::optional<Upper_bound_2<K>> kept;
-    std::size_t kept_state = 0, undo = 1;
+    const std::size_t escape_state = escape_pieces != unknown && escape_pieces > 0 ? first_path_state + escape_pieces - 1 : unknown;
+    std::size_t kept_state = 0, undo = 1, origin = states.size() - 1;
     for(std::size_t k = states.size(); k-- > 0;) {
       const bool after_path_piece = k >= first_path_state;
       if(!after_path_piece && kept) break; // a grid plan after path pieces (the peels alone: the `peel` plan)
-      if(after_path_piece && k + 1 < states.size()) { // not the last one
-        if(states.size() - 1 - k < undo) continue;
+      // (the state before the first piece along a chordal path too, and the last 1, 2, 4, ...
+      // pieces before it undone)
+      if(k == escape_state) {
+        origin = k;
+        undo = 1;
+      } else if(after_path_piece && k < origin) {
+        if(origin - k < undo) continue;
         undo *= 2;
       }
       if(k == 0 && !none) { // the plan without grouping, which could not be made
