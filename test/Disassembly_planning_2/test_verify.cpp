@@ -649,10 +649,17 @@ TEST_CASE("planner: bad options and limits are refused clearly", "[upper]")
     REQUIRE(!ub.tried.empty());
     CHECK(ub.tried.front().first != DP::Grouping::none);
   }
-  // ... but not the spiral's: what they leave needs a grid too
+  // ... but not the spiral's: what they leave needs a grid too, finer than 10 components; the
+  // path pieces leave less to it
   const auto spiral = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/spiral.wkt");
-  o.grouping = DP::Grouping::best;
+  o.grouping = DP::Grouping::peel;
   CHECK_THROWS_AS(DP::upper_bound_2(spiral, o), std::length_error);
+  o.grouping = DP::Grouping::best;
+  const DP::Upper_bound_2<K> along_paths = DP::upper_bound_2(spiral, o);
+  CHECK(along_paths.verification.valid);
+  CHECK(along_paths.grouping == DP::Grouping::paths);
+  CHECK(along_paths.path_regions > 0);
+  CHECK(along_paths.components() <= 10);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1536,6 +1543,12 @@ TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shap
     CHECK(none_made.path_regions == 0);
     CHECK(none_made.pieces() == paths.tried[1].second);
     CHECK(!paths.path_stopped); // the bundled shapes' path stages end long before 10 s
+    // the spiral's chamber: every cell's path is blocked by the strip below it, which fits the
+    // corridor where the cells do not; probes at the blockers let pieces go along paths
+    if(std::string(name) == "spiral") {
+      CHECK(paths.grouping == DP::Grouping::paths);
+      CHECK(paths.path_regions > 0);
+    }
   }
   for(int n = 3; n <= 8; ++n) {
     INFO("leaves " << n);

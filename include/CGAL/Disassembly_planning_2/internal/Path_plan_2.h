@@ -49,6 +49,7 @@ struct Path_candidate
   typename K::FT area = 0;
   typename K::FT region_area = 0; // of the region of the path peel the piece was cut from
   std::vector<CGAL::Bbox_2> reach; // per region looked at, per move: the box of its sweep
+  std::vector<CGAL::Polygon_2<K>> blockers; // the material in the way of the regions looked at, convex
 };
 
 // exact polygons in a std::set: lexicographic on their vertices
@@ -249,37 +250,21 @@ private:
   std::vector<bool> m_reached;
 };
 
-// Candidate paths for `left`: in each of its full convex cells not in `probed` (the largest
-// first, at most `max_probes`, their number in `cells_probed`; added to `probed`), the escape path among A alone of a probe: the
-// cell (of more than 8 vertices: the convex hull of its extreme vertices in x and y), or, where
-// that finds no way out, that shrunk about its vertex centroid by 1/2, 1/4 or 1/8; the path's
-// points rounded to multiples of `snap_step()` where that keeps the path free for the probe.
-// With `chordal`: instead, the chordal path of the probe's vertex centroid, with the window
-// about the cell (its box grown by its larger side on every side) and A's shadow within it.
+// Candidate paths for the convex polygons `polygons` as probe_paths() makes them for cells
 template <class K>
-std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
-                                           const std::vector<CGAL::Polygon_with_holes_2<K>>& left, const CGAL::Iso_rectangle_2<K>& box,
-                                           std::size_t max_probes, std::set<std::vector<typename K::Point_2>, Polygon_less<K>>& probed,
-                                           std::chrono::steady_clock::time_point deadline, std::size_t* cells_probed = nullptr,
-                                           const Chordal_paths_2<K>* chordal = nullptr)
+std::vector<Path_candidate<K>> probe_polygons(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
+                                              const std::vector<CGAL::Polygon_2<K>>& polygons, const CGAL::Iso_rectangle_2<K>& box,
+                                              std::chrono::steady_clock::time_point deadline, const Chordal_paths_2<K>* chordal = nullptr)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
-  const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, left, box);
   const FT step = snap_step(box);
-  auto ring = [&](std::size_t c) { return std::vector<Point>(dec.cells[c].polygon.vertices_begin(), dec.cells[c].polygon.vertices_end()); };
-  std::vector<std::pair<FT, std::size_t>> cells;
-  for(std::size_t c = 0; c < dec.cells.size(); ++c)
-    if(dec.cells[c].full && probed.count(ring(c)) == 0) cells.push_back({CGAL::abs(dec.cells[c].polygon.area()), c});
-  std::stable_sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  if(cells.size() > max_probes) cells.resize(max_probes); // (the others: for later rounds)
-  for(const auto& cell : cells) probed.insert(ring(cell.second));
-  if(cells_probed) *cells_probed = cells.size();
   std::vector<Path_candidate<K>> out;
-  for(const auto& cell : cells) {
+  for(const CGAL::Polygon_2<K>& cp : polygons) {
     // a cell of many vertices stands in for by the hull of its extreme vertices in x and y (in
     // the cell; the sums of a probe with A's parts grow with its vertices)
-    CGAL::Polygon_2<K> p = dec.cells[cell.second].polygon;
+    CGAL::Polygon_2<K> p = cp;
+    if(p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
     if(p.size() > 8) {
       std::vector<Point> extreme{*p.left_vertex(), *p.bottom_vertex(), *p.right_vertex(), *p.top_vertex()}, hull;
       CGAL::ch_graham_andrew(extreme.begin(), extreme.end(), std::back_inserter(hull));
@@ -299,7 +284,6 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
         if(!moves.empty()) {
           Path_candidate<K> cand;
           cand.moves = lengthened_path_2(moves, box);
-          const auto& cp = dec.cells[cell.second].polygon;
           const CGAL::Iso_rectangle_2<K> cb = CGAL::bounding_box(cp.vertices_begin(), cp.vertices_end());
           const FT grow = (CGAL::max)(cb.xmax() - cb.xmin(), cb.ymax() - cb.ymin());
           cand.window = CGAL::Iso_rectangle_2<K>(cb.xmin() - grow, cb.ymin() - grow, cb.xmax() + grow, cb.ymax() + grow);
@@ -339,6 +323,36 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
   return out;
 }
 
+// Candidate paths for `left`: in each of its full convex cells not in `probed` (the largest
+// first, at most `max_probes`, their number in `cells_probed`; added to `probed`), the escape path among A alone of a probe: the
+// cell (of more than 8 vertices: the convex hull of its extreme vertices in x and y), or, where
+// that finds no way out, that shrunk about its vertex centroid by 1/2, 1/4 or 1/8; the path's
+// points rounded to multiples of `snap_step()` where that keeps the path free for the probe.
+// With `chordal`: instead, the chordal path of the probe's vertex centroid, with the window
+// about the cell (its box grown by its larger side on every side) and A's shadow within it.
+template <class K>
+std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
+                                           const std::vector<CGAL::Polygon_with_holes_2<K>>& left, const CGAL::Iso_rectangle_2<K>& box,
+                                           std::size_t max_probes, std::set<std::vector<typename K::Point_2>, Polygon_less<K>>& probed,
+                                           std::chrono::steady_clock::time_point deadline, std::size_t* cells_probed = nullptr,
+                                           const Chordal_paths_2<K>* chordal = nullptr)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, left, box);
+  auto ring = [&](std::size_t c) { return std::vector<Point>(dec.cells[c].polygon.vertices_begin(), dec.cells[c].polygon.vertices_end()); };
+  std::vector<std::pair<FT, std::size_t>> cells;
+  for(std::size_t c = 0; c < dec.cells.size(); ++c)
+    if(dec.cells[c].full && probed.count(ring(c)) == 0) cells.push_back({CGAL::abs(dec.cells[c].polygon.area()), c});
+  std::stable_sort(cells.begin(), cells.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  if(cells.size() > max_probes) cells.resize(max_probes); // (the others: for later rounds)
+  for(const auto& cell : cells) probed.insert(ring(cell.second));
+  if(cells_probed) *cells_probed = cells.size();
+  std::vector<CGAL::Polygon_2<K>> polygons;
+  for(const auto& cell : cells) polygons.push_back(dec.cells[cell.second].polygon);
+  return probe_polygons(atomic, atomic_parts, polygons, box, deadline, chordal);
+}
+
 // The largest part of `region` (a region of `remaining` that follows `moves` among A) that can
 // follow the path now, with the rest of `remaining` still in place: the region minus the
 // shadows along the path of the triangles of the rest in its way, its largest connected part,
@@ -348,7 +362,8 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
 template <class K>
 std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::Polygon_2<K>>& remaining_triangles, const CGAL::Polygon_with_holes_2<K>& region,
                                                        const std::vector<typename K::Vector_2>& moves, const typename K::FT& at_least,
-                                                       std::chrono::steady_clock::time_point deadline, int rounds = 4)
+                                                       std::chrono::steady_clock::time_point deadline, int rounds = 4,
+                                                       std::vector<CGAL::Polygon_2<K>>* first_in_the_way = nullptr)
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
   typedef typename K::Vector_2 Vector;
@@ -375,6 +390,7 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
         for(auto& q : triangles_of(o)) parts.push_back(std::move(q));
       for(std::size_t b : path_blockers(piece_parts, moves, parts)) in_the_way.push_back(parts[b]);
     }
+    if(round == 0 && first_in_the_way) first_in_the_way->insert(first_in_the_way->end(), in_the_way.begin(), in_the_way.end());
     if(in_the_way.empty()) return piece;
     std::vector<std::size_t> blockers(in_the_way.size());
     std::iota(blockers.begin(), blockers.end(), std::size_t(0));
@@ -433,6 +449,7 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
   cand.piece.reset();
   cand.area = 0;
   cand.reach.clear();
+  cand.blockers.clear();
   CGAL::Polygon_set_2<K> clipped;
   if(cand.window) {
     clipped = remaining;
@@ -458,7 +475,7 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
       dx = ex;
       dy = ey;
     }
-    std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining_triangles, peel.regions[r], cand.moves, cand.area, deadline);
+    std::optional<CGAL::Polygon_with_holes_2<K>> piece = free_part(remaining_triangles, peel.regions[r], cand.moves, cand.area, deadline, 4, &cand.blockers);
     if(!piece) continue;
     cand.area = area_of(*piece);
     cand.region_area = peel.areas[r];
@@ -471,7 +488,8 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
 // `out.plan` (its moves: the path). The candidates: the escape paths of probes in the convex
 // cells of what is left (`probe_paths()`), more of them (in cells not probed yet) when none
 // moves anything, then, when no cell is left for escape paths, chordal paths of the cells
-// (the number of pieces made before the first round of those in `escape_pieces`, if given).
+// (the number of pieces made before the first round of those in `escape_pieces`, if given),
+// then escape paths for the material in the candidates' way (`Path_candidate::blockers`).
 // A candidate is evaluated again only where a piece left within its reach.
 // Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
 // `out.path_stopped`; the pieces made so far stay). Returns what is left of `material`, and
@@ -499,7 +517,7 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
     return l;
   };
   std::vector<Path_candidate<K>> cands;
-  std::set<std::vector<typename K::Point_2>, Polygon_less<K>> probed, probed_chordal; // cells, by their escape paths / chordal paths
+  std::set<std::vector<typename K::Point_2>, Polygon_less<K>> probed, probed_chordal, probed_blockers; // cells, by their escape paths / chordal paths; blockers
   bool fresh = false; // probes searched since the last piece
   std::size_t cells_probed = 0; // by the last round of probes
   std::size_t made = 0;
@@ -534,6 +552,27 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
       if(cells_probed == 0) {
         if(probed_chordal.empty() && escape_pieces) *escape_pieces = made;
         more = probe_paths(atomic, atomic_parts, l, box, max_probes, probed_chordal, limit, &cells_probed, &chordal);
+      }
+      if(cells_probed == 0) {
+        // no cell left for either: escape paths for what blocks the candidates (the largest
+        // first, each once; a blocker that is a cell's bottom strip may fit its corridor where
+        // the cell does not)
+        std::set<std::vector<typename K::Point_2>, Polygon_less<K>> seen;
+        std::vector<std::pair<typename K::FT, CGAL::Polygon_2<K>>> blocking;
+        for(const auto& c : cands)
+          for(const auto& b : c.blockers) {
+            std::vector<typename K::Point_2> ring(b.vertices_begin(), b.vertices_end());
+            if(probed_blockers.count(ring) == 0 && seen.insert(ring).second) blocking.push_back({CGAL::abs(b.area()), b});
+          }
+        std::stable_sort(blocking.begin(), blocking.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+        if(blocking.size() > max_probes) blocking.resize(max_probes);
+        std::vector<CGAL::Polygon_2<K>> probes;
+        for(auto& b : blocking) {
+          probed_blockers.insert(std::vector<typename K::Point_2>(b.second.vertices_begin(), b.second.vertices_end()));
+          probes.push_back(std::move(b.second));
+        }
+        cells_probed = probes.size();
+        more = probe_polygons(atomic, atomic_parts, probes, box, limit);
       }
       for(auto& c : more) cands.push_back(std::move(c));
       fresh = true;
