@@ -272,8 +272,8 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     // the grid plan for what is left; where slivers left by the peels make its grid finer than
     // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
     // ones undone), down to none. Of the path pieces, the last 1, 2, 4, ... are undone in turn,
-    // and as many counted back from the last one along an escape path (slivers they leave can
-    // make the grid finer), each with the budget of the fewest pieces
+    // and as many counted back from the last one along an escape path, and all but the first
+    // 1, 2, 4, ... (slivers they leave can make the grid finer), each with the budget of the fewest pieces
     // so far, and the plan with the fewest pieces is kept (as soon as one leaves nothing to the
     // grid: that one); if none of them fits, the peels alone, as for `peel`.
     const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
@@ -294,8 +294,11 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
         origin = k;
         undo = 1;
       } else if(after_path_piece && k < origin) {
-        if(origin - k < undo) continue;
-        undo *= 2;
+        // (and the states after the first 1, 2, 4, ... path pieces: counted from the end alone,
+        // the states tried skip those before the first sliver once there are many pieces)
+        const std::size_t made = k - first_path_state + 1;
+        if(origin - k >= undo) undo *= 2;
+        else if((made & (made - 1)) != 0) continue;
       }
       if(k == 0 && !none) { // the plan without grouping, which could not be made
         if(!kept) problem = "the grid is too fine for B even after " + std::to_string(states.size() - 1) + " stages of peeling";
