@@ -10,6 +10,7 @@
 #include <CGAL/Disassembly_planning_2/Path_peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Translation_space_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Chordal_paths_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 
 #include <CGAL/Polygon_set_2.h>
@@ -23,7 +24,6 @@
 #include <cstddef>
 #include <functional>
 #include <iterator>
-#include <numeric>
 #include <optional>
 #include <set>
 #include <utility>
@@ -102,153 +102,6 @@ std::vector<CGAL::Polygon_2<K>> merged_convex_parts(CGAL::Polygon_2<K> a)
   for(const auto& p : parts) out.emplace_back(p.vertices_begin(), p.vertices_end());
   return out;
 }
-
-// A's shadow along `moves` (`path_shadow_2()`) within `window`: the sweeps of A's convex parts
-// `atomic_parts` (the convex hulls of their placements before and after each move) whose boxes
-// meet the window's; what lies in the window outside them follows the path
-template <class K>
-CGAL::Polygon_set_2<K> windowed_path_shadow(const std::vector<CGAL::Polygon_2<K>>& atomic_parts, const std::vector<typename K::Vector_2>& moves,
-                                            const CGAL::Iso_rectangle_2<K>& window)
-{
-  const CGAL::Bbox_2 w = window.bbox();
-  std::vector<CGAL::Polygon_2<K>> hulls;
-  std::vector<Convex<K>> at;
-  for(const auto& c : atomic_parts) at.emplace_back(c.vertices_begin(), c.vertices_end());
-  for(const auto& m : moves)
-    for(auto& c : at) {
-      const Convex<K> h = swept_hull<K>(c, -m);
-      if(CGAL::do_overlap(bbox_of<K>(h), w)) hulls.emplace_back(h.begin(), h.end());
-      for(auto& q : c) q = q - m;
-    }
-  CGAL::Polygon_set_2<K> s;
-  s.join(hulls.begin(), hulls.end());
-  return s;
-}
-
-// Paths along the middle of the corridors of box - A: a constrained Delaunay triangulation of
-// box - A, each face outside A with its neighbour one step nearer to the box's frame (breadth
-// first, in faces, from the faces on the frame). The chordal path from a point runs through
-// the midpoints of the edges it crosses on that way (the chordal axis: in a corridor each edge
-// spans it from wall to wall), thinned where it keeps within an eighth of the local width,
-// then straight out through the frame. Any path is sound (the path peel decides exactly what
-// follows it); the middle of a corridor is where the most material does.
-template <class K>
-class Chordal_paths_2
-{
-  typedef typename K::FT FT;
-  typedef typename K::Point_2 Point;
-  typedef Decomposition_triangulation<K> T;
-  typedef typename T::Face_handle Face_handle;
-  static constexpr std::size_t none = T::none;
-
-public:
-  Chordal_paths_2(const CGAL::Polygon_2<K>& atomic, const CGAL::Iso_rectangle_2<K>& box) : m_box(box)
-  {
-    m_t.insert(atomic, {}, box);
-    m_t.classify(atomic, {});
-    const std::size_t n = m_t.faces.size();
-    m_next.assign(n, none);
-    m_frame_edge.assign(n, -1);
-    std::vector<bool> seen(n, false);
-    std::vector<std::size_t> queue;
-    for(std::size_t k = 0; k < n; ++k)
-      for(int i = 0; i < 3; ++i)
-        if(m_t.cdt.is_infinite(m_t.faces[k]->neighbor(i))) {
-          m_frame_edge[k] = i;
-          if(!seen[k]) queue.push_back(k);
-          seen[k] = true;
-        }
-    for(std::size_t q = 0; q < queue.size(); ++q) {
-      const Face_handle f = m_t.faces[queue[q]];
-      for(int i = 0; i < 3; ++i) {
-        const Face_handle g = f->neighbor(i);
-        if(m_t.cdt.is_infinite(g)) continue;
-        const std::size_t gi = g->info().index;
-        if(gi == none || seen[gi]) continue;
-        seen[gi] = true;
-        m_next[gi] = queue[q];
-        queue.push_back(gi);
-      }
-    }
-    m_reached = std::move(seen);
-  }
-
-  // The chordal path from `p` (a point of box - A), as points p, ..., a point beyond the box;
-  // none if `p` lies in A or no way leads out
-  std::optional<std::vector<Point>> from(const Point& p) const
-  {
-    const Face_handle f0 = m_t.cdt.locate(p);
-    if(m_t.cdt.is_infinite(f0)) return std::nullopt;
-    std::size_t k = f0->info().index;
-    if(k == none || !m_reached[k]) return std::nullopt;
-    std::vector<Point> pts{p};
-    std::vector<FT> tol{0}; // per point: how far the thinned path may pass from it (squared)
-    while(m_next[k] != none) {
-      const Face_handle f = m_t.faces[k];
-      const std::size_t g = m_next[k];
-      int i = 0;
-      while(f->neighbor(i) != m_t.faces[g]) ++i;
-      const Point& u = f->vertex(T::CDT::ccw(i))->point();
-      const Point& v = f->vertex(T::CDT::cw(i))->point();
-      pts.push_back(CGAL::midpoint(u, v));
-      tol.push_back(CGAL::squared_distance(u, v) / FT(64));
-      k = g;
-    }
-    const Face_handle f = m_t.faces[k];
-    const int i = m_frame_edge[k];
-    const Point& u = f->vertex(T::CDT::ccw(i))->point();
-    const Point& v = f->vertex(T::CDT::cw(i))->point();
-    const Point out = CGAL::midpoint(u, v);
-    pts.push_back(out);
-    tol.push_back(0);
-    // straight out across the side of the frame `out` lies on
-    const FT w = m_box.xmax() - m_box.xmin(), h = m_box.ymax() - m_box.ymin();
-    typename K::Vector_2 d(0, 0);
-    if(out.x() == m_box.xmin()) d = typename K::Vector_2(-w, 0);
-    else if(out.x() == m_box.xmax()) d = typename K::Vector_2(w, 0);
-    else if(out.y() == m_box.ymin()) d = typename K::Vector_2(0, -h);
-    else d = typename K::Vector_2(0, h);
-    pts.push_back(out + d);
-    tol.push_back(0);
-    std::vector<bool> keep(pts.size(), false);
-    keep.front() = keep.back() = true;
-    keep[pts.size() - 2] = true;
-    thin(pts, tol, 0, pts.size() - 2, keep);
-    std::vector<Point> out_pts;
-    for(std::size_t j = 0; j < pts.size(); ++j)
-      if(keep[j] && (out_pts.empty() || out_pts.back() != pts[j])) out_pts.push_back(pts[j]);
-    return out_pts;
-  }
-
-private:
-  // Douglas-Peucker between kept points i and j, exact: of the points between them (midpoints,
-  // each with a positive tolerance) the one farthest beyond its tolerance, in the ratio of
-  // squared distance to tolerance, is kept, recursively
-  static void thin(const std::vector<Point>& pts, const std::vector<FT>& tol, std::size_t i, std::size_t j, std::vector<bool>& keep)
-  {
-    if(j <= i + 1) return;
-    std::size_t best = j;
-    FT bd = 0, bt = 1;
-    for(std::size_t k = i + 1; k < j; ++k) {
-      const FT d = pts[i] == pts[j] ? CGAL::squared_distance(pts[k], pts[i]) : CGAL::squared_distance(pts[k], typename K::Segment_2(pts[i], pts[j]));
-      if(d > tol[k] && d * bt > bd * tol[k]) {
-        best = k;
-        bd = d;
-        bt = tol[k];
-      }
-    }
-    if(best == j) return;
-    keep[best] = true;
-    thin(pts, tol, i, best, keep);
-    thin(pts, tol, best, j, keep);
-  }
-
-  T m_t;
-  CGAL::Iso_rectangle_2<K> m_box;
-  std::vector<std::size_t> m_next;
-  std::vector<int> m_frame_edge;
-  std::vector<bool> m_reached;
-};
 
 // Candidate paths for the convex polygons `polygons` as probe_paths() makes them for cells
 template <class K>
@@ -392,8 +245,6 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
     }
     if(round == 0 && first_in_the_way) first_in_the_way->insert(first_in_the_way->end(), in_the_way.begin(), in_the_way.end());
     if(in_the_way.empty()) return piece;
-    std::vector<std::size_t> blockers(in_the_way.size());
-    std::iota(blockers.begin(), blockers.end(), std::size_t(0));
     if(round == rounds) break;
     // the points of the piece whose path meets a blocker: the blockers swept backwards along the
     // path (those missing the piece's interior cut nothing off)
@@ -404,8 +255,8 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
       part_boxes.push_back(t.bbox());
     }
     std::vector<CGAL::Polygon_2<K>> shadows;
-    for(std::size_t b : blockers) {
-      Convex<K> at(in_the_way[b].vertices_begin(), in_the_way[b].vertices_end());
+    for(const CGAL::Polygon_2<K>& b : in_the_way) {
+      Convex<K> at(b.vertices_begin(), b.vertices_end());
       for(const Vector& m : moves) {
         const Convex<K> s = swept_hull<K>(at, -m);
         const CGAL::Bbox_2 sb = bbox_of<K>(s);
@@ -483,6 +334,32 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
   }
 }
 
+// The material in the way of the candidates `cands` (`Path_candidate::blockers`) not in
+// `probed` yet, the largest first, at most `max_probes` of them (added to `probed`): probes for
+// the path stage once no cell is left (a blocker that is a cell's bottom strip may fit its
+// corridor where the cell does not)
+template <class K>
+std::vector<CGAL::Polygon_2<K>> blocker_probes(const std::vector<Path_candidate<K>>& cands, std::size_t max_probes,
+                                               std::set<std::vector<typename K::Point_2>, Polygon_less<K>>& probed)
+{
+  typedef std::vector<typename K::Point_2> Ring;
+  std::set<Ring, Polygon_less<K>> seen;
+  std::vector<std::pair<typename K::FT, const CGAL::Polygon_2<K>*>> blocking;
+  for(const auto& c : cands)
+    for(const auto& b : c.blockers) {
+      Ring ring(b.vertices_begin(), b.vertices_end());
+      if(probed.count(ring) == 0 && seen.insert(std::move(ring)).second) blocking.push_back({CGAL::abs(b.area()), &b});
+    }
+  std::stable_sort(blocking.begin(), blocking.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  if(blocking.size() > max_probes) blocking.resize(max_probes);
+  std::vector<CGAL::Polygon_2<K>> out;
+  for(const auto& b : blocking) {
+    probed.insert(Ring(b.second->vertices_begin(), b.second->vertices_end()));
+    out.push_back(*b.second);
+  }
+  return out;
+}
+
 // Path peeling, greedy (\ref secDPPathPeeling): while some region of what is left follows a
 // candidate path with nothing in its way, the largest such piece leaves along it, appended to
 // `out.plan` (its moves: the path). The candidates: the escape paths of probes in the convex
@@ -492,17 +369,16 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
 // then escape paths for the material in the candidates' way (`Path_candidate::blockers`).
 // A candidate is evaluated again only where a piece left within its reach.
 // Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
-// `out.path_stopped`; the pieces made so far stay). Returns what is left of `material`, and
-// hands it to `after_piece` (if any) after each piece. Throws Time_limit_reached once
-// `deadline` has passed.
+// `out.path_stopped`; the pieces made so far stay). Hands what is left of `material` to
+// `after_piece` (if any) after each piece. Throws Time_limit_reached once `deadline` has passed.
 template <class K>
-std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<K>& atomic,
-                                                          const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
-                                                          std::size_t max_pieces, std::size_t max_probes, std::size_t max_regions,
-                                                          std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out,
-                                                          std::chrono::steady_clock::time_point stage_end = (std::chrono::steady_clock::time_point::max)(),
-                                                          const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {},
-                                                          std::size_t* escape_pieces = nullptr)
+void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
+                    const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
+                    std::size_t max_pieces, std::size_t max_probes, std::size_t max_regions,
+                    std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out,
+                    std::chrono::steady_clock::time_point stage_end = (std::chrono::steady_clock::time_point::max)(),
+                    const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {},
+                    std::size_t* escape_pieces = nullptr)
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
   const auto limit = (std::min)(deadline, stage_end);
@@ -554,23 +430,8 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
         more = probe_paths(atomic, atomic_parts, l, box, max_probes, probed_chordal, limit, &cells_probed, &chordal);
       }
       if(cells_probed == 0) {
-        // no cell left for either: escape paths for what blocks the candidates (the largest
-        // first, each once; a blocker that is a cell's bottom strip may fit its corridor where
-        // the cell does not)
-        std::set<std::vector<typename K::Point_2>, Polygon_less<K>> seen;
-        std::vector<std::pair<typename K::FT, CGAL::Polygon_2<K>>> blocking;
-        for(const auto& c : cands)
-          for(const auto& b : c.blockers) {
-            std::vector<typename K::Point_2> ring(b.vertices_begin(), b.vertices_end());
-            if(probed_blockers.count(ring) == 0 && seen.insert(ring).second) blocking.push_back({CGAL::abs(b.area()), b});
-          }
-        std::stable_sort(blocking.begin(), blocking.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-        if(blocking.size() > max_probes) blocking.resize(max_probes);
-        std::vector<CGAL::Polygon_2<K>> probes;
-        for(auto& b : blocking) {
-          probed_blockers.insert(std::vector<typename K::Point_2>(b.second.vertices_begin(), b.second.vertices_end()));
-          probes.push_back(std::move(b.second));
-        }
+        // no cell left for either: escape paths for what blocks the candidates
+        const std::vector<CGAL::Polygon_2<K>> probes = blocker_probes(cands, max_probes, probed_blockers);
         cells_probed = probes.size();
         more = probe_polygons(atomic, atomic_parts, probes, box, limit);
       }
@@ -600,7 +461,6 @@ std::vector<CGAL::Polygon_with_holes_2<K>> path_peel_plan(const CGAL::Polygon_2<
     if(std::chrono::steady_clock::now() >= deadline) throw;
     out.path_stopped = true;
   }
-  return left();
 }
 
 } // namespace internal

@@ -269,13 +269,13 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
                         &escape_pieces);
       out.timings.path_peeling = since(tp);
     }
-    // the grid plan for what is left; where slivers left by the peels make its grid finer than
-    // the grid plan of the whole of B (its components: the budget), with fewer peels (the last
-    // ones undone), down to none. Of the path pieces, the last 1, 2, 4, ... are undone in turn,
-    // and as many counted back from the last one along an escape path, and all but the first
-    // 1, 2, 4, ... (slivers they leave can make the grid finer), each with the budget of the fewest pieces
-    // so far, and the plan with the fewest pieces is kept (as soon as one leaves nothing to the
-    // grid: that one); if none of them fits, the peels alone, as for `peel`.
+    // the grid plan for what is left. Slivers left by the stages can make its grid finer than
+    // the grid plan of the whole of B (its components: the budget), so states with stages undone
+    // are tried too: of the path pieces, the states with the last 1, 2, 4, ... undone, counted
+    // from the last piece and again from the last one along an escape path, and those after the
+    // first 1, 2, 4, ..., each within the budget of the fewest pieces so far; the plan with the
+    // fewest pieces is kept (as soon as one leaves nothing to the grid: that one). If none of
+    // them fits, the peels with the last ones undone, down to none, as for `peel`.
     const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
                                     : options.max_components;
     Upper_bound_options<K> limited = options;
@@ -288,14 +288,10 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     for(std::size_t k = states.size(); k-- > 0;) {
       const bool after_path_piece = k >= first_path_state;
       if(!after_path_piece && kept) break; // a grid plan after path pieces (the peels alone: the `peel` plan)
-      // (the state before the first piece along a chordal path too, and the last 1, 2, 4, ...
-      // pieces before it undone)
-      if(k == escape_state) {
+      if(k == escape_state) { // counted back from here again
         origin = k;
         undo = 1;
       } else if(after_path_piece && k < origin) {
-        // (and the states after the first 1, 2, 4, ... path pieces: counted from the end alone,
-        // the states tried skip those before the first sliver once there are many pieces)
         const std::size_t made = k - first_path_state + 1;
         if(origin - k >= undo) undo *= 2;
         else if((made & (made - 1)) != 0) continue;
