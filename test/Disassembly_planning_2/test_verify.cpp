@@ -302,6 +302,50 @@ TEST_CASE("convex decomposition: convex cells, full ones tiling B, on every bund
   check_decomposition(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), block), true);
 }
 
+TEST_CASE("convex parts of a polygon with holes: convex, disjoint, tiling it, fewer than its triangles", "[decomposition]")
+{
+  std::vector<CGAL::Polygon_with_holes_2<K>> regions;
+  for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"})
+    regions.push_back(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt").divisible());
+  for(int n = 3; n <= 5; ++n) regions.push_back(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n)).divisible());
+  CGAL::Polygon_with_holes_2<K> block(rect(0, 0, 4, 4)); // two holes, one touching the other's corner
+  for(const auto& h : {rect(1, 1, 2, 2), rect(2, 2, 3, 3)}) {
+    CGAL::Polygon_2<K> r = h;
+    r.reverse_orientation();
+    block.add_hole(r);
+  }
+  regions.push_back(block);
+  regions.push_back(CGAL::Polygon_with_holes_2<K>(rect(0, 0, 1, 1))); // convex already: one part
+  std::size_t fewer = 0;
+  for(const auto& region : regions) {
+    const std::vector<CGAL::Polygon_2<K>> parts = DP::internal::convex_parts_of(region), triangles = DP::internal::triangles_of(region);
+    FT area = 0;
+    for(const auto& c : parts) {
+      REQUIRE(c.is_simple());
+      REQUIRE(c.is_convex());
+      REQUIRE(c.orientation() == CGAL::COUNTERCLOCKWISE);
+      area += c.area();
+    }
+    FT expected = region.outer_boundary().area();
+    for(auto h = region.holes_begin(); h != region.holes_end(); ++h) expected -= CGAL::abs(h->area());
+    CHECK(area == expected);
+    for(std::size_t i = 0; i < parts.size(); ++i)
+      for(std::size_t j = i + 1; j < parts.size(); ++j)
+        REQUIRE(DP::internal::verification::interiors_disjoint<K>(std::vector<Point>(parts[i].vertices_begin(), parts[i].vertices_end()),
+                                                                  std::vector<Point>(parts[j].vertices_begin(), parts[j].vertices_end())));
+    // disjoint parts of the right total area inside the region tile it; inside: the union is it
+    CGAL::Polygon_set_2<K> u;
+    u.join(parts.begin(), parts.end());
+    CGAL::Polygon_set_2<K> outside = u;
+    outside.difference(region);
+    CHECK(outside.is_empty());
+    CHECK(parts.size() <= triangles.size());
+    if(parts.size() < triangles.size()) ++fewer;
+  }
+  CHECK(DP::internal::convex_parts_of(regions.back()).size() == 1);
+  CHECK(fewer == regions.size()); // (the square: two triangles, one part)
+}
+
 TEST_CASE("convex decomposition: a box that does not hold A and B is refused", "[decomposition]")
 {
   const SLB::Interlocked_pair_2<K> pair(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0)));

@@ -6,6 +6,7 @@
 
 #include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
+#include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -45,6 +47,34 @@ struct Convex_decomposition_2
 };
 
 namespace internal {
+
+// The position of the edge x -> y in the cycle c, or c.size()
+template <class V>
+std::size_t cycle_position(const std::vector<V>& c, const V& x, const V& y)
+{
+  for(std::size_t k = 0; k < c.size(); ++k)
+    if(c[k] == x && c[(k + 1) % c.size()] == y) return k;
+  return c.size();
+}
+
+// The Hertel-Mehlhorn step: the counter-clockwise cycles P and Q (of vertices whose points are
+// `point(v)`) share the edge u -> v of P (v -> u in Q); their union as one cycle, if it is
+// convex at u and at v (collinear allowed), else none (none too if the edge is not in both).
+template <class V, class Point_of>
+std::optional<std::vector<V>> merged_if_convex(const std::vector<V>& P, const std::vector<V>& Q, const V& u, const V& v, const Point_of& point)
+{
+  const std::size_t pu = cycle_position(P, u, v), qv = cycle_position(Q, v, u);
+  if(pu == P.size() || qv == Q.size()) return std::nullopt;
+  // merged: u, Q after u up to v, then P after v up to u
+  std::vector<V> m;
+  for(std::size_t k = 0; k + 1 < Q.size(); ++k) m.push_back(Q[(qv + 1 + k) % Q.size()]); // u ... (before v)
+  for(std::size_t k = 0; k + 1 < P.size(); ++k) m.push_back(P[(pu + 1 + k) % P.size()]); // v ... (before u)
+  for(std::size_t k = 0; k < m.size(); ++k) {
+    if(!(m[k] == u) && !(m[k] == v)) continue;
+    if(CGAL::orientation(point(m[(k + m.size() - 1) % m.size()]), point(m[k]), point(m[(k + 1) % m.size()])) == CGAL::RIGHT_TURN) return std::nullopt;
+  }
+  return m;
+}
 
 // The triangulation of convex_decomposition_2(): each face with its polygon (none inside A or
 // infinite), the polygons as cycles of vertices, full or empty, merged by union-find.
@@ -140,14 +170,6 @@ struct Decomposition_triangulation
     return out;
   }
 
-  // the position of the edge x -> y in the cycle c, or c.size()
-  static std::size_t position(const std::vector<Vertex_handle>& c, Vertex_handle x, Vertex_handle y)
-  {
-    for(std::size_t k = 0; k < c.size(); ++k)
-      if(c[k] == x && c[(k + 1) % c.size()] == y) return k;
-    return c.size();
-  }
-
   // removes the diagonal between the polygons of its two faces if they are of the same kind
   // and their union stays convex
   void try_remove(const typename CDT::Edge& diagonal)
@@ -159,23 +181,10 @@ struct Decomposition_triangulation
     if(p == q) return;
     // the diagonal u -> v as it runs in f (counter-clockwise), hence v -> u in g
     const Vertex_handle u = f->vertex(CDT::ccw(diagonal.second)), v = f->vertex(CDT::cw(diagonal.second));
-    const auto& P = cycles[p];
-    const auto& Q = cycles[q];
-    const std::size_t pu = position(P, u, v), qv = position(Q, v, u);
-    if(pu == P.size() || qv == Q.size()) return; // not a boundary edge of both (cannot happen)
-    // merged: u, Q after u up to v, then P after v up to u
-    std::vector<Vertex_handle> m;
-    for(std::size_t k = 0; k + 1 < Q.size(); ++k) m.push_back(Q[(qv + 1 + k) % Q.size()]); // u ... (before v)
-    for(std::size_t k = 0; k + 1 < P.size(); ++k) m.push_back(P[(pu + 1 + k) % P.size()]); // v ... (before u)
-    // convex at u and at v (collinear allowed)
-    for(std::size_t k = 0; k < m.size(); ++k) {
-      if(m[k] != u && m[k] != v) continue;
-      const Point& prev = m[(k + m.size() - 1) % m.size()]->point();
-      const Point& next = m[(k + 1) % m.size()]->point();
-      if(CGAL::orientation(prev, m[k]->point(), next) == CGAL::RIGHT_TURN) return;
-    }
+    auto m = merged_if_convex(cycles[p], cycles[q], u, v, [](const Vertex_handle& h) -> const Point& { return h->point(); });
+    if(!m) return;
     parent[q] = p;
-    cycles[p] = std::move(m);
+    cycles[p] = std::move(*m);
     cycles[q].clear();
   }
 
@@ -203,6 +212,62 @@ struct Decomposition_triangulation
     return out;
   }
 };
+
+// The convex parts of a polygon with holes, counter-clockwise: its triangles (`triangles_of()`)
+// merged across the edges they share, longest first, wherever the union stays convex (the
+// Hertel-Mehlhorn merge, as in convex_decomposition_2(): at most four times the fewest convex
+// parts; collinear vertices possible where parts meet). Fewer parts than triangles make a
+// piece's sweeps fewer.
+template <class K>
+std::vector<CGAL::Polygon_2<K>> convex_parts_of(const CGAL::Polygon_with_holes_2<K>& p)
+{
+  typedef typename K::Point_2 Point;
+  std::vector<std::vector<Point>> cycles;
+  for(const auto& t : triangles_of(p)) cycles.emplace_back(t.vertices_begin(), t.vertices_end());
+  std::vector<std::size_t> parent(cycles.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto less = [](const Point& a, const Point& b) { return CGAL::compare_xy(a, b) == CGAL::SMALLER; };
+  // the triangles' edges, each from its smaller end; an edge two triangles share is a diagonal
+  struct Side { Point a, b; std::size_t t; };
+  std::vector<Side> sides;
+  for(std::size_t t = 0; t < cycles.size(); ++t)
+    for(std::size_t i = 0; i < 3; ++i) {
+      const Point& x = cycles[t][i];
+      const Point& y = cycles[t][(i + 1) % 3];
+      sides.push_back(less(y, x) ? Side{y, x, t} : Side{x, y, t});
+    }
+  std::sort(sides.begin(), sides.end(), [&](const Side& x, const Side& y) {
+    if(x.a != y.a) return less(x.a, y.a);
+    if(x.b != y.b) return less(x.b, y.b);
+    return x.t < y.t;
+  });
+  std::vector<std::size_t> shared; // the first of each pair of equal sides
+  for(std::size_t k = 0; k + 1 < sides.size(); ++k)
+    if(sides[k].a == sides[k + 1].a && sides[k].b == sides[k + 1].b) shared.push_back(k);
+  std::stable_sort(shared.begin(), shared.end(), [&](std::size_t x, std::size_t y) {
+    return CGAL::squared_distance(sides[x].a, sides[x].b) > CGAL::squared_distance(sides[y].a, sides[y].b);
+  });
+  auto same = [](const Point& q) -> const Point& { return q; };
+  for(std::size_t k : shared) {
+    const std::size_t pi = find(sides[k].t), qi = find(sides[k + 1].t);
+    if(pi == qi) continue;
+    // the edge runs a -> b in one of the two cycles (counter-clockwise), b -> a in the other
+    auto m = merged_if_convex(cycles[pi], cycles[qi], sides[k].a, sides[k].b, same);
+    if(!m) m = merged_if_convex(cycles[pi], cycles[qi], sides[k].b, sides[k].a, same);
+    if(!m) continue;
+    parent[qi] = pi;
+    cycles[pi] = std::move(*m);
+    cycles[qi].clear();
+  }
+  std::vector<CGAL::Polygon_2<K>> out;
+  for(std::size_t k = 0; k < cycles.size(); ++k)
+    if(find(k) == k) out.emplace_back(cycles[k].begin(), cycles[k].end());
+  return out;
+}
 
 } // namespace internal
 

@@ -33,7 +33,7 @@ namespace CGAL {
 namespace Disassembly_planning_2 {
 namespace internal {
 
-// A candidate path, with A's shadow along it and, once evaluated (not `stale`), the largest
+// A candidate path, with A's shadow along it (in the box) and, once evaluated (not `stale`), the largest
 // piece found that can follow it now (none: blocked) and the box its regions and their sweeps
 // reach (a piece leaving elsewhere changes nothing of that)
 template <class K>
@@ -105,8 +105,8 @@ std::vector<CGAL::Polygon_2<K>> merged_convex_parts(CGAL::Polygon_2<K> a)
 
 // Candidate paths for the convex polygons `polygons` as probe_paths() makes them for cells
 template <class K>
-std::vector<Path_candidate<K>> probe_polygons(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
-                                              const std::vector<CGAL::Polygon_2<K>>& polygons, const CGAL::Iso_rectangle_2<K>& box,
+std::vector<Path_candidate<K>> probe_polygons(const std::vector<CGAL::Polygon_2<K>>& atomic_parts, const std::vector<CGAL::Polygon_2<K>>& polygons,
+                                              const CGAL::Iso_rectangle_2<K>& box,
                                               std::chrono::steady_clock::time_point deadline, const Chordal_paths_2<K>* chordal = nullptr)
 {
   typedef typename K::FT FT;
@@ -168,7 +168,7 @@ std::vector<Path_candidate<K>> probe_polygons(const CGAL::Polygon_2<K>& atomic, 
       if(moves.empty()) break;
       Path_candidate<K> cand;
       cand.moves = lengthened_path_2(moves, box);
-      cand.shadow = path_shadow_2(atomic, cand.moves);
+      cand.shadow = windowed_path_shadow(atomic_parts, cand.moves, box); // (A's shadow in the box)
       out.push_back(std::move(cand));
       break;
     }
@@ -203,7 +203,7 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
   if(cells_probed) *cells_probed = cells.size();
   std::vector<CGAL::Polygon_2<K>> polygons;
   for(const auto& cell : cells) polygons.push_back(dec.cells[cell.second].polygon);
-  return probe_polygons(atomic, atomic_parts, polygons, box, deadline, chordal);
+  return probe_polygons(atomic_parts, polygons, box, deadline, chordal);
 }
 
 // The largest part of `region` (a region of `remaining` that follows `moves` among A) that can
@@ -223,7 +223,7 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
   PWH piece = region;
   for(int round = 0; round <= rounds; ++round) {
     check_deadline(deadline, "path peeling (a piece's blockers)");
-    const std::vector<CGAL::Polygon_2<K>> piece_parts = triangles_of(piece);
+    const std::vector<CGAL::Polygon_2<K>> piece_parts = convex_parts_of(piece);
     // the rest of `remaining` in the piece's way, in convex parts: the triangles of what is left
     // in its way, those that meet the piece's box less the piece
     const CGAL::Bbox_2 piece_box = piece.outer_boundary().bbox();
@@ -433,14 +433,14 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
         // no cell left for either: escape paths for what blocks the candidates
         const std::vector<CGAL::Polygon_2<K>> probes = blocker_probes(cands, max_probes, probed_blockers);
         cells_probed = probes.size();
-        more = probe_polygons(atomic, atomic_parts, probes, box, limit);
+        more = probe_polygons(atomic_parts, probes, box, limit);
       }
       for(auto& c : more) cands.push_back(std::move(c));
       fresh = true;
       continue;
     }
     const PWH piece_region = *cands[best].piece;
-    Piece_2<K> piece{out.plan.pieces.size(), triangles_of(piece_region)};
+    Piece_2<K> piece{out.plan.pieces.size(), convex_parts_of(piece_region)};
     for(const auto& m : cands[best].moves) out.plan.moves.push_back({piece.id, m});
     out.plan.pieces.push_back(std::move(piece));
     ++out.path_regions;
