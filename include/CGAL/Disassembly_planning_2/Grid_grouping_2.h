@@ -338,12 +338,28 @@ private:
     return true;
   }
 
+  // may the cell c of `moving` go k > 0 cells along d, into the landing cell there? (can_go(),
+  // its way walked cell by cell)
+  bool can_land(std::size_t c, int d, long k, const std::vector<unsigned char>& moving) const
+  {
+    const bool whole_way = g().a_free[c] != 0;
+    if(!whole_way && reach[c][static_cast<std::size_t>(d)] < k) return false;
+    for(long s = 1; s <= k; ++s) {
+      const long x = step_of(c, d, s);
+      if(x < 0) return false;
+      const std::size_t y = static_cast<std::size_t>(x);
+      if((present[y] && !moving[y]) || (whole_way && !g().a_free[y])) return false;
+    }
+    return landing(step_of(c, d, k));
+  }
+
   // the cells that can make the motion (d, k) with all their ways free: the greatest fixed point
   Candidate evaluate(int d, long k) const
   {
     Candidate cand;
     cand.d = d;
     cand.k = k;
+    if(k > 0) return evaluate_landing(cand);
     std::vector<unsigned char> moving(present);
     for(bool changed = true; changed;) {
       changed = false;
@@ -359,6 +375,40 @@ private:
           if(moving[c]) cand.cells.push_back(c);
         if(!organise(cand, moving)) changed = true;
       }
+    }
+    return cand;
+  }
+
+  // evaluate() for a motion into cleared cells (k > 0): only the cells k cells before a landing
+  // cell can make it, so the fixed point is sought among them alone, their ways walked (the
+  // greatest fixed point is the same in any order of removal)
+  Candidate evaluate_landing(Candidate& cand) const
+  {
+    const int d = cand.d;
+    const long k = cand.k;
+    std::vector<std::size_t> alive;
+    for(std::size_t x = 0; x < cells; ++x)
+      if(landing(static_cast<long>(x))) {
+        const long c = step_of(x, d, -k);
+        if(c >= 0 && present[static_cast<std::size_t>(c)]) alive.push_back(static_cast<std::size_t>(c));
+      }
+    std::sort(alive.begin(), alive.end());
+    std::vector<unsigned char> moving(cells, 0);
+    for(std::size_t c : alive) moving[c] = 1;
+    for(bool changed = true; changed;) {
+      changed = false;
+      for(bool removed = true; removed;) {
+        removed = false;
+        for(std::size_t c : alive)
+          if(moving[c] && !can_land(c, d, k, moving)) {
+            moving[c] = 0;
+            removed = true;
+          }
+      }
+      cand.cells.clear();
+      for(std::size_t c : alive)
+        if(moving[c]) cand.cells.push_back(c);
+      if(!organise(cand, moving)) changed = true;
     }
     return cand;
   }
