@@ -233,13 +233,12 @@ private:
 
   bool landing(long x) const { return x >= 0 && owner[static_cast<std::size_t>(x)] != none && !present[static_cast<std::size_t>(x)]; }
 
-  // may a cell of `moving` go k cells along d (k = 0: out), its way free of material that stays?
-  bool can_go(std::size_t c, int d, long k, const Runs& runs) const
+  // may a cell of `moving` go out of the box along d, its way free of material that stays?
+  bool can_go_out(std::size_t c, int d, const Runs& runs) const
   {
     const bool whole_way = g().a_free[c] != 0;
     const long r = runs[whole_way ? 0 : 1][c], limit = whole_way ? n + 1 : reach[c][static_cast<std::size_t>(d)];
-    if(k == 0) return r == n + 1 && limit == n + 1;
-    return r >= k && limit >= k && landing(step_of(c, d, k));
+    return r == n + 1 && limit == n + 1;
   }
 
   // runs[0][c]: the cells after c along d free of A and of material that stays, runs[1][c]: free
@@ -338,8 +337,8 @@ private:
     return true;
   }
 
-  // may the cell c of `moving` go k > 0 cells along d, into the landing cell there? (can_go(),
-  // its way walked cell by cell)
+  // may the cell c of `moving` go k > 0 cells along d, into the landing cell there, its way (walked
+  // cell by cell) free of material that stays?
   bool can_land(std::size_t c, int d, long k, const std::vector<unsigned char>& moving) const
   {
     const bool whole_way = g().a_free[c] != 0;
@@ -354,18 +353,19 @@ private:
   }
 
   // the cells that can make the motion (d, k) with all their ways free: the greatest fixed point
+  // (k > 0: evaluate_landing())
   Candidate evaluate(int d, long k) const
   {
+    if(k > 0) return evaluate_landing(d, k);
     Candidate cand;
     cand.d = d;
     cand.k = k;
-    if(k > 0) return evaluate_landing(cand);
     std::vector<unsigned char> moving(present);
     for(bool changed = true; changed;) {
       changed = false;
       const Runs runs = make_runs(d, moving);
       for(std::size_t c = 0; c < cells; ++c)
-        if(moving[c] && !can_go(c, d, k, runs)) {
+        if(moving[c] && !can_go_out(c, d, runs)) {
           moving[c] = 0;
           changed = true;
         }
@@ -382,10 +382,11 @@ private:
   // evaluate() for a motion into cleared cells (k > 0): only the cells k cells before a landing
   // cell can make it, so the fixed point is sought among them alone, their ways walked (the
   // greatest fixed point is the same in any order of removal)
-  Candidate evaluate_landing(Candidate& cand) const
+  Candidate evaluate_landing(int d, long k) const
   {
-    const int d = cand.d;
-    const long k = cand.k;
+    Candidate cand;
+    cand.d = d;
+    cand.k = k;
     std::vector<std::size_t> alive;
     for(std::size_t x = 0; x < cells; ++x)
       if(landing(static_cast<long>(x))) {
