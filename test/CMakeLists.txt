@@ -237,6 +237,9 @@ divsep_cli_test(upper_bound_paper 0 "-DSTDOUT_MATCH=pieces per stage: grouped ce
 divsep_cli_test(verify_paper 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/spiral.wkt ${OUT}/paper.json)
 set_tests_properties(cli_verify_paper PROPERTIES DEPENDS cli_upper_bound_paper)
 divsep_cli_test(upper_bound_leaves 0 "-DSTDOUT_MATCH=verified: yes" -- upper-bound ${OUT}/leaves7.wkt --no-merge --box-margin 0.1)
+divsep_cli_test(upper_bound_lattice 0 "-DSTDOUT_MATCH=verified: yes" -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --lattice 32)
+divsep_cli_test(upper_bound_bad_lattice 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=lattice -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --lattice -1)
+divsep_cli_test(upper_bound_big_lattice 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=lattice -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --lattice 4096)
 set_tests_properties(cli_upper_bound_leaves PROPERTIES DEPENDS cli_generate_leaves_file)
 
 # every bad input: exit code 1 and a one-line message naming the problem

@@ -244,10 +244,10 @@ TEST_CASE("plan JSON: round trip, exact numbers, bad input", "[verify][json]")
 
 namespace {
 
-void check_decomposition(const SLB::Interlocked_pair_2<K>& pair, bool merge)
+void check_decomposition(const SLB::Interlocked_pair_2<K>& pair, bool merge, std::size_t lattice = 0)
 {
   const auto box = DP::planning_box_2(pair, FT(1) / FT(8));
-  const auto d = DP::convex_decomposition_2(pair, box, merge);
+  const auto d = DP::convex_decomposition_2(pair, box, merge, lattice);
   FT full_area = 0, all_area = 0;
   for(const auto& c : d.cells) {
     REQUIRE(c.polygon.is_simple());
@@ -293,6 +293,37 @@ TEST_CASE("convex decomposition: convex cells, full ones tiling B, on every bund
     CHECK(DP::convex_decomposition_2(pair, box).cells.size() < DP::convex_decomposition_2(pair, box, false).cells.size());
   }
   for(int n = 3; n <= 6; ++n) check_decomposition(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n)), true);
+  // with the Steiner points of a lattice: more triangles once it is fine enough (points inside
+  // B, in the empty margin and on the box's sides), the same checks; merged cells never wrap
+  // around a Steiner point
+  for(const char* name : {"cavity", "spiral", "mammoth"}) {
+    INFO(name);
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    const auto box = DP::planning_box_2(pair, FT(1) / FT(8));
+    for(std::size_t n : {std::size_t(4), std::size_t(16), std::size_t(64)}) {
+      INFO(n);
+      check_decomposition(pair, true, n);
+      check_decomposition(pair, false, n);
+      if(n >= 16) CHECK(DP::convex_decomposition_2(pair, box, false, n).triangles > DP::convex_decomposition_2(pair, box, false).triangles); // (4 cells across: every cell meets a ring)
+    }
+  }
+  {
+    // a lattice point is inserted only where no ring is near (B's outer ring on the box's sides
+    // does not count): A the square [7/2, 9/2]^2 in the box [0, 8]^2, B the rest, 8 cells across: A's ring meets the cells [3, 5]^2, so the 9
+    // lattice points (3..5, 3..5) are left out and 72 of the 81 inserted, 32 of them on the
+    // box's sides. A triangulation of V points, h of them on the hull, has 2 V - h - 2
+    // triangles; two of them lie in A.
+    const CGAL::Polygon_2<K> a = rect(FT(7) / 2, FT(7) / 2, FT(9) / 2, FT(9) / 2);
+    CGAL::Polygon_with_holes_2<K> b(rect(0, 0, 8, 8));
+    CGAL::Polygon_2<K> hole = a;
+    hole.reverse_orientation();
+    b.add_hole(hole);
+    const SLB::Interlocked_pair_2<K> sq(a, b);
+    const CGAL::Iso_rectangle_2<K> box(Point(0, 0), Point(8, 8));
+    const auto d = DP::convex_decomposition_2(sq, box, false, 8);
+    const std::size_t v = 4 + 81 - 9, h = 32;
+    CHECK(d.triangles == 2 * v - h - 2 - 2);
+  }
   // B only partially around A, and B with a hole around A
   check_decomposition(SLB::Interlocked_pair_2<K>(rect(0, 0, 4, 2), CGAL::Polygon_with_holes_2<K>(rect(-1, -3, 5, 0))), true);
   CGAL::Polygon_with_holes_2<K> block(rect(0, 0, 4, 4));
@@ -300,6 +331,27 @@ TEST_CASE("convex decomposition: convex cells, full ones tiling B, on every bund
   hole.reverse_orientation();
   block.add_hole(hole);
   check_decomposition(SLB::Interlocked_pair_2<K>(rect(1, 1, 3, 3), block), true);
+}
+
+TEST_CASE("convex decomposition: the Hertel-Mehlhorn step refuses a cycle that turns back", "[decomposition]")
+{
+  auto same = [](const Point& q) -> const Point& { return q; };
+  // P above and Q below share the two edges (0, 0)-(1, 0) and (1, 0)-(2, 0): removing one of
+  // them alone would leave the other as a slit the merged cycle runs back along
+  const std::vector<Point> P{Point(0, 0), Point(1, 0), Point(2, 0), Point(1, 1)};
+  const std::vector<Point> Q{Point(0, 0), Point(1, -1), Point(2, 0), Point(1, 0)};
+  CHECK(!DP::internal::merged_if_convex(P, Q, Point(0, 0), Point(1, 0), same));
+  CHECK(!DP::internal::merged_if_convex(P, Q, Point(1, 0), Point(2, 0), same));
+  // two triangles sharing one edge: a convex square, straight on allowed where it is
+  const std::vector<Point> lower{Point(0, 0), Point(1, 0), Point(1, 1)}, upper{Point(0, 0), Point(1, 1), Point(0, 1)};
+  const auto m = DP::internal::merged_if_convex(lower, upper, Point(1, 1), Point(0, 0), same);
+  REQUIRE(m);
+  CHECK(CGAL::Polygon_2<K>(m->begin(), m->end()).is_convex());
+  CHECK(m->size() == 4);
+  const std::vector<Point> left{Point(0, 0), Point(1, 0), Point(1, 1)}, right{Point(1, 0), Point(2, 0), Point(1, 1)};
+  const auto flat = DP::internal::merged_if_convex(left, right, Point(1, 0), Point(1, 1), same);
+  REQUIRE(flat); // (1, 0) is straight on between (0, 0) and (2, 0)
+  CHECK(flat->size() == 4);
 }
 
 TEST_CASE("convex parts of a polygon with holes: convex, disjoint, tiling it, fewer than its triangles", "[decomposition]")
@@ -396,6 +448,60 @@ TEST_CASE("transit squares: known answers", "[transit]")
   REQUIRE(t);
   CHECK(t->side_in_segment_units == FT(1) / 4);
   CHECK(t->axis_aligned_side == 1);
+}
+
+TEST_CASE("transit squares: the two-variable linear program equals a scan of all vertex pairs", "[transit]")
+{
+  typedef DP::internal::Half_plane_2v<FT> H;
+  // the scan the incremental algorithm must reproduce: every pair's intersection, the first
+  // feasible one with the highest y kept
+  auto scan = [](const std::vector<H>& hs) {
+    std::optional<std::pair<FT, FT>> best;
+    for(std::size_t i = 0; i < hs.size(); ++i)
+      for(std::size_t j = i + 1; j < hs.size(); ++j) {
+        const FT det = hs[i].a * hs[j].b - hs[i].b * hs[j].a;
+        if(det == 0) continue;
+        const FT x = (hs[i].c * hs[j].b - hs[i].b * hs[j].c) / det, y = (hs[i].a * hs[j].c - hs[i].c * hs[j].a) / det;
+        bool ok = true;
+        for(const H& h : hs)
+          if(h.a * x + h.b * y < h.c) { ok = false; break; }
+        if(ok && (!best || y > best->second)) best = std::make_pair(x, y);
+      }
+    return best;
+  };
+  std::mt19937 rng(20261221);
+  std::size_t feasible = 0, edges = 0;
+  for(int trial = 0; trial < 400; ++trial) {
+    // the transit square's bounding triangle (x >= 0, x + y <= 1, y >= 0), then half-planes with
+    // small integer coefficients: parallel, repeated and tight ones are frequent
+    std::vector<H> hs{{FT(1), FT(0), FT(0)}, {FT(-1), FT(-1), FT(-1)}, {FT(0), FT(1), FT(0)}};
+    std::uniform_int_distribution<int> coef(-3, 3), count(0, 12);
+    const int m = count(rng);
+    for(int k = 0; k < m; ++k) {
+      const int a = coef(rng), b = coef(rng);
+      hs.push_back({FT(a), FT(b), FT(coef(rng)) / FT(4)});
+    }
+    if(trial % 5 == 0) hs.push_back({FT(0), FT(-1), FT(-1) / FT(2)}); // y <= 1/2: an optimal edge
+    INFO(trial);
+    const auto want = scan(hs), got = DP::internal::maximise_second(hs);
+    REQUIRE(bool(want) == bool(got));
+    if(!want) continue;
+    ++feasible;
+    CHECK(got->first == want->first);
+    CHECK(got->second == want->second);
+    // an optimal edge (a horizontal one: feasible points beside the vertex at its height; the
+    // vertices' denominators are small, an edge is longer than 1/10000)
+    auto feasible_at = [&](const FT& x) {
+      for(const H& h : hs)
+        if(h.a * x + h.b * want->second < h.c) return false;
+      return true;
+    };
+    if(feasible_at(want->first + FT(1) / 10000) || feasible_at(want->first - FT(1) / 10000)) ++edges;
+  }
+  CHECK(feasible > 100);
+  CHECK(edges > 10);
+  // infeasible: y >= 2 in the triangle
+  CHECK(!DP::internal::maximise_second(std::vector<H>{{FT(1), FT(0), FT(0)}, {FT(-1), FT(-1), FT(-1)}, {FT(0), FT(1), FT(0)}, {FT(0), FT(1), FT(2)}}));
 }
 
 TEST_CASE("transit squares: the square lies in Q, its mirror in P, a side on s, on every decomposition", "[transit]")
@@ -519,6 +625,20 @@ TEST_CASE("planner: a verified plan on every bundled shape", "[upper]")
   o.merge = true;
   o.margin = FT(1) / FT(4);
   checked_upper_bound(cavity, o);
+  // with the Steiner points of a lattice, merged or not: still valid, on a decomposition with
+  // more triangles
+  o.margin = 0;
+  for(const char* name : {"cavity", "spiral", "mammoth"}) {
+    INFO(name);
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    for(bool merge : {true, false}) {
+      o.merge = merge;
+      o.lattice = 0;
+      const std::size_t triangles = checked_upper_bound(pair, o).decomposition.triangles;
+      o.lattice = 24;
+      CHECK(checked_upper_bound(pair, o).decomposition.triangles > triangles);
+    }
+  }
 }
 
 namespace {

@@ -576,7 +576,8 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("path-seconds", po::value<double>()->default_value(10), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces (the plan then depends on the machine's speed; 0: no path peeling)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
     ("time-limit", po::value<double>(), "seconds for the whole run, verification included; with --grouping best the other groupings get half of what the plan without grouping leaves; nothing verified in time: exit 4")
-    ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)");
+    ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)")
+    ("lattice", po::value<long>()->default_value(0), "Steiner points in the convex decomposition: a square lattice of N cells across the box, its points away from A and B (0: none; at most 2048)");
   add_instance_options(opts);
   const std::optional<po::variables_map> parsed = parse_with_input(args, opts, "upper-bound");
   if(!parsed) return 0;
@@ -589,6 +590,9 @@ int command_upper_bound(const std::vector<std::string>& args)
   }
   if(o.margin < 0) throw Usage_error("--box-margin must not be negative");
   o.merge = vm.count("no-merge") == 0;
+  const long lattice = vm["lattice"].as<long>();
+  if(lattice < 0 || lattice > 2048) throw Usage_error("--lattice must be between 0 and 2048");
+  o.lattice = static_cast<std::size_t>(lattice);
   const std::string grouping = vm["grouping"].as<std::string>();
   if(grouping == "none") o.grouping = DP::Grouping::none;
   else if(grouping == "paper") o.grouping = DP::Grouping::paper;

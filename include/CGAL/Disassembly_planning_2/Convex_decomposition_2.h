@@ -6,17 +6,21 @@
 
 #include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
+#include <CGAL/Separation_lower_bound_2/internal/exact_value.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Intersections_2/Iso_rectangle_2_Segment_2.h>
 #include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <map>
 #include <numeric>
 #include <optional>
 #include <vector>
@@ -48,6 +52,14 @@ struct Convex_decomposition_2
 
 namespace internal {
 
+// Whether the segment u v lies on one side of the box
+template <class K>
+bool on_box_side(const typename K::Point_2& u, const typename K::Point_2& v, const CGAL::Iso_rectangle_2<K>& box)
+{
+  return (u.x() == box.xmin() && v.x() == box.xmin()) || (u.x() == box.xmax() && v.x() == box.xmax()) ||
+         (u.y() == box.ymin() && v.y() == box.ymin()) || (u.y() == box.ymax() && v.y() == box.ymax());
+}
+
 // The position of the edge x -> y in the cycle c, or c.size()
 template <class V>
 std::size_t cycle_position(const std::vector<V>& c, const V& x, const V& y)
@@ -59,7 +71,8 @@ std::size_t cycle_position(const std::vector<V>& c, const V& x, const V& y)
 
 // The Hertel-Mehlhorn step: the counter-clockwise cycles P and Q (of vertices whose points are
 // `point(v)`) share the edge u -> v of P (v -> u in Q); their union as one cycle, if it is
-// convex at u and at v (collinear allowed), else none (none too if the edge is not in both).
+// convex at u and at v (straight on allowed, not back: where P and Q share more than that edge
+// the cycle would turn back at u or v), else none (none too if the edge is not in both).
 template <class V, class Point_of>
 std::optional<std::vector<V>> merged_if_convex(const std::vector<V>& P, const std::vector<V>& Q, const V& u, const V& v, const Point_of& point)
 {
@@ -71,7 +84,10 @@ std::optional<std::vector<V>> merged_if_convex(const std::vector<V>& P, const st
   for(std::size_t k = 0; k + 1 < P.size(); ++k) m.push_back(P[(pu + 1 + k) % P.size()]); // v ... (before u)
   for(std::size_t k = 0; k < m.size(); ++k) {
     if(!(m[k] == u) && !(m[k] == v)) continue;
-    if(CGAL::orientation(point(m[(k + m.size() - 1) % m.size()]), point(m[k]), point(m[(k + 1) % m.size()])) == CGAL::RIGHT_TURN) return std::nullopt;
+    const auto& before = point(m[(k + m.size() - 1) % m.size()]);
+    const auto& after = point(m[(k + 1) % m.size()]);
+    const CGAL::Orientation o = CGAL::orientation(before, point(m[k]), after);
+    if(o == CGAL::RIGHT_TURN || (o == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(before, point(m[k]), after))) return std::nullopt;
   }
   return m;
 }
@@ -117,6 +133,84 @@ struct Decomposition_triangulation
     }
   }
 
+  // Steiner points: the points of a square lattice, `across` cells along the box's longer side
+  // from its lower left corner, that lie outside A and are corners only of lattice cells that
+  // no ring of A or B meets (so at distance at least a cell's side from every ring); on the
+  // box's sides too (ring edges on them do not count). Without them every triangle has its corners on the rings and the box, and
+  // a long ring seen from a box corner becomes a fan of thin triangles.
+  void insert_lattice(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
+                      const CGAL::Iso_rectangle_2<K>& box, std::size_t across)
+  {
+    typedef typename K::FT FT;
+    if(across == 0) return;
+    const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+    const FT h = side / FT(static_cast<double>(across));
+    // cells along x and y; the last may reach beyond the box
+    const long nx = static_cast<long>(std::ceil(CGAL::to_double((box.xmax() - box.xmin()) / h)));
+    const long ny = static_cast<long>(std::ceil(CGAL::to_double((box.ymax() - box.ymin()) / h)));
+    std::vector<char> met(static_cast<std::size_t>(nx * ny), 0);
+    auto cell = [&](long i, long j) {
+      return CGAL::Iso_rectangle_2<K>(Point(box.xmin() + h * FT(i), box.ymin() + h * FT(j)),
+                                      Point(box.xmin() + h * FT(i + 1), box.ymin() + h * FT(j + 1)));
+    };
+    const double x0 = CGAL::to_double(box.xmin()), y0 = CGAL::to_double(box.ymin()), hd = CGAL::to_double(h);
+    // the cells a ring's edge meets, exactly, among those its box (widened by a cell) covers
+    auto mark = [&](const CGAL::Polygon_2<K>& ring) {
+      for(auto e = ring.edges_begin(); e != ring.edges_end(); ++e) {
+        if(on_box_side(e->source(), e->target(), box)) continue;
+        const CGAL::Bbox_2 bb = e->bbox();
+        const long i0 = (std::max)(0L, static_cast<long>(std::floor((bb.xmin() - x0) / hd)) - 1);
+        const long i1 = (std::min)(nx - 1, static_cast<long>(std::floor((bb.xmax() - x0) / hd)) + 1);
+        const long j0 = (std::max)(0L, static_cast<long>(std::floor((bb.ymin() - y0) / hd)) - 1);
+        const long j1 = (std::min)(ny - 1, static_cast<long>(std::floor((bb.ymax() - y0) / hd)) + 1);
+        for(long i = i0; i <= i1; ++i)
+          for(long j = j0; j <= j1; ++j) {
+            char& m = met[static_cast<std::size_t>(i * ny + j)];
+            if(!m && CGAL::do_intersect(*e, cell(i, j))) m = 1;
+          }
+      }
+    };
+    mark(a);
+    for(const auto& b : bs) {
+      mark(b.outer_boundary());
+      for(auto hole = b.holes_begin(); hole != b.holes_end(); ++hole) mark(*hole);
+    }
+    auto is_met = [&](long i, long j) { return i >= 0 && j >= 0 && i < nx && j < ny && met[static_cast<std::size_t>(i * ny + j)]; };
+    auto point = [&](long i, long j) { return Point(box.xmin() + h * FT(i), box.ymin() + h * FT(j)); };
+    // the free lattice points (no ring meets their cells), in the box; two free neighbours are
+    // joined by a segment no ring crosses, so each 4-connected set of them lies outside A or
+    // inside it: one point-in-polygon test per set
+    const long px = nx + 1, py = ny + 1;
+    std::vector<signed char> state(static_cast<std::size_t>(px * py), 0); // 0 not free, 1 free, 2 taken, -1 in A
+    for(long i = 0; i < px; ++i)
+      for(long j = 0; j < py; ++j) {
+        if(is_met(i - 1, j - 1) || is_met(i, j - 1) || is_met(i - 1, j) || is_met(i, j)) continue;
+        const Point q = point(i, j);
+        if(q.x() <= box.xmax() && q.y() <= box.ymax()) state[static_cast<std::size_t>(i * py + j)] = 1;
+      }
+    std::vector<Point> points;
+    std::vector<std::pair<long, long>> stack;
+    for(long i = 0; i < px; ++i)
+      for(long j = 0; j < py; ++j) {
+        if(state[static_cast<std::size_t>(i * py + j)] != 1) continue;
+        const signed char mark_as = a.bounded_side(point(i, j)) == CGAL::ON_UNBOUNDED_SIDE ? 2 : -1;
+        state[static_cast<std::size_t>(i * py + j)] = mark_as;
+        stack.assign(1, {i, j});
+        while(!stack.empty()) {
+          const auto [x, y] = stack.back();
+          stack.pop_back();
+          if(mark_as == 2) points.push_back(point(x, y));
+          const std::pair<long, long> next[4] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+          for(const auto& [u, v] : next)
+            if(u >= 0 && v >= 0 && u < px && v < py && state[static_cast<std::size_t>(u * py + v)] == 1) {
+              state[static_cast<std::size_t>(u * py + v)] = mark_as;
+              stack.push_back({u, v});
+            }
+        }
+      }
+    cdt.insert(points.begin(), points.end());
+  }
+
   // the faces outside A, each a polygon to begin with, full when its centroid lies in B (a point
   // on no ring: the centroid of a constrained triangle)
   void classify(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs)
@@ -130,13 +224,37 @@ struct Decomposition_triangulation
       }
       return false;
     };
+    // faces joined by an unconstrained edge lie on the same side of every ring: one test per
+    // set of faces so joined (its first face's centroid), found breadth first
+    constexpr int unknown = -1, in_a = 0, empty = 1, in_full = 2;
+    std::map<Face_handle, int> kind;
+    for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) kind.emplace(f, unknown);
     for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if(kind[f] != unknown) continue;
       const Point c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-      if(a.bounded_side(c) == CGAL::ON_BOUNDED_SIDE) continue;
+      const int k = a.bounded_side(c) == CGAL::ON_BOUNDED_SIDE ? in_a : in_b(c) ? in_full : empty;
+      std::vector<Face_handle> stack{f};
+      kind[f] = k;
+      while(!stack.empty()) {
+        const Face_handle g = stack.back();
+        stack.pop_back();
+        for(int i = 0; i < 3; ++i) {
+          const Face_handle h = g->neighbor(i);
+          if(cdt.is_infinite(h) || cdt.is_constrained(typename CDT::Edge(g, i))) continue;
+          int& hk = kind[h];
+          if(hk != unknown) continue;
+          hk = k;
+          stack.push_back(h);
+        }
+      }
+    }
+    for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      const int k = kind[f];
+      if(k == in_a) continue;
       f->info().index = faces.size();
       faces.push_back(f);
       cycles.push_back({f->vertex(0), f->vertex(1), f->vertex(2)}); // counter-clockwise
-      full.push_back(in_b(c));
+      full.push_back(k == in_full);
     }
     parent.resize(faces.size());
     std::iota(parent.begin(), parent.end(), std::size_t(0));
@@ -160,14 +278,24 @@ struct Decomposition_triangulation
       if(CGAL::compare_xy(q, p) == CGAL::SMALLER) std::swap(p, q);
       return std::make_pair(p, q);
     };
-    std::sort(out.begin(), out.end(), [&](const typename CDT::Edge& x, const typename CDT::Edge& y) {
-      const auto ex = ends(x), ey = ends(y);
-      const auto lx = CGAL::squared_distance(ex.first, ex.second), ly = CGAL::squared_distance(ey.first, ey.second);
-      if(lx != ly) return lx > ly;
-      if(ex.first != ey.first) return CGAL::compare_xy(ex.first, ey.first) == CGAL::SMALLER;
-      return CGAL::compare_xy(ex.second, ey.second) == CGAL::SMALLER;
+    // the keys once: the exact squared lengths, the ends
+    typedef Separation_lower_bound_2::internal::Exact_value_t<typename K::FT> ET;
+    struct Key { ET length; Point p, q; std::size_t edge; };
+    std::vector<Key> keys;
+    keys.reserve(out.size());
+    for(std::size_t k = 0; k < out.size(); ++k) {
+      const auto e = ends(out[k]);
+      keys.push_back({ET(Separation_lower_bound_2::internal::exact_value(CGAL::squared_distance(e.first, e.second))), e.first, e.second, k});
+    }
+    std::sort(keys.begin(), keys.end(), [&](const Key& x, const Key& y) {
+      if(x.length != y.length) return x.length > y.length;
+      if(x.p != y.p) return CGAL::compare_xy(x.p, y.p) == CGAL::SMALLER;
+      return CGAL::compare_xy(x.q, y.q) == CGAL::SMALLER;
     });
-    return out;
+    std::vector<typename CDT::Edge> sorted;
+    sorted.reserve(out.size());
+    for(const Key& k : keys) sorted.push_back(out[k.edge]);
+    return sorted;
   }
 
   // removes the diagonal between the polygons of its two faces if they are of the same kind
@@ -282,13 +410,17 @@ intersections: A's and B's boundaries share their contact segments), each triang
 by the position of its centroid (inside A: dropped; inside B: full; otherwise empty), then,
 when `merge`, the Hertel-Mehlhorn merge: every unconstrained diagonal between two polygons of
 the same kind is removed when the union stays convex (at most four times the minimum number
-of convex pieces of each region).
+of convex pieces of each region). With `lattice` = n > 0, Steiner points join the triangulation
+first: the points of a square lattice of n cells along the box's longer side (from its lower left
+corner) that lie outside A and whose four lattice cells no ring of A or B meets. They break up
+the fans of thin triangles a box corner makes with a long ring (whose narrow transit squares make
+the grid fine).
 
 \throws Invalid_input if the box does not contain A and B.
 */
 template <class K>
 Convex_decomposition_2<K> convex_decomposition_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
-                                                 const CGAL::Iso_rectangle_2<K>& box, bool merge = true)
+                                                 const CGAL::Iso_rectangle_2<K>& box, bool merge = true, std::size_t lattice = 0)
 {
   for(const auto& q : a.vertices())
     if(box.has_on_unbounded_side(q)) throw Separation_lower_bound_2::Invalid_input("the box does not contain A and B");
@@ -297,6 +429,7 @@ Convex_decomposition_2<K> convex_decomposition_2(const CGAL::Polygon_2<K>& a, co
       if(box.has_on_unbounded_side(q)) throw Separation_lower_bound_2::Invalid_input("the box does not contain A and B");
   internal::Decomposition_triangulation<K> t;
   t.insert(a, bs, box);
+  t.insert_lattice(a, bs, box, lattice);
   t.classify(a, bs);
   Convex_decomposition_2<K> out;
   out.triangles = t.faces.size();
@@ -313,9 +446,9 @@ The same for an interlocked pair: A and its B.
 */
 template <class K>
 Convex_decomposition_2<K> convex_decomposition_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
-                                                 const CGAL::Iso_rectangle_2<K>& box, bool merge = true)
+                                                 const CGAL::Iso_rectangle_2<K>& box, bool merge = true, std::size_t lattice = 0)
 {
-  return convex_decomposition_2(pair.atomic(), std::vector<CGAL::Polygon_with_holes_2<K>>{pair.divisible()}, box, merge);
+  return convex_decomposition_2(pair.atomic(), std::vector<CGAL::Polygon_with_holes_2<K>>{pair.divisible()}, box, merge, lattice);
 }
 
 } // namespace Disassembly_planning_2

@@ -79,6 +79,7 @@ struct Upper_bound_options
   std::vector<typename K::Vector_2> peel_directions; ///< empty: `default_peel_directions()` of A
   typename K::FT margin = 0;           ///< of the box, see `planning_box_2()`
   bool merge = true;                   ///< merge the triangles into larger convex polygons (Hertel-Mehlhorn)
+  std::size_t lattice = 0;             ///< Steiner points of a lattice of this many cells across the box in the convex decomposition (`convex_decomposition_2()`; 0: none)
   bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
   std::size_t max_components = 400000;  ///< refuse a finer grid (each component takes a few KB)
   std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)

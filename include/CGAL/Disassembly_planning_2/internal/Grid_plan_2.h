@@ -56,7 +56,7 @@ public:
   bool run()
   {
     auto t = Clock::now();
-    m_out.decomposition = convex_decomposition_2(m_atomic, m_bs, m_box, m_options.merge);
+    m_out.decomposition = convex_decomposition_2(m_atomic, m_bs, m_box, m_options.merge, m_options.lattice);
     m_out.timings.decomposition = since(t);
     check_deadline(m_options.deadline, "grid plan (after the convex decomposition)");
     t = Clock::now();
