@@ -352,14 +352,13 @@ private:
     return landing(step_of(c, d, k));
   }
 
-  // the cells that can make the motion (d, k) with all their ways free: the greatest fixed point
-  // (k > 0: evaluate_landing())
-  Candidate evaluate(int d, long k) const
+  // the cells that can leave the box along d with all their ways free: the greatest fixed point
+  // (motions into cleared cells: evaluate_landing())
+  Candidate evaluate_out(int d) const
   {
-    if(k > 0) return evaluate_landing(d, k);
     Candidate cand;
     cand.d = d;
-    cand.k = k;
+    cand.k = 0;
     std::vector<unsigned char> moving(present);
     for(bool changed = true; changed;) {
       changed = false;
@@ -379,20 +378,20 @@ private:
     return cand;
   }
 
-  // evaluate() for a motion into cleared cells (k > 0): only the cells k cells before a landing
+  // the cells that can make a motion into cleared cells (k > 0): only the cells k cells before a landing
   // cell can make it, so the fixed point is sought among them alone, their ways walked (the
   // greatest fixed point is the same in any order of removal)
-  Candidate evaluate_landing(int d, long k) const
+  // (`landing_cells`: the landing cells, in increasing order, from landing_cells())
+  Candidate evaluate_landing(int d, long k, const std::vector<std::size_t>& landing_cells) const
   {
     Candidate cand;
     cand.d = d;
     cand.k = k;
     std::vector<std::size_t> alive;
-    for(std::size_t x = 0; x < cells; ++x)
-      if(landing(static_cast<long>(x))) {
-        const long c = step_of(x, d, -k);
-        if(c >= 0 && present[static_cast<std::size_t>(c)]) alive.push_back(static_cast<std::size_t>(c));
-      }
+    for(std::size_t x : landing_cells) {
+      const long c = step_of(x, d, -k);
+      if(c >= 0 && present[static_cast<std::size_t>(c)]) alive.push_back(static_cast<std::size_t>(c));
+    }
     std::sort(alive.begin(), alive.end());
     std::vector<unsigned char> moving(cells, 0);
     for(std::size_t c : alive) moving[c] = 1;
@@ -412,6 +411,15 @@ private:
       if(!organise(cand, moving)) changed = true;
     }
     return cand;
+  }
+
+  // the landing cells, in increasing order (they change only in apply())
+  std::vector<std::size_t> landing_cells() const
+  {
+    std::vector<std::size_t> out;
+    for(std::size_t x = 0; x < cells; ++x)
+      if(landing(static_cast<long>(x))) out.push_back(x);
+    return out;
   }
 
   // x beats y: with `fewest_groups` (the paper) fewer groups, then more cells; else more cells
@@ -453,16 +461,17 @@ private:
   {
     Candidate best;
     for(int d = 0; d < 4; ++d) {
-      Candidate c = evaluate(d, 0);
+      Candidate c = evaluate_out(d);
       if(better(c, best, rule == Grid_grouping_rule::paper)) best = std::move(c);
     }
     if(best.cells.empty() || rule == Grid_grouping_rule::most_per_piece) {
       const auto counts = landing_counts();
+      const std::vector<std::size_t> landings = landing_cells();
       for(std::size_t e = 0; e < counts.size() && e < max_candidates; ++e) {
         const auto& c = counts[e];
         // a motion moving at most c.first cells cannot have more cells per group than the best
         if(!best.cells.empty() && static_cast<double>(c.first) * static_cast<double>(best.groups.size()) <= static_cast<double>(best.cells.size())) break;
-        Candidate x = evaluate(c.second.first, c.second.second);
+        Candidate x = evaluate_landing(c.second.first, c.second.second, landings);
         if(better(x, best, false)) best = std::move(x);
       }
     }
