@@ -120,17 +120,24 @@ struct Decomposition_triangulation
       cdt.insert_constraint(ring.vertex(static_cast<int>(i)), ring.vertex(static_cast<int>((i + 1) % ring.size())));
   }
 
+  // f on A's ring and on every ring of B
+  template <class F>
+  static void for_each_ring(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs, const F& f)
+  {
+    f(a);
+    for(const auto& b : bs) {
+      f(b.outer_boundary());
+      for(auto h = b.holes_begin(); h != b.holes_end(); ++h) f(*h);
+    }
+  }
+
   // the constraints: the box, A, B's rings
   void insert(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs, const CGAL::Iso_rectangle_2<K>& box)
   {
     CGAL::Polygon_2<K> frame;
     for(int i = 0; i < 4; ++i) frame.push_back(box.vertex(i));
     constrain(frame);
-    constrain(a);
-    for(const auto& b : bs) {
-      constrain(b.outer_boundary());
-      for(auto h = b.holes_begin(); h != b.holes_end(); ++h) constrain(*h);
-    }
+    for_each_ring(a, bs, [&](const CGAL::Polygon_2<K>& ring) { constrain(ring); });
   }
 
   // Steiner points: the points of a square lattice, `across` cells along the box's longer side
@@ -149,10 +156,8 @@ struct Decomposition_triangulation
     const long nx = static_cast<long>(std::ceil(CGAL::to_double((box.xmax() - box.xmin()) / h)));
     const long ny = static_cast<long>(std::ceil(CGAL::to_double((box.ymax() - box.ymin()) / h)));
     std::vector<char> met(static_cast<std::size_t>(nx * ny), 0);
-    auto cell = [&](long i, long j) {
-      return CGAL::Iso_rectangle_2<K>(Point(box.xmin() + h * FT(i), box.ymin() + h * FT(j)),
-                                      Point(box.xmin() + h * FT(i + 1), box.ymin() + h * FT(j + 1)));
-    };
+    auto point = [&](long i, long j) { return Point(box.xmin() + h * FT(i), box.ymin() + h * FT(j)); };
+    auto cell = [&](long i, long j) { return CGAL::Iso_rectangle_2<K>(point(i, j), point(i + 1, j + 1)); };
     const double x0 = CGAL::to_double(box.xmin()), y0 = CGAL::to_double(box.ymin()), hd = CGAL::to_double(h);
     // the cells a ring's edge meets, exactly, among those its box (widened by a cell) covers
     auto mark = [&](const CGAL::Polygon_2<K>& ring) {
@@ -170,13 +175,8 @@ struct Decomposition_triangulation
           }
       }
     };
-    mark(a);
-    for(const auto& b : bs) {
-      mark(b.outer_boundary());
-      for(auto hole = b.holes_begin(); hole != b.holes_end(); ++hole) mark(*hole);
-    }
+    for_each_ring(a, bs, mark);
     auto is_met = [&](long i, long j) { return i >= 0 && j >= 0 && i < nx && j < ny && met[static_cast<std::size_t>(i * ny + j)]; };
-    auto point = [&](long i, long j) { return Point(box.xmin() + h * FT(i), box.ymin() + h * FT(j)); };
     // the free lattice points (no ring meets their cells), in the box; two free neighbours are
     // joined by a segment no ring crosses, so each 4-connected set of them lies outside A or
     // inside it: one point-in-polygon test per set

@@ -162,8 +162,8 @@ std::optional<Transit_square_2<K>> transit_square_2(const CGAL::Polygon_2<K>& p,
       bool inner = true;
       for(int c = 0; c < 4 && inner; ++c) inner = CGAL::orientation(e0, e1, r.vertex(c)) == CGAL::LEFT_TURN;
       if(inner) continue;
-      const ET ex = exact(e1.x()) - exact(e0.x()), ey = exact(e1.y()) - exact(e0.y());
-      const ET px = ox - exact(e0.x()), py = oy - exact(e0.y());
+      const ET x0 = exact(e0.x()), y0 = exact(e0.y());
+      const ET ex = exact(e1.x()) - x0, ey = exact(e1.y()) - y0, px = ox - x0, py = oy - y0;
       // determinants with e: of o - e0, of d, of n = (-dy, dx) (times s)
       const ET c0 = ex * py - ey * px, ca = ex * dy - ey * dx, cb = ET(s) * (ex * dx + ey * dy);
       // c0 + ca (a0 + u h) + cb v h >= 0 for every corner
