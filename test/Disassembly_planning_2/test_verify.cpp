@@ -1184,6 +1184,103 @@ TEST_CASE("merging: adjacent pieces with a common way merge, blocked ones do not
   CHECK(interleaved.pieces.size() == 3);
 }
 
+TEST_CASE("merging: two pieces that can leave together by a new way merge", "[upper][merge]")
+{
+  // A: a U around the pocket [0, 2] x [0, 1], its arms up to y = 1; box [-2, 4] x [-2, 3].
+  // First the upper-left triangle leaves along the diagonal (2, 1) (its lower side slides along
+  // it, over the right arm's corner), then the lower-right one straight up. The lower one cannot
+  // follow the upper one (it would enter the right arm), but the two together can leave upwards
+  // at the first one's time: merged only when merging may take a new way.
+  Plan plan;
+  plan.atomic = polygon({Point(-1, -1), Point(3, -1), Point(3, 1), Point(2, 1), Point(2, 0), Point(0, 0), Point(0, 1), Point(-1, 1)});
+  plan.divisible = CGAL::Polygon_with_holes_2<K>(rect(0, 0, 2, 1));
+  plan.box = CGAL::Iso_rectangle_2<K>(Point(-2, -2), Point(4, 3));
+  plan.pieces.push_back({0, {polygon({Point(0, 0), Point(2, 1), Point(0, 1)})}});
+  plan.pieces.push_back({1, {polygon({Point(0, 0), Point(2, 0), Point(2, 1)})}});
+  plan.moves = {{0, Vector(8, 4)}, {1, Vector(0, 5)}};
+  REQUIRE(DP::verify_plan_2(plan).valid);
+  Plan own_ways = plan;
+  CHECK(DP::merge_pieces_2(own_ways).size() == 2);
+  // a straight way: right (into the arm) fails, up works, scaled to twice the box's side, 12
+  Plan new_way = plan;
+  const auto never = (std::chrono::steady_clock::time_point::max)();
+  const auto made_of = DP::merge_pieces_2<K>(new_way, nullptr, never, nullptr, {Vector(1, 0), Vector(0, 1)});
+  REQUIRE(made_of.size() == 1);
+  CHECK(made_of[0] == std::vector<std::size_t>{0, 1});
+  REQUIRE(new_way.moves.size() == 1);
+  CHECK(new_way.moves[0].translation == Vector(0, 12));
+  CHECK(DP::verify_plan_2(new_way).valid);
+  // no straight way among those given (right, left): the second piece's way
+  Plan later_way = plan;
+  CHECK(DP::merge_pieces_2<K>(later_way, nullptr, never, nullptr, {Vector(1, 0), Vector(-1, 0)}).size() == 1);
+  REQUIRE(later_way.moves.size() == 1);
+  CHECK(later_way.moves[0].translation == Vector(0, 5));
+  CHECK(DP::verify_plan_2(later_way).valid);
+}
+
+// plans of the planner, unmerged, then merged with and without new ways: valid, made of the
+// input pieces; on the leaves new ways are taken and give fewer pieces
+TEST_CASE("merging with new ways: valid, fewer pieces, on the leaves and the bundled shapes", "[upper][merge]")
+{
+  auto unmerged = [](const SLB::Interlocked_pair_2<K>& pair, DP::Grouping g) {
+    DP::Upper_bound_options<K> o;
+    o.grouping = g;
+    o.verify = false;
+    o.max_merge_pieces = 0;
+    return DP::upper_bound_2(pair, o).plan;
+  };
+  std::size_t before = 0, own = 0, with_ways = 0, later_ways = 0, straight_ways = 0, waited = 0;
+  auto check = [&](const SLB::Interlocked_pair_2<K>& pair, DP::Grouping g) {
+    const Plan plan = unmerged(pair, g);
+    REQUIRE(DP::verify_plan_2(plan).valid);
+    Plan a = plan, b = plan;
+    DP::merge_pieces_2(a);
+    const auto made_of = DP::merge_pieces_2<K>(b, nullptr, (std::chrono::steady_clock::time_point::max)(), nullptr,
+                                              DP::default_peel_directions(pair.atomic()));
+    const auto va = DP::verify_plan_2(a), vb = DP::verify_plan_2(b);
+    INFO(vb.problem);
+    CHECK(va.valid);
+    CHECK(vb.valid);
+    std::size_t covered = 0;
+    for(const auto& m : made_of) covered += m.size();
+    CHECK(covered == plan.pieces.size());
+    before += plan.pieces.size();
+    own += a.pieces.size();
+    with_ways += b.pieces.size();
+    // merged pieces not on their first piece's way: on a later piece's way, or on a straight
+    // one that was none of theirs
+    auto moves_of = [](const Plan& p, std::size_t id) {
+      std::vector<Vector> v;
+      for(const auto& m : p.moves)
+        if(m.piece == id) v.push_back(m.translation);
+      return v;
+    };
+    for(std::size_t k = 0; k < b.pieces.size(); ++k) {
+      const std::vector<Vector> mine = moves_of(b, b.pieces[k].id);
+      if(mine == moves_of(plan, plan.pieces[made_of[k][0]].id)) continue;
+      bool theirs = false;
+      for(std::size_t j : made_of[k]) theirs = theirs || mine == moves_of(plan, plan.pieces[j].id);
+      ++(theirs ? later_ways : straight_ways);
+    }
+    for(const auto& m : made_of) // (a piece that waited for a later one)
+      if(std::any_of(m.begin(), m.end(), [&](std::size_t j) { return j < m.front(); })) ++waited;
+  };
+  for(int n = 5; n <= 8; ++n) {
+    INFO("leaves " << n);
+    check(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n)), DP::Grouping::peel);
+  }
+  CHECK(with_ways < own);
+  CHECK(later_ways > 0);
+  for(const char* name : {"cavity", "dumbbell", "spiral"}) {
+    INFO(name);
+    check(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt"), DP::Grouping::paper);
+  }
+  check(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/real/camel.wkt"), DP::Grouping::paths);
+  CHECK(own < before);
+  CHECK(straight_ways > 0);
+  CHECK(waited > 0); // (the camel's plan has pieces that merge only by waiting)
+}
+
 TEST_CASE("merging: never breaks a plan of the planner", "[upper][merge]")
 {
   auto check_merged = [](const SLB::Interlocked_pair_2<K>& pair) {

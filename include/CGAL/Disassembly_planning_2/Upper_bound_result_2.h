@@ -159,7 +159,7 @@ struct Upper_bound_2
   /// Path peeling ended at `Upper_bound_options::path_seconds` in the `paths` plan made (kept
   /// or not); without that end it might have made more pieces.
   bool path_stopped = false;
-  std::size_t merges = 0;                      ///< pieces merged into an earlier adjacent one (`merge_pieces_2()`)
+  std::size_t merges = 0;                      ///< pieces merged into an adjacent one (`merge_pieces_2()`)
   std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
   Plan_verdict verification;                   ///< of `plan` (not run when the options say so)
   /// Wall-clock seconds of the stages.

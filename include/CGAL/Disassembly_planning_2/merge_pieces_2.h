@@ -4,18 +4,23 @@
 #ifndef CGAL_DISASSEMBLY_PLANNING_2_MERGE_PIECES_2_H
 #define CGAL_DISASSEMBLY_PLANNING_2_MERGE_PIECES_2_H
 
+#include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 
 #include <CGAL/Bbox_2.h>
 #include <CGAL/Cartesian_converter.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <limits>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -42,6 +47,45 @@ bool share_a_segment(const Convex<K>& a, const Convex<K>& b)
   return false;
 }
 
+// The strip a convex polygon sweeps along v (between its support lines parallel to v), as an
+// interval filter: `misses(box)` is true only if the box lies certainly outside the strip, so
+// nothing in it meets the sweep (long diagonal sweeps have boxes that overlap almost everything).
+template <class K>
+class Sweep_strip
+{
+  typedef CGAL::Interval_nt<false> I;
+
+public:
+  Sweep_strip(const Convex<K>& part, const typename K::Vector_2& v)
+    : m_vx(CGAL::to_interval(v.x())), m_vy(CGAL::to_interval(v.y()))
+  {
+    CGAL::Protect_FPU_rounding<true> upward; // Interval_nt<false> needs it
+    for(const auto& x : part) {
+      const I c = across(I(CGAL::to_interval(x.x())), I(CGAL::to_interval(x.y())));
+      m_lo = (std::min)(m_lo, c.inf());
+      m_hi = (std::max)(m_hi, c.sup());
+    }
+  }
+
+  bool misses(const CGAL::Bbox_2& b) const
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for(const double x : {b.xmin(), b.xmax()})
+      for(const double y : {b.ymin(), b.ymax()}) {
+        const I c = across(I(x), I(y));
+        lo = (std::min)(lo, c.inf());
+        hi = (std::max)(hi, c.sup());
+      }
+    return hi < m_lo || lo > m_hi;
+  }
+
+private:
+  I across(const I& x, const I& y) const { return m_vx * y - m_vy * x; } // v x (x, y)
+  I m_vx, m_vy;
+  double m_lo = std::numeric_limits<double>::infinity(), m_hi = -std::numeric_limits<double>::infinity();
+};
+
 // the connected regions of a piece's parts
 template <class K>
 std::size_t regions_of(const std::vector<CGAL::Polygon_2<K>>& parts)
@@ -64,9 +108,21 @@ public:
   typedef typename EK::Vector_2 Vector;
   typedef Convex<EK> Ring;
 
-  explicit Piece_merger(Plan_2<K>& plan) : m_plan(plan), n(plan.pieces.size()), m_made_of(n)
+  // `directions`: the straight moves two pieces may take together instead of their own
+  explicit Piece_merger(Plan_2<K>& plan, const std::vector<typename K::Vector_2>& directions = {})
+    : m_plan(plan), n(plan.pieces.size()), m_made_of(n)
   {
     for(std::size_t k = 0; k < n; ++k) m_made_of[k] = {k};
+    // each direction scaled to at least twice the box's side in x or y: out of the box
+    typedef typename K::FT FT;
+    const FT side = (CGAL::max)(plan.box.xmax() - plan.box.xmin(), plan.box.ymax() - plan.box.ymin());
+    CGAL::Cartesian_converter<K, EK> to_exact;
+    for(const auto& d : directions) {
+      const FT m = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
+      if(m == 0) continue;
+      const typename K::Vector_2 v = d * (FT(2) * side / m);
+      m_straight.push_back({{v}, {to_exact(v)}});
+    }
   }
 
   // each piece's moves, consecutive and in the pieces' order; false if they are not
@@ -74,6 +130,7 @@ public:
   {
     CGAL::Cartesian_converter<K, EK> to_exact;
     m_moves.assign(n, {});
+    m_kmoves.assign(n, {});
     m_index.assign(n, n);
     for(std::size_t k = 0; k < n; ++k) {
       if(m_plan.pieces[k].id >= n) return false;
@@ -84,6 +141,7 @@ public:
       if(m.piece >= n || m_index[m.piece] == n || m_index[m.piece] < last) return false;
       last = m_index[m.piece];
       m_moves[last].push_back(to_exact(m.translation));
+      m_kmoves[last].push_back(m.translation);
     }
     return true;
   }
@@ -103,28 +161,53 @@ public:
       }
     const CGAL::Polygon_2<EK> ea = converted(m_plan.atomic);
     for(auto& t : odd_depth_triangles<EK>({Ring(ea.vertices_begin(), ea.vertices_end())})) m_a_triangles.add(std::move(t));
-    m_regions.resize(n);
-    for(std::size_t k = 0; k < n; ++k) m_regions[k] = regions_of(m_plan.pieces[k].parts);
     m_gone.assign(n, false);
     m_total.assign(n, CGAL::NULL_VECTOR);
     for(std::size_t k = 0; k < n; ++k)
       for(const Vector& v : m_moves[k]) m_total[k] = m_total[k] + v;
+    for(std::size_t k = 0; k < n; ++k) m_own_parts.push_back(m_parts[k].size());
+    m_meets_a.assign(n, std::vector<signed char>(m_straight.size(), -1));
+    m_blocker.assign(n, std::vector<std::size_t>(m_straight.size(), n));
+    m_root.resize(n);
+    m_owner.resize(n);
+    for(std::size_t k = 0; k < n; ++k) {
+      m_root[k] = k;
+      m_owner[k].assign(m_parts[k].size(), k);
+    }
+    m_ways.assign(n, Swept_way());
+    m_version.assign(n, 0);
   }
 
-  // greedy, in plan order: every later piece that touches p and can follow it merges into it;
-  // false if `deadline` ended it (before a piece p: the merges made stand)
-  bool merge_all(std::size_t* regions_fewer, std::chrono::steady_clock::time_point deadline)
+  // greedy, in plan order: every later piece q that touches p and can follow it merges into
+  // it; failing that, p and q merge if together they can leave at p's time by q's moves or by
+  // one of the straight moves (p then takes that way), or at q's time, p waiting at rest (p
+  // then merges into q). False if `deadline` ended it (the merges made stand).
+  bool merge_all(std::chrono::steady_clock::time_point deadline)
   {
+    auto late = [&] { return deadline != (std::chrono::steady_clock::time_point::max)() && std::chrono::steady_clock::now() >= deadline; };
     for(std::size_t p = 0; p < n; ++p) {
       if(m_gone[p]) continue;
-      if(deadline != (std::chrono::steady_clock::time_point::max)() && std::chrono::steady_clock::now() >= deadline) return false;
+      if(late()) return false;
       for(bool grew = true; grew;) {
         grew = false;
-        for(std::size_t q = p + 1; q < n; ++q) {
-          if(m_gone[q] || !CGAL::do_overlap(m_piece_box[p], m_piece_box[q])) continue;
-          if(!touch(p, q) || !can_follow(p, q)) continue;
-          merge(p, q, regions_fewer);
-          grew = true;
+        for(std::size_t q = p + 1; q < n && !m_gone[p]; ++q) {
+          if(m_gone[q] || !CGAL::do_overlap(m_piece_box[p], m_piece_box[q]) || !touch(p, q)) continue;
+          if(can_follow(p, q)) {
+            merge(p, q);
+            grew = true;
+            continue;
+          }
+          // (a pair that found no new way is not tried again until p or q changes)
+          auto tried = m_tried.find({p, q});
+          if(tried != m_tried.end() && tried->second == std::make_pair(m_version[p], m_version[q])) continue;
+          if(leave_together(p, q, late)) {
+            merge(p, q);
+            grew = true;
+          } else if(wait_for(p, q, late)) {
+            merge(q, p); // (p is gone: on to the next one)
+          } else if(!late()) {
+            m_tried[{p, q}] = {m_version[p], m_version[q]};
+          }
         }
       }
     }
@@ -143,24 +226,214 @@ public:
       pieces.push_back({pieces.size(), std::move(m_plan.pieces[k].parts)});
       out_made_of.push_back(m_made_of[k]);
     }
-    std::vector<Move_2<K>> kept;
-    for(const auto& m : m_plan.moves)
-      if(!m_gone[m_index[m.piece]]) kept.push_back({new_id[m_index[m.piece]], m.translation});
+    std::vector<Move_2<K>> kept; // (the moves were grouped by piece, in the pieces' order)
+    for(std::size_t k = 0; k < n; ++k)
+      if(!m_gone[k])
+        for(const auto& v : m_kmoves[k]) kept.push_back({new_id[k], v});
     m_plan.pieces = std::move(pieces);
     m_plan.moves = std::move(kept);
     return out_made_of;
+  }
+
+  std::size_t merges() const { return m_merges; }
+
+  // how many connected regions of material the merges joined (before result())
+  std::size_t regions_joined() const
+  {
+    std::size_t fewer = 0;
+    for(std::size_t k = 0; k < n; ++k) {
+      if(m_gone[k] || m_made_of[k].size() < 2) continue;
+      std::size_t apart = 0;
+      for(std::size_t x : m_made_of[k]) {
+        const auto& parts = m_plan.pieces[x].parts;
+        apart += regions_of(std::vector<CGAL::Polygon_2<K>>(parts.begin(), parts.begin() + static_cast<std::ptrdiff_t>(m_own_parts[x])));
+      }
+      fewer += apart - regions_of(m_plan.pieces[k].parts);
+    }
+    return fewer;
   }
 
   // each piece made of itself (the plan left as it is)
   const std::vector<std::vector<std::size_t>>& unmerged() const { return m_made_of; }
 
 private:
+  // moves in the input kernel and exactly
+  struct Way
+  {
+    std::vector<typename K::Vector_2> moves;
+    std::vector<Vector> exact;
+  };
+
   // may q make p's moves at p's time (and end beyond a side of the box with p)?
   bool can_follow(std::size_t p, std::size_t q) const
   {
+    return sweeps_free(q, m_moves[p], p, q) && ends_beyond_the_same_side(p, q, m_total[p]);
+  }
+
+  // may p and q leave together at p's time by a straight move or q's moves? If so, p takes it.
+  template <class Late>
+  bool leave_together(std::size_t p, std::size_t q, const Late& late)
+  {
+    if(m_straight.empty()) return false;
+    const std::size_t w = straight_way(p, q, late);
+    if(w < m_straight.size()) {
+      take_way(p, m_straight[w].moves, m_straight[w].exact, m_straight[w].exact[0]);
+      return true;
+    }
+    if(late() || !short_way(p, q) || !sweeps_free(p, m_moves[q], p, q) || !sweeps_free(q, m_moves[q], p, q) ||
+       !ends_beyond_the_same_side(p, q, m_total[q]))
+      return false;
+    take_way(p, std::vector<typename K::Vector_2>(m_kmoves[q]), std::vector<Vector>(m_moves[q]), m_total[q]);
+    return true;
+  }
+
+  // is q's way short enough to try for p's parts (at most `max_way_sweeps` sweeps)?
+  bool short_way(std::size_t p, std::size_t q) const
+  {
+    return static_cast<double>(m_parts[p].size()) * static_cast<double>(m_moves[q].size()) <= static_cast<double>(max_way_sweeps);
+  }
+  static constexpr std::size_t max_way_sweeps = 1000;
+
+  // may p stay at rest until q's time (the pieces leaving between them miss it) and leave with
+  // q then, by a straight move or q's moves? If so, q takes that way.
+  template <class Late>
+  bool wait_for(std::size_t p, std::size_t q, const Late& late)
+  {
+    if(m_straight.empty()) return false;
+    const std::size_t w = straight_way(q, p, late);
+    const bool own = w == m_straight.size();
+    if(own && (late() || !short_way(p, q) || !sweeps_free(p, m_moves[q], q, p) || !ends_beyond_the_same_side(p, q, m_total[q]))) return false;
+    for(std::size_t r = p + 1; r < q; ++r) {
+      if(m_gone[r] || !CGAL::do_overlap(way_of(r, false).box, m_piece_box[p])) continue;
+      for(const auto& [swept, b] : way_of(r, true).sweeps)
+        for(std::size_t j = 0; j < m_parts[p].size(); ++j)
+          if(CGAL::do_overlap(b, m_boxes[p][j]) && !interiors_disjoint<EK>(swept, m_parts[p][j])) return false;
+    }
+    if(!own) take_way(q, m_straight[w].moves, m_straight[w].exact, m_straight[w].exact[0]);
+    return true;
+  }
+
+  // the first straight way by which `first` and `second` may leave together at `first`'s time
+  // (m_straight.size() if none)
+  template <class Late>
+  std::size_t straight_way(std::size_t first, std::size_t second, const Late& late)
+  {
+    for(std::size_t w = 0; w < m_straight.size(); ++w) {
+      if(late()) break;
+      if(straight_free(first, first, second, w) && straight_free(second, first, second, w) && ends_beyond_the_same_side(first, second, m_straight[w].exact[0]))
+        return w;
+    }
+    return m_straight.size();
+  }
+
+  void take_way(std::size_t k, std::vector<typename K::Vector_2> moves, std::vector<Vector> exact, const Vector& total)
+  {
+    m_kmoves[k] = std::move(moves);
+    m_moves[k] = std::move(exact);
+    m_total[k] = total;
+    m_ways[k].boxed = m_ways[k].swept = false;
+    ++m_version[k];
+  }
+
+  // the box of piece r's sweeps along its moves, from its parts' exact extremes, and, if
+  // `sweeps`, the sweeps with their boxes (made when asked, again once r's parts or moves changed)
+  struct Swept_way
+  {
+    bool boxed = false, swept = false;
+    CGAL::Bbox_2 box;
+    std::vector<std::pair<Ring, CGAL::Bbox_2>> sweeps;
+  };
+  const Swept_way& way_of(std::size_t r, bool sweeps)
+  {
+    typedef typename EK::FT EFT;
+    typedef typename EK::Point_2 EPoint;
+    Swept_way& w = m_ways[r];
+    if(!w.boxed) {
+      w = Swept_way();
+      w.boxed = true;
+      const EPoint& v0 = m_parts[r].front().front();
+      EFT x0 = v0.x(), x1 = v0.x(), y0 = v0.y(), y1 = v0.y();
+      for(const Ring& part : m_parts[r])
+        for(const EPoint& x : part) {
+          x0 = (CGAL::min)(x0, x.x()), x1 = (CGAL::max)(x1, x.x());
+          y0 = (CGAL::min)(y0, x.y()), y1 = (CGAL::max)(y1, x.y());
+        }
+      EFT lx = 0, hx = 0, ly = 0, hy = 0; // the extremes of the offsets along the way
+      Vector offset = CGAL::NULL_VECTOR;
+      for(const Vector& v : m_moves[r]) {
+        offset = offset + v;
+        lx = (CGAL::min)(lx, offset.x()), hx = (CGAL::max)(hx, offset.x());
+        ly = (CGAL::min)(ly, offset.y()), hy = (CGAL::max)(hy, offset.y());
+      }
+      w.box = EPoint(x0 + lx, y0 + ly).bbox() + EPoint(x1 + hx, y1 + hy).bbox();
+    }
+    if(sweeps && !w.swept) {
+      w.swept = true;
+      Vector offset = CGAL::NULL_VECTOR;
+      for(const Vector& v : m_moves[r]) {
+        for(const Ring& part : m_parts[r]) {
+          Ring at = part;
+          for(auto& x : at) x = x + offset;
+          Ring swept = swept_hull<EK>(at, v);
+          const CGAL::Bbox_2 b = bbox_of<EK>(swept);
+          w.sweeps.emplace_back(std::move(swept), b);
+        }
+        offset = offset + v;
+      }
+    }
+    return w;
+  }
+
+  // do the sweeps along the straight way w of the pieces merged into k miss A and every piece
+  // present at p's time other than p and q?
+  bool straight_free(std::size_t k, std::size_t p, std::size_t q, std::size_t w)
+  {
+    for(std::size_t x : m_made_of[k])
+      if(meets_a(x, w)) return false;
+    // (each piece of the input remembers the last piece of the input its sweep met: often
+    // still present)
+    auto present = [&](std::size_t r) { return r != n && m_root[r] > p && m_root[r] != q; };
+    for(std::size_t x : m_made_of[k])
+      if(present(m_blocker[x][w])) return false;
+    for(std::size_t x : m_made_of[k])
+      for(std::size_t i = 0; i < m_own_parts[x]; ++i) {
+        const Ring sweep = swept_hull<EK>(m_parts[x][i], m_straight[w].exact[0]);
+        const CGAL::Bbox_2 b = bbox_of<EK>(sweep);
+        const Sweep_strip<EK> strip(m_parts[x][i], m_straight[w].exact[0]);
+        for(std::size_t r = p + 1; r < n; ++r) {
+          if(r == q || m_gone[r] || !CGAL::do_overlap(b, m_piece_box[r]) || strip.misses(m_piece_box[r])) continue;
+          for(std::size_t j = 0; j < m_parts[r].size(); ++j)
+            if(CGAL::do_overlap(b, m_boxes[r][j]) && !strip.misses(m_boxes[r][j]) && !interiors_disjoint<EK>(sweep, m_parts[r][j])) {
+              m_blocker[x][w] = m_owner[r][j];
+              return false;
+            }
+        }
+      }
+    return true;
+  }
+
+  // does the sweep of piece x of the input along the straight way w, from where x lies, meet A?
+  // (decided once)
+  bool meets_a(std::size_t x, std::size_t w)
+  {
+    signed char& s = m_meets_a[x][w];
+    if(s < 0) {
+      s = 0;
+      for(std::size_t i = 0; i < m_own_parts[x] && s == 0; ++i) {
+        const Sweep_strip<EK> strip(m_parts[x][i], m_straight[w].exact[0]);
+        if(m_a_triangles.meets(swept_hull<EK>(m_parts[x][i], m_straight[w].exact[0]), [&](const CGAL::Bbox_2& b) { return strip.misses(b); })) s = 1;
+      }
+    }
+    return s == 1;
+  }
+
+  // do the sweeps of piece k's parts along `moves` miss A and every piece present at p's time
+  // other than p and q?
+  bool sweeps_free(std::size_t k, const std::vector<Vector>& moves, std::size_t p, std::size_t q) const
+  {
     Vector offset = CGAL::NULL_VECTOR;
-    for(const Vector& v : m_moves[p]) {
-      for(const Ring& part : m_parts[q]) {
+    for(const Vector& v : moves) {
+      for(const Ring& part : m_parts[k]) {
         Ring at = part;
         for(auto& x : at) x = x + offset;
         const Ring sweep = swept_hull<EK>(at, v);
@@ -174,10 +447,10 @@ private:
       }
       offset = offset + v;
     }
-    return ends_beyond_the_same_side(p, q, offset);
+    return true;
   }
 
-  // do p, after all its moves, and q, moved by `offset`, lie beyond one same side of the box?
+  // do p and q, moved by `offset`, lie beyond one same side of the box?
   bool ends_beyond_the_same_side(std::size_t p, std::size_t q, const Vector& offset) const
   {
     CGAL::Cartesian_converter<K, EK> to_exact;
@@ -186,7 +459,7 @@ private:
     for(std::size_t k : {p, q})
       for(const Ring& part : m_parts[k])
         for(const auto& x : part) {
-          const auto y = x + (k == q ? offset : CGAL::NULL_VECTOR) + (k == p ? m_total[p] : CGAL::NULL_VECTOR);
+          const auto y = x + offset;
           sides[0] = sides[0] && y.x() <= box.xmin();
           sides[1] = sides[1] && y.x() >= box.xmax();
           sides[2] = sides[2] && y.y() <= box.ymin();
@@ -204,35 +477,47 @@ private:
     return false;
   }
 
-  void merge(std::size_t p, std::size_t q, std::size_t* regions_fewer)
+  // q into p (q's parts stay in m_plan too, its own first: for regions_joined())
+  void merge(std::size_t p, std::size_t q)
   {
-    std::vector<CGAL::Polygon_2<K>> both = m_plan.pieces[p].parts;
-    both.insert(both.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
-    const std::size_t together = regions_of(both);
-    if(regions_fewer) *regions_fewer += m_regions[p] + m_regions[q] - together;
-    m_plan.pieces[p].parts = std::move(both);
+    auto& parts = m_plan.pieces[p].parts;
+    parts.insert(parts.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
     for(std::size_t j = 0; j < m_parts[q].size(); ++j) {
       m_parts[p].push_back(m_parts[q][j]);
       m_boxes[p].push_back(m_boxes[q][j]);
+      m_owner[p].push_back(m_owner[q][j]);
     }
     m_piece_box[p] += m_piece_box[q];
-    m_regions[p] = together;
+    m_ways[p].boxed = m_ways[p].swept = false;
+    ++m_version[p];
+    for(std::size_t x : m_made_of[q]) m_root[x] = p;
     m_made_of[p].insert(m_made_of[p].end(), m_made_of[q].begin(), m_made_of[q].end());
     m_gone[q] = true;
+    ++m_merges;
   }
 
   Plan_2<K>& m_plan;
   const std::size_t n;
   std::vector<std::vector<std::size_t>> m_made_of;
   std::vector<std::vector<Vector>> m_moves;  // per piece
+  std::vector<std::vector<typename K::Vector_2>> m_kmoves; // the same in the input kernel
+  std::vector<Way> m_straight;               // the straight moves out of the box
   std::vector<std::size_t> m_index;          // piece id -> position
   std::vector<std::vector<Ring>> m_parts;    // per piece, in the exact kernel
   std::vector<std::vector<CGAL::Bbox_2>> m_boxes;
   std::vector<CGAL::Bbox_2> m_piece_box;
   Boxed<EK> m_a_triangles;
-  std::vector<std::size_t> m_regions;        // connected regions per piece
   std::vector<bool> m_gone;                  // merged into an earlier piece
+  std::size_t m_merges = 0;
   std::vector<Vector> m_total;               // the sum of each piece's moves
+  std::vector<std::size_t> m_own_parts;      // per piece of the input: its parts, the first of m_parts
+  std::vector<std::vector<std::size_t>> m_blocker; // per piece of the input and straight way: the last piece of the input its sweep met (n: none)
+  std::vector<std::size_t> m_root;           // per piece of the input: the piece it is merged into (or itself)
+  std::vector<std::vector<std::size_t>> m_owner; // per piece and part: the piece of the input it came from
+  std::vector<std::vector<signed char>> m_meets_a; // per piece of the input and straight way: meets_a(), -1 unknown
+  std::vector<Swept_way> m_ways;             // per piece
+  std::vector<std::size_t> m_version;        // per piece: how often its parts or moves changed
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t>> m_tried; // pairs without a new way, at their versions
 };
 
 } // namespace internal
@@ -244,22 +529,37 @@ touches along a boundary of positive length (their union has fewer connected reg
 two) when Q can make P's moves with P, at P's time: the sweeps of Q's parts along P's moves miss
 A and every piece still present then (the later ones, at their places). That is what the
 verifier checks for the merged piece; the other pieces only lose an obstacle (Q leaves earlier).
-Greedy, in plan order. Requires each piece's moves to be consecutive in the plan, in the order
-of the pieces (as the planners make them); otherwise nothing is merged. Returns, per piece of
-the merged plan, the pieces of the input it is made of (the first one giving its moves); adds
-to `regions_fewer`, if given, how many connected regions of material the merges joined. No
-piece is merged into after `deadline` (the merges made by then stand, each valid on its own;
-`*stopped`, if given, is set).
+When Q cannot, P and Q still merge if together they can leave by a new way: at P's time by one
+straight move along one of `directions` (scaled to leave the box) or by Q's moves (the sweeps of
+both pieces' parts miss A and every piece still present, and both end beyond the same box side;
+the pieces between P and Q only lose an obstacle); or at Q's time, P waiting at rest, if no
+piece that moves between P's and Q's times sweeps through P. None of the other pieces moves
+differently. Q's moves are tried only when P's parts times Q's moves make at most 1,000 sweeps.
+Without `directions` (the default) only the first kind of merge is made. Greedy, in plan order,
+in passes until one merges nothing. Requires each piece's moves to be consecutive in the plan, in
+the order of the pieces (as the planners make them); otherwise nothing is merged. Returns, per
+piece of the merged plan, the pieces of the input it is made of (the first one: its place in
+the order, and its moves unless it took a new way); adds to `regions_fewer`, if given, how many connected regions of
+material the merges joined. No piece is merged into after `deadline` (the merges made by then
+stand, each valid on its own; `*stopped`, if given, is set).
 */
 template <class K>
 std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr,
                                                      std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
-                                                     bool* stopped = nullptr)
+                                                     bool* stopped = nullptr, const std::vector<typename K::Vector_2>& directions = {})
 {
-  internal::Piece_merger<K> merger(plan);
+  internal::Piece_merger<K> merger(plan, directions);
   if(!merger.read_moves()) return merger.unmerged();
   merger.set_up();
-  if(!merger.merge_all(regions_fewer, deadline) && stopped) *stopped = true;
+  for(;;) { // passes until one merges nothing
+    const std::size_t before = merger.merges();
+    if(!merger.merge_all(deadline)) {
+      if(stopped) *stopped = true;
+      break;
+    }
+    if(merger.merges() == before) break;
+  }
+  if(regions_fewer) *regions_fewer += merger.regions_joined();
   return merger.result();
 }
 
@@ -275,7 +575,11 @@ void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options)
   std::vector<bool> merged_away(out.plan.pieces.size(), false);
   std::size_t fewer = 0;
   bool stopped = false;
-  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped);
+  // (new ways: the 16 fixed directions of default_peel_directions(), its first ones; those
+  // from A's edges made merging up to ten times slower for one merge more, on gecko and canada)
+  std::vector<typename K::Vector_2> directions = default_peel_directions(out.plan.atomic);
+  directions.resize((std::min)(directions.size(), std::size_t(16)));
+  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped, directions);
   out.truncated = out.truncated || stopped;
   for(const auto& m : made_of)
     for(std::size_t k = 1; k < m.size(); ++k) {

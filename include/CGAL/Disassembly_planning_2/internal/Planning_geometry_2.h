@@ -172,13 +172,19 @@ public:
     m_polygons.push_back(std::move(p));
   }
 
-  /// Does the interior of `q` meet the interior of one of the polygons?
-  bool meets(const Convex<K>& q) const
+  /// Does the interior of `q` meet the interior of one of the polygons? `misses(box)`: true
+  /// only if `q` certainly misses a polygon in that box (a filter before the exact test).
+  template <class Misses>
+  bool meets(const Convex<K>& q, const Misses& misses) const
   {
     const CGAL::Bbox_2 b = bbox_of<K>(q);
     for(std::size_t i = 0; i < m_polygons.size(); ++i)
-      if(CGAL::do_overlap(b, m_boxes[i]) && !interiors_disjoint<K>(m_polygons[i], q)) return true;
+      if(CGAL::do_overlap(b, m_boxes[i]) && !misses(m_boxes[i]) && !interiors_disjoint<K>(m_polygons[i], q)) return true;
     return false;
+  }
+  bool meets(const Convex<K>& q) const
+  {
+    return meets(q, [](const CGAL::Bbox_2&) { return false; });
   }
 
 private:
