@@ -1227,6 +1227,7 @@ TEST_CASE("merging with new ways: valid, fewer pieces, on the leaves and the bun
     o.grouping = g;
     o.verify = false;
     o.max_merge_pieces = 0;
+    o.path_seconds = 1e10; // (no limit: the same plan on any machine)
     return DP::upper_bound_2(pair, o).plan;
   };
   std::size_t before = 0, own = 0, with_ways = 0, later_ways = 0, straight_ways = 0, waited = 0;
