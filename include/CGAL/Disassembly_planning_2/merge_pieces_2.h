@@ -113,14 +113,10 @@ public:
     : m_plan(plan), n(plan.pieces.size()), m_made_of(n)
   {
     for(std::size_t k = 0; k < n; ++k) m_made_of[k] = {k};
-    // each direction scaled to at least twice the box's side in x or y: out of the box
-    typedef typename K::FT FT;
-    const FT side = (CGAL::max)(plan.box.xmax() - plan.box.xmin(), plan.box.ymax() - plan.box.ymin());
     CGAL::Cartesian_converter<K, EK> to_exact;
     for(const auto& d : directions) {
-      const FT m = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
-      if(m == 0) continue;
-      const typename K::Vector_2 v = d * (FT(2) * side / m);
+      if(d == CGAL::NULL_VECTOR) continue;
+      const typename K::Vector_2 v = out_of_box<K>(d, plan.box);
       m_straight.push_back({{v}, {to_exact(v)}});
     }
   }

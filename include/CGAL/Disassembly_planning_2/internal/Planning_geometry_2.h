@@ -14,6 +14,7 @@
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Filtered_kernel.h>
+#include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/Simple_cartesian.h>
@@ -77,6 +78,16 @@ template <class K>
 CGAL::Bbox_2 bbox_of(const Convex<K>& p)
 {
   return CGAL::bbox_2(p.begin(), p.end());
+}
+
+/// The nonzero direction `d` scaled to twice the side of `box` (its larger extent) in x or y,
+/// whichever is larger: a translation that takes anything inside the box out of it.
+template <class K>
+typename K::Vector_2 out_of_box(const typename K::Vector_2& d, const CGAL::Iso_rectangle_2<K>& box)
+{
+  typedef typename K::FT FT;
+  const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+  return d * (FT(2) * side / (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y())));
 }
 
 /// The region swept by the convex polygon `r` translated by `v`: the convex hull of `r` and

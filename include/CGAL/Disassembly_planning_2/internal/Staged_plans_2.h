@@ -53,16 +53,13 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
 {
   typedef typename K::FT FT;
   typedef typename K::Vector_2 Vector;
-  const auto& box = out.plan.box;
-  const FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
   std::vector<Vector> ds, long_ds;
   std::vector<CGAL::Polygon_set_2<K>> shadows;
   for(const Vector& d : directions) {
-    const FT m = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
-    if(m == 0) continue;
+    if(d == CGAL::NULL_VECTOR) continue;
     check_deadline(deadline, "peeling (the shadows)");
     ds.push_back(d);
-    long_ds.push_back(d * (FT(2) * side / m)); // at least twice the side in x or y: out of the box
+    long_ds.push_back(out_of_box<K>(d, out.plan.box));
     shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
   }
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
