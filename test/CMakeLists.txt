@@ -220,7 +220,7 @@ divsep_cli_test(upper_bound_peel 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-
   "-DEXPECT_FILES=${OUT}/peel.json" -- upper-bound ${DIVSEP_DATA_DIR}/dumbbell.wkt --grouping peel --json ${OUT}/peel.json)
 divsep_cli_test(verify_peeled 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/dumbbell.wkt ${OUT}/peel.json)
 set_tests_properties(cli_verify_peeled PROPERTIES DEPENDS cli_upper_bound_peel)
-divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-9]+ .in [0-9]+ peels.* path peeling [0-9]+, grid components [0-9]+.*grouping: paths .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
+divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-9]+ .in [0-9]+ peels.* path peeling [0-9]+, cell escapes [0-9]+, grid components [0-9]+.*grouping: paths .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
   "-DEXPECT_FILES=${OUT}/paths.json" -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --json ${OUT}/paths.json)
 divsep_cli_test(verify_paths 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/mammoth.wkt ${OUT}/paths.json)
 set_tests_properties(cli_verify_paths PROPERTIES DEPENDS cli_upper_bound_paths)
@@ -229,6 +229,10 @@ foreach(shape chile kangaroo)
   divsep_cli_test(upper_bound_paths_${shape} 0 "-DSTDOUT_MATCH=path peeling [1-9][0-9]*, .*grouping: paths .*verified: yes"
     -- upper-bound ${DIVSEP_DATA_DIR}/real/${shape}.wkt --grouping paths)
 endforeach()
+# the snail's spiral corridor: convex cells, halved, leave along it (fewer than 1000 pieces; 5,475
+# without paths)
+divsep_cli_test(upper_bound_cells_snail 0 "-DSTDOUT_MATCH=cell escapes [1-9][0-9]*, .*grouping: paths .*upper bound: [0-9][0-9]?[0-9]? pieces.*verified: yes"
+  -- upper-bound ${DIVSEP_DATA_DIR}/real/snail.wkt --grouping paths)
 divsep_cli_test(upper_bound_path_seconds_zero 0 "-DSTDOUT_MATCH=grouping: peel .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+.; path peeling ended at --path-seconds"
   -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --path-seconds 0)
 divsep_cli_test(upper_bound_bad_path_seconds 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=path-seconds -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --path-seconds -1)

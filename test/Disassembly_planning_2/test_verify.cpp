@@ -845,7 +845,7 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   CHECK(DP::is_plan_for(ub.plan, pair));
   // the plan: the peel entries, the grouped cells' entries, then one entry per grid component
   REQUIRE(ub.first_component + ub.components() == ub.plan.pieces.size());
-  CHECK(ub.first_component <= ub.peel_regions + ub.path_regions + ub.grid_groups);
+  CHECK(ub.first_component <= ub.peel_regions + ub.path_regions + ub.cell_regions + ub.grid_groups);
   std::size_t regions = 0;
   for(std::size_t c : ub.peel_region_counts) regions += c;
   CHECK(regions == ub.peel_regions);
@@ -863,8 +863,8 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   CHECK(cells == ub.grid_cells);
   if(ub.merges == 0) CHECK(ub.first_component >= ub.peels.size() + (ub.grid_rounds.empty() ? 0 : 1));
   CHECK(ub.plan.pieces.size() <= ub.pieces()); // a plan entry holds one region or more
-  CHECK(ub.pieces() == ub.peel_regions + ub.path_regions + ub.grid_groups + ub.components() - ub.merged_regions);
-  if(ub.grouping != DP::Grouping::paths) CHECK(ub.path_regions == 0);
+  CHECK(ub.pieces() == ub.peel_regions + ub.path_regions + ub.cell_regions + ub.grid_groups + ub.components() - ub.merged_regions);
+  if(ub.grouping != DP::Grouping::paths) CHECK(ub.path_regions + ub.cell_regions == 0);
   if(ub.plan.pieces.size() <= 400) {
     // the count, directly: the connected regions of every plan entry's parts
     std::size_t direct = 0;
@@ -1832,4 +1832,113 @@ TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shap
     }
   }
   CHECK(planned >= 15);
+}
+
+TEST_CASE("cell escapes: halves of convex cells, the cells' order, verified plans, the stage's end", "[upper][paths][cells]")
+{
+  // halves: convex, tiling the ring, each shorter than it (its farthest vertices cut apart)
+  auto diameter = [](const std::vector<Point>& r) {
+    FT d = 0;
+    for(const Point& p : r)
+      for(const Point& q : r) d = (CGAL::max)(d, CGAL::squared_distance(p, q));
+    return d;
+  };
+  auto area = [](const std::vector<Point>& r) { return CGAL::polygon_area_2(r.begin(), r.end(), K()); };
+  std::mt19937 rng(7);
+  std::vector<std::vector<Point>> rings{{Point(0, 0), Point(8, 0), Point(8, 1), Point(0, 1)},
+                                        {Point(0, 0), Point(1, 0), Point(1, FT(1) / 3)}};
+  for(int k = 0; k < 40; ++k) {
+    std::vector<Point> pts, hull;
+    for(int i = 0; i < 3 + k % 7; ++i) pts.push_back(Point(FT(static_cast<int>(rng() % 1000)) / 7, FT(static_cast<int>(rng() % 1000)) / 9));
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+    if(hull.size() >= 3) rings.push_back(hull);
+  }
+  for(const auto& r : rings) {
+    const auto [a, b] = DP::internal::halves<K>(r);
+    REQUIRE(a.size() >= 3);
+    REQUIRE(b.size() >= 3);
+    CHECK(CGAL::is_convex_2(a.begin(), a.end(), K()));
+    CHECK(CGAL::is_convex_2(b.begin(), b.end(), K()));
+    CHECK(area(a) > 0);
+    CHECK(area(b) > 0);
+    CHECK(area(a) + area(b) == area(r));
+    CHECK(diameter(a) < diameter(r));
+    CHECK(diameter(b) < diameter(r));
+    CGAL::Polygon_set_2<K> u;
+    u.join(CGAL::Polygon_2<K>(a.begin(), a.end()));
+    u.join(CGAL::Polygon_2<K>(b.begin(), b.end()));
+    std::vector<CGAL::Polygon_with_holes_2<K>> joined;
+    u.polygons_with_holes(std::back_inserter(joined));
+    REQUIRE(joined.size() == 1);
+    CHECK(joined[0].outer_boundary().area() == area(r)); // (their union: r itself, no gap)
+  }
+  // the stage alone on all of B, the grid plan for what stays: a plan the verifier accepts
+  auto staged = [](const SLB::Interlocked_pair_2<K>& pair, std::size_t halvings, std::chrono::steady_clock::time_point stage_end,
+                   std::vector<CGAL::Polygon_with_holes_2<K>>& left) {
+    DP::Upper_bound_2<K> out;
+    out.plan.atomic = pair.atomic();
+    out.plan.divisible = pair.divisible();
+    out.plan.box = DP::planning_box_2(pair);
+    DP::internal::cell_escape_plan<K>(pair.atomic(), {pair.divisible()}, halvings, (std::chrono::steady_clock::time_point::max)(), stage_end, out, left);
+    CHECK(out.cell_regions == out.plan.pieces.size());
+    for(const auto& piece : out.plan.pieces) {
+      REQUIRE(piece.parts.size() == 1);
+      CHECK(piece.parts[0].is_convex());
+    }
+    if(!left.empty()) {
+      DP::Upper_bound_options<K> o;
+      REQUIRE(DP::internal::grid_plan(pair.atomic(), left, o, out).empty());
+    }
+    const DP::Plan_verdict v = DP::verify_plan_2(out.plan);
+    INFO(v.problem);
+    CHECK(v.valid);
+    CHECK(DP::is_plan_for(out.plan, pair));
+    return out;
+  };
+  const auto never = (std::chrono::steady_clock::time_point::max)();
+  std::vector<CGAL::Polygon_with_holes_2<K>> left;
+  // the snail's spiral corridor: no cell of it fits the turns whole; halved, every one leaves
+  // along the corridor, the outer ones first (most ways meet cells nearer the exit)
+  const auto snail = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/real/snail.wkt");
+  const auto s = staged(snail, 4, never, left);
+  CHECK(left.empty());
+  CHECK(s.cell_regions > 20);
+  std::size_t multi = 0;
+  std::vector<std::size_t> moves(s.plan.pieces.size(), 0);
+  for(const auto& m : s.plan.moves) ++moves[m.piece];
+  for(std::size_t k : moves) multi += k > 1 ? 1 : 0;
+  CHECK(multi > 10);
+  // the paper's spiral: not halved, its chamber's cells stay for the grid plan; halved, they go
+  const auto spiral = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/spiral.wkt");
+  const auto whole = staged(spiral, 0, never, left);
+  CHECK(!left.empty());
+  const auto halved = staged(spiral, 4, never, left);
+  CHECK(left.empty());
+  CHECK(whole.cell_regions < halved.cell_regions);
+  // the stage's end passed: every cell stays, the stage says it stopped
+  const auto stopped = staged(spiral, 4, std::chrono::steady_clock::now(), left);
+  CHECK(stopped.cells_stopped);
+  CHECK(stopped.cell_regions == 0);
+  FT left_area = 0;
+  for(const auto& l : left) left_area += DP::internal::area_of(l);
+  CHECK(left_area == DP::internal::area_of(spiral.divisible()));
+  for(const char* name : {"cavity", "dumbbell", "four_notch", "mammoth"}) {
+    INFO(name);
+    staged(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt"), 4, never, left);
+  }
+  for(int n = 3; n <= 8; ++n) {
+    INFO("leaves " << n);
+    staged(SLB::Interlocked_pair_2<K>(SLB::generate_leaves_2<K>(n)), 4, never, left);
+  }
+  // in the planner: the snail's plan made of cells but for what the peels and path peeling took
+  DP::Upper_bound_options<K> o;
+  o.grouping = DP::Grouping::paths;
+  o.path_seconds = 1e10;
+  o.max_path_pieces = 0;
+  const auto planned = DP::upper_bound_2(snail, o);
+  CHECK(planned.verification.valid);
+  CHECK(planned.grouping == DP::Grouping::paths);
+  CHECK(planned.cell_regions > 20);
+  CHECK(planned.components() == 0);
+  CHECK(planned.pieces() < 200);
 }

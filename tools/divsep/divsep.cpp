@@ -563,8 +563,9 @@ int command_upper_bound(const std::vector<std::string>& args)
     "piece per connected region, greedily over a set of directions; then grouped cells for the\n"
     "rest if that makes fewer pieces); paths (peel, then path peeling: the largest region that\n"
     "follows an exact escape path of several moves leaves as one piece, greedily, for at most\n"
-    "--path-seconds); the grid plan takes what is left; best (the default) keeps the plan with\n"
-    "the fewest pieces.\n"
+    "--path-seconds; then cell escapes: convex cells of what is left, halved until each has a\n"
+    "way out among A, leave one after another, for at most --path-seconds more); the grid plan\n"
+    "takes what is left; best (the default) keeps the plan with the fewest pieces.\n"
     "The plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
@@ -573,7 +574,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("decomposition-svg", po::value<std::string>(), "write a figure of the convex polygons and transit squares (Fig. 7-8)")
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
     ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid) | best (none, paper, peel and paths; fewest pieces)")
-    ("path-seconds", po::value<double>()->default_value(10), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces (the plan then depends on the machine's speed; 0: no path peeling)")
+    ("path-seconds", po::value<double>()->default_value(10), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces, and so do the cell escapes after it (the plan then depends on the machine's speed; 0: neither)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
     ("time-limit", po::value<double>(), "seconds for the whole run, verification included; with --grouping best the other groupings get half of what the plan without grouping leaves; nothing verified in time: exit 4")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)")
@@ -633,7 +634,7 @@ int command_upper_bound(const std::vector<std::string>& args)
       std::cout << " " << point_text(CGAL::ORIGIN + r.peels[k]) << " x" << r.peel_region_counts[k];
     std::cout << "),";
   }
-  if(r.grouping == DP::Grouping::paths) std::cout << " path peeling " << r.path_regions << ",";
+  if(r.grouping == DP::Grouping::paths) std::cout << " path peeling " << r.path_regions << ", cell escapes " << r.cell_regions << ",";
   if(r.cell_width != 0) {
     std::cout << " grouped cells " << r.grid_groups << " (" << r.grid_cells << " cells in " << r.grid_rounds.size() << " rounds: ";
     const char* names[4] = {"+x", "+y", "-x", "-y"};
@@ -656,12 +657,13 @@ int command_upper_bound(const std::vector<std::string>& args)
     std::cout << ")";
   }
   if(r.path_stopped) std::cout << "; path peeling ended at --path-seconds";
+  if(r.cells_stopped) std::cout << "; cell escapes ended at --path-seconds";
   for(DP::Grouping g : r.skipped) std::cout << "; " << DP::to_string(g) << " not tried or not finished (--time-limit)";
   if(r.truncated) std::cout << "; rounds of grouped cells or merges ended early (--time-limit)";
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.timings.total << " s)\n"
-            << "seconds: peeling " << s.peeling << ", path peeling " << s.path_peeling << ", grouping " << s.grouping << ", merging " << s.merging << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
+            << "seconds: peeling " << s.peeling << ", path peeling " << s.path_peeling << ", cell escapes " << s.cell_escapes << ", grouping " << s.grouping << ", merging " << s.merging << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
             << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
   const std::string name = std::filesystem::path(input).stem().string();
   if(vm.count("json")) {

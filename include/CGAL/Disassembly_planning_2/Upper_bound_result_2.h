@@ -49,8 +49,10 @@ grid component), `paper` (the paper's Algorithm 2: grouped whole cells of the pa
 `grid_grouping_2()` with `Grid_grouping_rule::paper`, Algorithm 1 for what is left), `peel`
 (directional peeling first, then grouped grid cells with multi-step paths for what is left, then
 Algorithm 1), `paths` (directional peeling, then path peeling (\ref secDPPathPeeling): big pieces
-along escape paths of several moves, for at most `Upper_bound_options::path_seconds`, then as
-`peel` for what is left; the `peel` plan is made too, from the same peels, and the one with fewer
+along escape paths of several moves, for at most `Upper_bound_options::path_seconds`, then cell
+escapes (\ref secDPCellEscapes): the convex cells of what is left, halved until each has a way out
+among A, one after another along those ways, for at most as long again, then as `peel` for what
+is left; the `peel` plan is made too, from the same peels, and the one with fewer
 pieces kept, `peel` on a tie), `best` (`none`, `paper`, `peel` and `paths`, the plan with the
 fewest pieces).
 */
@@ -91,6 +93,9 @@ struct Upper_bound_options
   /// `peel`. Where it ends, the plan depends on the machine's speed. 1e9 or more: no end but
   /// `max_path_pieces` and `deadline`.
   double path_seconds = 10;
+  /// With `Grouping::paths`: a convex cell without a way out among A is halved at most this many
+  /// times in the cell escapes (\ref secDPCellEscapes); what has no way out then goes to the grid plan.
+  std::size_t max_halvings = 4;
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
   /*!
   The end of the whole computation, verification included. Every stage looks at the clock: the
@@ -145,6 +150,7 @@ struct Upper_bound_2
   std::vector<std::size_t> peel_region_counts; ///< per peel: its connected regions (pieces)
   std::size_t peel_regions = 0;                ///< pieces made by peeling (connected regions)
   std::size_t path_regions = 0;                ///< pieces made by path peeling (`Grouping::paths`), each one connected region
+  std::size_t cell_regions = 0;                ///< pieces made by cell escapes (`Grouping::paths`), each one convex polygon
   typename K::FT cell_width = 0;               ///< the width of the grouped grid cells (0: no grid grouping)
   std::vector<Grid_round_2> grid_rounds;       ///< the rounds of `grid_grouping_2()` kept
   std::size_t grid_groups = 0;                 ///< pieces made of grouped grid cells
@@ -159,6 +165,9 @@ struct Upper_bound_2
   /// Path peeling ended at `Upper_bound_options::path_seconds` in the `paths` plan made (kept
   /// or not); without that end it might have made more pieces.
   bool path_stopped = false;
+  /// Cell escapes ended at `Upper_bound_options::path_seconds` in the `paths` plan made (kept or
+  /// not), the cells not tried left to the grid plan.
+  bool cells_stopped = false;
   std::size_t merges = 0;                      ///< pieces merged into an adjacent one (`merge_pieces_2()`)
   std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
   Plan_verdict verification;                   ///< of `plan` (not run when the options say so)
@@ -167,6 +176,7 @@ struct Upper_bound_2
   {
     double peeling = 0;         ///< directional peeling
     double path_peeling = 0;    ///< path peeling (`Grouping::paths`)
+    double cell_escapes = 0;    ///< cell escapes (`Grouping::paths`)
     double grouping = 0;        ///< grouped grid cells
     double merging = 0;         ///< `merge_pieces_2()`
     double decomposition = 0;   ///< `convex_decomposition_2()`
@@ -189,7 +199,7 @@ struct Upper_bound_2
   /// the grid components (pieces of the plan from `first_component` on)
   std::size_t components() const { return component_cell.size(); }
   /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
-  std::size_t pieces() const { return peel_regions + path_regions + grid_groups + components() - merged_regions; }
+  std::size_t pieces() const { return peel_regions + path_regions + cell_regions + grid_groups + components() - merged_regions; }
   std::size_t moves() const { return plan.moves.size(); } ///< the moves of the plan
 };
 

@@ -129,7 +129,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   }
   std::optional<internal::Peeled_2<K>> peeled; // shared by `peel` and `paths`
   double seconds = 0; // of every plan made or tried, the peels counted once
-  bool path_stopped = false;
+  bool path_stopped = false, cells_stopped = false;
   // (`paths` makes the `peel` plan too, see `Grouping`; the paper's single grid is no coarser
   // than the grid of the plan without grouping)
   for(Grouping g : {Grouping::paper, Grouping::peel, Grouping::paths})
@@ -153,6 +153,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
         continue;
       }
       path_stopped = path_stopped || plan.path_stopped;
+      cells_stopped = cells_stopped || plan.cells_stopped;
       if(!problem.empty()) {
         if(needed && have_none) throw std::length_error(problem); // the paper's single grid too fine
         continue;
@@ -173,6 +174,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     none.skipped = skipped;
     none.pieces_without_grouping = none.pieces();
     none.path_stopped = path_stopped;
+    none.cells_stopped = cells_stopped;
     return internal::verified(std::move(none), options);
   }
   std::size_t best = 0;
@@ -185,6 +187,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   kept.skipped = std::move(skipped);
   kept.timings.total = seconds;
   kept.path_stopped = path_stopped;
+  kept.cells_stopped = cells_stopped;
   return internal::verified(std::move(kept), options);
 }
 

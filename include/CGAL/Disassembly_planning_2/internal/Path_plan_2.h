@@ -88,6 +88,24 @@ typename K::Point_2 snapped(const typename K::Point_2& p, const typename K::FT& 
                              FT(static_cast<double>(floor_to_long(p.y() / step + half))) * step);
 }
 
+// The moves of the escape path `path` of `space`, each point rounded to multiples of `step`
+// (snapped()) where the rounded one keeps both its segments free (a path sliding along A stays
+// on it: rounded off it, the piece would leave a sliver along A behind)
+template <class K>
+std::vector<typename K::Vector_2> snapped_moves(const Translation_space_2<K>& space, const std::vector<typename K::Point_2>& path,
+                                                const typename K::FT& step)
+{
+  typedef typename K::Point_2 Point;
+  std::vector<Point> points{path.front()};
+  for(std::size_t i = 1; i < path.size(); ++i) {
+    const Point q = snapped<K>(path[i], step);
+    const bool keeps = q == path[i] || (space.is_free_segment(points.back(), q) && (i + 1 == path.size() || space.is_free_segment(q, path[i + 1])));
+    const Point& r = keeps ? q : path[i];
+    if(r != points.back()) points.push_back(r);
+  }
+  return Translation_space_2<K>::moves_of(points);
+}
+
 // A in convex parts, fewer than its triangles (the Hertel-Mehlhorn merge, CGAL's
 // approx_convex_partition_2()): the fewer the parts, the fewer the sums a probe's translation
 // space is made of
@@ -154,17 +172,7 @@ std::vector<Path_candidate<K>> probe_polygons(const std::vector<CGAL::Polygon_2<
       const Translation_space_2<K> space({probe}, atomic_parts, box, deadline);
       const auto path = space.escape_path();
       if(!path) continue;
-      // each point rounded where the rounded one keeps both its segments free (a path sliding
-      // along A stays on it: rounded off it, the piece would leave a sliver along A behind)
-      std::vector<Point> points{path->front()};
-      for(std::size_t i = 1; i < path->size(); ++i) {
-        const Point q = snapped<K>((*path)[i], step);
-        const bool keeps = q == (*path)[i] || (space.is_free_segment(points.back(), q) &&
-                                               (i + 1 == path->size() || space.is_free_segment(q, (*path)[i + 1])));
-        const Point& r = keeps ? q : (*path)[i];
-        if(r != points.back()) points.push_back(r);
-      }
-      const std::vector<typename K::Vector_2> moves = Translation_space_2<K>::moves_of(points);
+      const std::vector<typename K::Vector_2> moves = snapped_moves(space, *path, step);
       if(moves.empty()) break;
       Path_candidate<K> cand;
       cand.moves = lengthened_path_2(moves, box);

@@ -9,6 +9,7 @@
 #include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
 #include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Cell_escape_plan_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Grid_plan_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Path_plan_2.h>
@@ -38,7 +39,7 @@ namespace internal {
 template <class K>
 struct Stage_state
 {
-  std::size_t pieces = 0, moves = 0, peels = 0, peel_regions = 0, path_regions = 0;
+  std::size_t pieces = 0, moves = 0, peels = 0, peel_regions = 0, path_regions = 0, cell_regions = 0;
   std::vector<CGAL::Polygon_with_holes_2<K>> left;
 };
 
@@ -63,7 +64,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
   }
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
-  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, 0, {pair.divisible()}}};
+  std::vector<Stage_state<K>> steps{{0, 0, 0, 0, 0, 0, {pair.divisible()}}};
   while(!remaining.is_empty()) {
     std::size_t best = ds.size();
     Peel_2<K> chosen;
@@ -99,7 +100,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     remaining.intersection(shadows[best]);
     std::vector<CGAL::Polygon_with_holes_2<K>> left;
     remaining.polygons_with_holes(std::back_inserter(left));
-    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, 0, std::move(left)});
+    steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, 0, 0, std::move(left)});
   }
   return steps;
 }
@@ -261,10 +262,21 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       // (a state after each piece: the grid plan may need some of them undone)
       path_peel_plan<K>(pair.atomic(), states.back().left, options.max_path_pieces, options.path_probes, 3, options.deadline, out, stage_end,
                         [&](std::vector<PWH> left) {
-                          states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, std::move(left)});
+                          states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, 0, std::move(left)});
                         },
                         &escape_pieces);
       out.timings.path_peeling = since(tp);
+    }
+    if(mode == Grouping::paths && !states.back().left.empty() && options.path_seconds > 0) {
+      // the convex cells of what is left, halved until they have ways out, as one more state
+      const auto tc = Clock::now();
+      const auto stage_end = options.path_seconds < 1e9 ? tc + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.path_seconds))
+                                                         : (Clock::time_point::max)();
+      std::vector<PWH> left;
+      cell_escape_plan<K>(pair.atomic(), states.back().left, options.max_halvings, options.deadline, stage_end, out, left);
+      if(out.cell_regions > 0)
+        states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, out.cell_regions, std::move(left)});
+      out.timings.cell_escapes = since(tc);
     }
     // the grid plan for what is left. Slivers left by the stages can make its grid finer than
     // the grid plan of the whole of B (its components: the budget), so states with stages undone
@@ -305,6 +317,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       attempt.peel_region_counts.resize(st.peels);
       attempt.peel_regions = st.peel_regions;
       attempt.path_regions = st.path_regions;
+      attempt.cell_regions = st.cell_regions;
       attempt.first_component = attempt.plan.pieces.size();
       // (the peels-only states come only while nothing is kept: their budget is the full one,
       // as in the `peel` plan, which shares their grid plans)

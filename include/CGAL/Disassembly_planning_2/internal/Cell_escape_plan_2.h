@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_CELL_ESCAPE_PLAN_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_CELL_ESCAPE_PLAN_2_H
+
+// The cell stage of upper_bound_2() with Grouping::paths: the convex cells of what is left,
+// halved until each has a way out among A alone, leave one after another along those ways.
+
+#include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Path_peeling_2.h>
+#include <CGAL/Disassembly_planning_2/Translation_space_2.h>
+#include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Path_plan_2.h>
+
+#include <CGAL/Polygon_set_2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <iterator>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+namespace internal {
+
+// The two halves of the convex counter-clockwise ring `r` across its longest extent: its two
+// farthest vertices p, q, the cut through a point near their midpoint, nearly perpendicular to
+// q - p (the direction rounded to integers of at most 8, the point to a multiple of the
+// largest power of two at most |q - p|_inf / 4): the cuts' coordinates stay short however
+// often cells are halved
+template <class K>
+std::pair<std::vector<typename K::Point_2>, std::vector<typename K::Point_2>> halves(const std::vector<typename K::Point_2>& r)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  typedef typename K::Vector_2 Vector;
+  std::size_t i = 0, j = 0;
+  FT far = -1;
+  for(std::size_t a = 0; a < r.size(); ++a)
+    for(std::size_t b = a + 1; b < r.size(); ++b) {
+      const FT d = CGAL::squared_distance(r[a], r[b]);
+      if(d > far) {
+        far = d;
+        i = a;
+        j = b;
+      }
+    }
+  const Vector d = r[j] - r[i];
+  const FT span = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
+  FT s = 1;
+  while(s < span / 4) s *= 2;
+  while(s > span / 4) s /= 2;
+  const Point mid = snapped<K>(CGAL::midpoint(r[i], r[j]), s);
+  const Vector u(FT(static_cast<double>(floor_to_long(d.x() / span * 8 + FT(0.5)))), FT(static_cast<double>(floor_to_long(d.y() / span * 8 + FT(0.5)))));
+  const Point a = mid, b = mid + u.perpendicular(CGAL::COUNTERCLOCKWISE);
+  return {cleaned<K>(clip_left<K>(r, a, b)), cleaned<K>(clip_left<K>(r, b, a))};
+}
+
+// Cell escapes (\ref secDPCellEscapes): the full convex cells of `material` (of
+// convex_decomposition_2() with A), each halved (halves()) until it has an escape path among A
+// alone (Translation_space_2, the path's points rounded as for path peeling), at most
+// `max_halvings` times. A cell with a path goes after the cells its sweep along the path meets
+// (path_blockers()): those in its way leave first, so that it meets nothing but A; a cell that
+// meets one without a path, or that waits on itself through others, stays. The cells that go are
+// appended to `out.plan` in that order (counted in `out.cell_regions`); `left` gets what stays.
+// Cells not tried by `stage_end` stay (then `out.cells_stopped`). Throws Time_limit_reached once
+// `deadline` has passed.
+template <class K>
+void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& material, std::size_t max_halvings,
+                      std::chrono::steady_clock::time_point deadline, std::chrono::steady_clock::time_point stage_end, Upper_bound_2<K>& out,
+                      std::vector<CGAL::Polygon_with_holes_2<K>>& left)
+{
+  typedef typename K::Point_2 Point;
+  typedef typename K::Vector_2 Vector;
+  typedef std::vector<Point> Ring;
+  const auto limit = (std::min)(deadline, stage_end);
+  const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
+  const std::vector<CGAL::Polygon_2<K>> atomic_parts = merged_convex_parts(atomic);
+  const typename K::FT step = snap_step(box);
+  const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, material, box);
+  std::deque<std::pair<Ring, std::size_t>> todo; // a ring, and how often it was halved
+  for(const auto& cell : dec.cells)
+    if(cell.full) {
+      CGAL::Polygon_2<K> p = cell.polygon;
+      if(p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+      Ring r = cleaned<K>(Ring(p.vertices_begin(), p.vertices_end()));
+      if(!r.empty()) todo.push_back({std::move(r), 0});
+    }
+  std::vector<CGAL::Polygon_2<K>> rings;
+  std::vector<std::vector<Vector>> ways; // per ring: its way out (none: it stays)
+  try {
+    while(!todo.empty()) {
+      check_deadline(limit, "cell escapes");
+      auto [r, halved] = std::move(todo.front());
+      todo.pop_front();
+      const CGAL::Polygon_2<K> p(r.begin(), r.end());
+      const Translation_space_2<K> space({p}, atomic_parts, box, limit);
+      if(const auto path = space.escape_path()) {
+        const std::vector<Vector> moves = snapped_moves(space, *path, step);
+        if(!moves.empty()) {
+          rings.push_back(p);
+          ways.push_back(lengthened_path_2(moves, box));
+          continue;
+        }
+      }
+      if(halved < max_halvings) {
+        auto [a, b] = halves<K>(r);
+        for(Ring* h : {&a, &b})
+          if(!h->empty()) todo.push_back({std::move(*h), halved + 1});
+        continue;
+      }
+      rings.push_back(p);
+      ways.emplace_back();
+    }
+  } catch(const Time_limit_reached&) {
+    if(std::chrono::steady_clock::now() >= deadline) throw;
+    out.cells_stopped = true;
+    for(const auto& t : todo) {
+      rings.emplace_back(t.first.begin(), t.first.end());
+      ways.emplace_back();
+    }
+  }
+  // what each ring's way meets: those go first. A ring goes once all of them are gone; where
+  // none is left to go so, the rings waiting (on one another, or on a ring without a way) are
+  // tried again among A and all the rings still present, and the first to find a way goes next
+  const std::size_t n = rings.size();
+  std::vector<std::vector<std::size_t>> waited_by(n);
+  std::vector<std::size_t> waiting(n, 0), order;
+  std::vector<char> gone(n, 0);
+  for(std::size_t c = 0; c < n; ++c) {
+    if(ways[c].empty()) continue;
+    check_deadline(deadline, "cell escapes (their order)");
+    for(std::size_t b : path_blockers({rings[c]}, ways[c], rings))
+      if(b != c) {
+        ++waiting[c];
+        waited_by[b].push_back(c);
+      }
+  }
+  auto go = [&](std::size_t first) {
+    const std::size_t from = order.size();
+    order.push_back(first);
+    gone[first] = 1;
+    for(std::size_t k = from; k < order.size(); ++k)
+      for(std::size_t d : waited_by[order[k]])
+        if(!gone[d] && --waiting[d] == 0 && !ways[d].empty()) {
+          order.push_back(d);
+          gone[d] = 1;
+        }
+  };
+  for(std::size_t c = 0; c < n; ++c)
+    if(!gone[c] && !ways[c].empty() && waiting[c] == 0) go(c);
+  // (tried nearest the exit first, by the length of their ways among A, rounded: an order only;
+  // after each ring that goes, from the nearest again)
+  std::vector<std::pair<double, std::size_t>> by_length;
+  for(std::size_t c = 0; c < n; ++c)
+    if(!ways[c].empty()) {
+      double l = 0;
+      for(const Vector& m : ways[c]) l += std::sqrt(CGAL::to_double(m.squared_length()));
+      by_length.push_back({l, c});
+    }
+  std::sort(by_length.begin(), by_length.end());
+  try {
+    for(bool progress = true; progress;) {
+      progress = false;
+      for(const auto& [length, c] : by_length) {
+        if(gone[c]) continue;
+        // the rings present among the obstacles: those in its way, and those in the way found
+        // among them, until a way meets none (a way found among all of them is found so too)
+        std::vector<CGAL::Polygon_2<K>> obstacles = atomic_parts;
+        std::vector<Vector> way = ways[c];
+        bool found = false;
+        while(!found) {
+          check_deadline(limit, "cell escapes (the rings waiting)");
+          std::size_t more = 0;
+          for(std::size_t b : path_blockers({rings[c]}, way, rings))
+            if(b != c && !gone[b]) {
+              obstacles.push_back(rings[b]);
+              ++more;
+            }
+          found = more == 0;
+          if(found) break;
+          const Translation_space_2<K> space({rings[c]}, obstacles, box, limit);
+          const auto path = space.escape_path();
+          if(!path) break;
+          way = snapped_moves(space, *path, step);
+          if(way.empty()) break;
+          way = lengthened_path_2(way, box);
+        }
+        if(!found) continue;
+        ways[c] = std::move(way);
+        go(c);
+        progress = true;
+        break;
+      }
+    }
+  } catch(const Time_limit_reached&) {
+    if(std::chrono::steady_clock::now() >= deadline) throw;
+    out.cells_stopped = true;
+  }
+  for(std::size_t c : order) {
+    gone[c] = 1;
+    Piece_2<K> piece{out.plan.pieces.size(), {rings[c]}};
+    for(const Vector& m : ways[c]) out.plan.moves.push_back({piece.id, m});
+    out.plan.pieces.push_back(std::move(piece));
+    ++out.cell_regions;
+  }
+  std::vector<CGAL::Polygon_2<K>> stays;
+  for(std::size_t c = 0; c < n; ++c)
+    if(!gone[c]) stays.push_back(rings[c]);
+  CGAL::Polygon_set_2<K> rest;
+  rest.join(stays.begin(), stays.end());
+  left.clear();
+  rest.polygons_with_holes(std::back_inserter(left));
+}
+
+} // namespace internal
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_CELL_ESCAPE_PLAN_2_H
