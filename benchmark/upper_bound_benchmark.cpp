@@ -167,9 +167,9 @@ int grouping(int argc, char** argv)
       if(t.first == DP::Grouping::paths) path_pieces = t.second;
     std::string paths_text = path_pieces == 0 ? std::string("too fine") : std::to_string(path_pieces);
     if(paths.grouping == DP::Grouping::paths)
-      paths_text += " (" + std::to_string(paths.peel_regions) + " + " + std::to_string(paths.path_regions) + " along paths + " +
+      paths_text += " (" + std::to_string(paths.peel_regions) + " + " + std::to_string(paths.path_regions) + " along paths + " + std::to_string(paths.cell_regions) + " cells + " +
                     std::to_string(paths.grid_groups) + " grouped + " + std::to_string(paths.components()) + "; " + std::to_string(paths.merges) + " merged)";
-    if(paths.path_stopped) paths_text += ", stopped";
+    if(paths.path_stopped || paths.cells_stopped) paths_text += ", stopped";
     if(path_pieces != 0) best = (std::min)(best, path_pieces);
     const auto lb = SLB::compute_lower_bound_2(pair);
     if(!SLB::verify_lower_bound_2(lb).valid) return 3;
