@@ -92,6 +92,38 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
       Ring r = cleaned<K>(Ring(p.vertices_begin(), p.vertices_end()));
       if(!r.empty()) todo.push_back({std::move(r), 0});
     }
+  // The way out of `p` among the convex polygons `obstacles`, found among some of them: first
+  // those whose boxes meet p's box grown by its larger side on every side (and those `in` says),
+  // then, while the way found meets one left out, with those too. A way among some of them that
+  // meets none of the others is one among all; none among some: none among all. Its moves,
+  // rounded and lengthened; none without a way out.
+  auto way_out = [&](const CGAL::Polygon_2<K>& p, const std::vector<CGAL::Polygon_2<K>>& obstacles, std::vector<char> in) {
+    const CGAL::Bbox_2 b = p.bbox();
+    const double g = (CGAL::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
+    const CGAL::Bbox_2 near(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
+    std::vector<CGAL::Polygon_2<K>> chosen;
+    for(std::size_t o = 0; o < obstacles.size(); ++o) {
+      in[o] = in[o] || CGAL::do_overlap(obstacles[o].bbox(), near);
+      if(in[o]) chosen.push_back(obstacles[o]);
+    }
+    for(;;) {
+      check_deadline(limit, "cell escapes");
+      const Translation_space_2<K> space({p}, chosen, box, limit);
+      const auto path = space.escape_path();
+      if(!path) return std::vector<Vector>();
+      std::vector<Vector> moves = snapped_moves(space, *path, step);
+      if(moves.empty()) return moves;
+      moves = lengthened_path_2(moves, box);
+      std::size_t more = 0;
+      for(std::size_t o : path_blockers({p}, moves, obstacles))
+        if(!in[o]) {
+          in[o] = 1;
+          chosen.push_back(obstacles[o]);
+          ++more;
+        }
+      if(more == 0) return moves;
+    }
+  };
   std::vector<CGAL::Polygon_2<K>> rings;
   std::vector<std::vector<Vector>> ways; // per ring: its way out (none: it stays)
   try {
@@ -100,14 +132,11 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
       auto [r, halved] = std::move(todo.front());
       todo.pop_front();
       const CGAL::Polygon_2<K> p(r.begin(), r.end());
-      const Translation_space_2<K> space({p}, atomic_parts, box, limit);
-      if(const auto path = space.escape_path()) {
-        const std::vector<Vector> moves = snapped_moves(space, *path, step);
-        if(!moves.empty()) {
-          rings.push_back(p);
-          ways.push_back(lengthened_path_2(moves, box));
-          continue;
-        }
+      std::vector<Vector> way = way_out(p, atomic_parts, std::vector<char>(atomic_parts.size(), 0));
+      if(!way.empty()) {
+        rings.push_back(p);
+        ways.push_back(std::move(way));
+        continue;
       }
       if(halved < max_halvings) {
         auto [a, b] = halves<K>(r);
@@ -170,29 +199,19 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
       progress = false;
       for(const auto& [length, c] : by_length) {
         if(gone[c]) continue;
-        // the rings present among the obstacles: those in its way, and those in the way found
-        // among them, until a way meets none (a way found among all of them is found so too)
+        // among A and the rings present (those its way meets among the obstacles from the start)
+        check_deadline(limit, "cell escapes (the rings waiting)");
+        std::vector<char> hit(n, 0);
+        for(std::size_t b : path_blockers({rings[c]}, ways[c], rings)) hit[b] = 1;
         std::vector<CGAL::Polygon_2<K>> obstacles = atomic_parts;
-        std::vector<Vector> way = ways[c];
-        bool found = false;
-        while(!found) {
-          check_deadline(limit, "cell escapes (the rings waiting)");
-          std::size_t more = 0;
-          for(std::size_t b : path_blockers({rings[c]}, way, rings))
-            if(b != c && !gone[b]) {
-              obstacles.push_back(rings[b]);
-              ++more;
-            }
-          found = more == 0;
-          if(found) break;
-          const Translation_space_2<K> space({rings[c]}, obstacles, box, limit);
-          const auto path = space.escape_path();
-          if(!path) break;
-          way = snapped_moves(space, *path, step);
-          if(way.empty()) break;
-          way = lengthened_path_2(way, box);
-        }
-        if(!found) continue;
+        std::vector<char> in(obstacles.size(), 0);
+        for(std::size_t d = 0; d < n; ++d)
+          if(d != c && !gone[d]) {
+            obstacles.push_back(rings[d]);
+            in.push_back(hit[d]);
+          }
+        std::vector<Vector> way = way_out(rings[c], obstacles, std::move(in));
+        if(way.empty()) continue;
         ways[c] = std::move(way);
         go(c);
         progress = true;
