@@ -1922,6 +1922,13 @@ TEST_CASE("cell escapes: halves of convex cells, the cells' order, verified plan
   FT left_area = 0;
   for(const auto& l : left) left_area += DP::internal::area_of(l);
   CHECK(left_area == DP::internal::area_of(spiral.divisible()));
+  // ended at any moment (as its clock reads it): what it made goes, all the rest stays
+  for(int ms : {1, 3, 10, 30}) {
+    INFO(ms << " ms");
+    for(const char* name : {"spiral", "mammoth"})
+      staged(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt"), 4,
+             std::chrono::steady_clock::now() + std::chrono::milliseconds(ms), left);
+  }
   for(const char* name : {"cavity", "dumbbell", "four_notch", "mammoth"}) {
     INFO(name);
     staged(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt"), 4, never, left);

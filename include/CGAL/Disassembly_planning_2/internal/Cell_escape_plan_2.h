@@ -129,10 +129,10 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
   try {
     while(!todo.empty()) {
       check_deadline(limit, "cell escapes");
-      auto [r, halved] = std::move(todo.front());
-      todo.pop_front();
+      const auto [r, halved] = todo.front(); // (in `todo` until tried: stopped, it stays)
       const CGAL::Polygon_2<K> p(r.begin(), r.end());
       std::vector<Vector> way = way_out(p, atomic_parts, std::vector<char>(atomic_parts.size(), 0));
+      todo.pop_front();
       if(!way.empty()) {
         rings.push_back(p);
         ways.push_back(std::move(way));
