@@ -66,8 +66,9 @@ std::pair<std::vector<typename K::Point_2>, std::vector<typename K::Point_2>> ha
 // convex_decomposition_2() with A), each halved (halves()) until it has an escape path among A
 // alone (Translation_space_2, the path's points rounded as for path peeling), at most
 // `max_halvings` times. A cell with a path goes after the cells its sweep along the path meets
-// (path_blockers()): those in its way leave first, so that it meets nothing but A; a cell that
-// meets one without a path, or that waits on itself through others, stays. The cells that go are
+// (path_blockers()): those in its way leave first, so that it meets nothing but A. Cells left
+// waiting (on one another, or on a cell without a path) are tried again among A and the cells
+// present; those still waiting then stay, with the cells without a path. The cells that go are
 // appended to `out.plan` in that order (counted in `out.cell_regions`); `left` gets what stays.
 // Cells not tried by `stage_end` stay (then `out.cells_stopped`). Throws Time_limit_reached once
 // `deadline` has passed.
@@ -159,17 +160,18 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
   // none is left to go so, the rings waiting (on one another, or on a ring without a way) are
   // tried again among A and all the rings still present, and the first to find a way goes next
   const std::size_t n = rings.size();
-  std::vector<std::vector<std::size_t>> waited_by(n);
-  std::vector<std::size_t> waiting(n, 0), order;
+  std::vector<std::vector<std::size_t>> waits_for(n), waited_by(n);
+  std::vector<std::size_t> waiting(n, 0), order; // waiting: of waits_for, the rings not gone
   std::vector<char> gone(n, 0);
   for(std::size_t c = 0; c < n; ++c) {
     if(ways[c].empty()) continue;
     check_deadline(deadline, "cell escapes (their order)");
     for(std::size_t b : path_blockers({rings[c]}, ways[c], rings))
       if(b != c) {
-        ++waiting[c];
+        waits_for[c].push_back(b);
         waited_by[b].push_back(c);
       }
+    waiting[c] = waits_for[c].size();
   }
   auto go = [&](std::size_t first) {
     const std::size_t from = order.size();
@@ -202,7 +204,7 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
         // among A and the rings present (those its way meets among the obstacles from the start)
         check_deadline(limit, "cell escapes (the rings waiting)");
         std::vector<char> hit(n, 0);
-        for(std::size_t b : path_blockers({rings[c]}, ways[c], rings)) hit[b] = 1;
+        for(std::size_t b : waits_for[c]) hit[b] = 1;
         std::vector<CGAL::Polygon_2<K>> obstacles = atomic_parts;
         std::vector<char> in(obstacles.size(), 0);
         for(std::size_t d = 0; d < n; ++d)
@@ -223,7 +225,6 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
     out.cells_stopped = true;
   }
   for(std::size_t c : order) {
-    gone[c] = 1;
     Piece_2<K> piece{out.plan.pieces.size(), {rings[c]}};
     for(const Vector& m : ways[c]) out.plan.moves.push_back({piece.id, m});
     out.plan.pieces.push_back(std::move(piece));

@@ -254,11 +254,15 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     std::vector<Stage_state<K>> states = peeled->states;
     constexpr std::size_t unknown = (std::numeric_limits<std::size_t>::max)();
     std::size_t escape_pieces = unknown; // path pieces before the first along a chordal path
+    // a stage started at `t` ends after `options.path_seconds` (1e9 or more: never)
+    auto stage_end_from = [&](Clock::time_point t) {
+      return options.path_seconds < 1e9 ? t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.path_seconds))
+                                        : (Clock::time_point::max)();
+    };
     if(mode == Grouping::paths && !states.back().left.empty()) {
       // pieces along escape paths for what the straight peels leave, as one more stage
       const auto tp = Clock::now();
-      const auto stage_end = options.path_seconds < 1e9 ? tp + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.path_seconds))
-                                                         : (Clock::time_point::max)();
+      const auto stage_end = stage_end_from(tp);
       // (a state after each piece: the grid plan may need some of them undone)
       path_peel_plan<K>(pair.atomic(), states.back().left, options.max_path_pieces, options.path_probes, 3, options.deadline, out, stage_end,
                         [&](std::vector<PWH> left) {
@@ -270,10 +274,8 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     if(mode == Grouping::paths && !states.back().left.empty() && options.path_seconds > 0) {
       // the convex cells of what is left, halved until they have ways out, as one more state
       const auto tc = Clock::now();
-      const auto stage_end = options.path_seconds < 1e9 ? tc + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.path_seconds))
-                                                         : (Clock::time_point::max)();
       std::vector<PWH> left;
-      cell_escape_plan<K>(pair.atomic(), states.back().left, options.max_halvings, options.deadline, stage_end, out, left);
+      cell_escape_plan<K>(pair.atomic(), states.back().left, options.max_halvings, options.deadline, stage_end_from(tc), out, left);
       if(out.cell_regions > 0)
         states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, out.cell_regions, std::move(left)});
       out.timings.cell_escapes = since(tc);
