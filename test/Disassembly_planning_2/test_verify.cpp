@@ -1599,6 +1599,110 @@ TEST_CASE("translation space: on random polygons, found when a straight move out
   CHECK(found >= straight);
 }
 
+TEST_CASE("translation space: the way out among A alone from one Minkowski sum, against the sums per part and the verifier", "[upper][paths]")
+{
+  // the hand-made cases: the answers known, every way found judged by the verifier
+  const CGAL::Iso_rectangle_2<K> box(Point(-1, -1), Point(11, 11));
+  const FT step = DP::internal::snap_step(box);
+  const CGAL::Polygon_2<K> square = rect(2, 1, 4, 3);
+  auto way = [&](const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& piece) {
+    return DP::internal::escape_moves_among_atomic(a, DP::convex_parts_2(a), piece, box, step);
+  };
+  auto valid = [&](const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& piece, const std::vector<Vector>& moves) {
+    std::vector<Point> path{Point(0, 0)};
+    for(const Vector& m : moves) path.push_back(path.back() + m);
+    const DP::Plan_verdict v = path_verdict(a, {piece}, CGAL::Polygon_with_holes_2<K>(piece), box, path);
+    INFO(v.problem);
+    return v.valid;
+  };
+  const CGAL::Polygon_2<K> u = polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(5, 5), Point(5, 1), Point(1, 1), Point(1, 5), Point(0, 5)});
+  const auto up = way(u, square);
+  REQUIRE(up);
+  REQUIRE(*up);
+  REQUIRE((*up)->size() == 1); // straight up, in one move
+  CHECK((*up)->front().x() == 0);
+  CHECK((*up)->front().y() > 0);
+  CHECK(valid(u, square, **up));
+  const FT l = FT(5) / 2, r = FT(7) / 2;
+  const CGAL::Polygon_2<K> neck = polygon({Point(0, 0), Point(6, 0), Point(6, 6), Point(r, 6), Point(r, 5), Point(5, 5), Point(5, 1), Point(1, 1),
+                                           Point(1, 5), Point(l, 5), Point(l, 6), Point(0, 6)});
+  const auto behind = way(neck, square);
+  CHECK((!behind || !*behind)); // none (or not decided here)
+  CHECK_FALSE(DP::internal::escape_moves(square, DP::convex_parts_2(neck), {}, box, step, (std::chrono::steady_clock::time_point::max)(), "a test", &neck));
+  const CGAL::Polygon_2<K> corridor = polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(6, 10), Point(6, 6), Point(9, 6), Point(9, 4), Point(4, 4),
+                                               Point(4, 10), Point(0, 10)});
+  const auto around = way(corridor, rect(7, 4, 8, 5));
+  REQUIRE(around);
+  REQUIRE(*around);
+  CHECK((*around)->size() >= 2);
+  CHECK(valid(corridor, rect(7, 4, 8, 5), **around));
+  // slots exactly as wide as the piece: found (sliding along both walls) or refused, never invalid
+  const CGAL::Polygon_2<K> slot = polygon({Point(0, 0), Point(6, 0), Point(6, 5), Point(4, 5), Point(4, 1), Point(2, 1), Point(2, 5), Point(0, 5)});
+  const CGAL::Polygon_2<K> tight = polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(5, 10), Point(5, 5), Point(9, 5), Point(9, 4), Point(4, 4),
+                                            Point(4, 10), Point(0, 10)});
+  for(const auto& c : {std::make_pair(slot, square), std::make_pair(tight, rect(7, 4, 8, 5))}) {
+    const auto w = way(c.first, c.second);
+    if(w && *w) CHECK(valid(c.first, c.second, **w));
+  }
+  // on random polygons: where the sums per part (Translation_space_2) find no way, none is
+  // found; every way found verifies; a way wherever a straight move out verifies
+  std::mt19937 rng(29);
+  int ways = 0, straight = 0, refused = 0, undecided = 0;
+  for(int k = 0; k < 16; ++k) {
+    const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k % 7) : divsep_test::random_histogram(rng, 3 + k % 4);
+    INFO(wkt);
+    const auto pair = divsep_test::random_pair<K>(wkt);
+    if(!pair) continue;
+    const CGAL::Iso_rectangle_2<K> pbox = DP::planning_box_2(*pair);
+    const FT pstep = DP::internal::snap_step(pbox);
+    const std::vector<CGAL::Polygon_2<K>> a_parts = DP::convex_parts_2(pair->atomic());
+    const std::vector<CGAL::Polygon_2<K>> ice = DP::convex_parts_2(pair->divisible());
+    for(std::size_t t = 0; t < ice.size(); t += 3) {
+      const auto fast = DP::internal::escape_moves_among_atomic(pair->atomic(), a_parts, ice[t], pbox, pstep);
+      const bool by_parts = static_cast<bool>(DP::Translation_space_2<K>({ice[t]}, a_parts, pbox).escape_path());
+      const FT far = 4 * (pbox.xmax() - pbox.xmin());
+      bool a_straight_move = false;
+      for(const Vector& d : DP::internal::lattice_directions<K>())
+        a_straight_move = a_straight_move || DP::path_sweep_is_free_2<K>({ice[t]}, {d * far}, a_parts);
+      straight += a_straight_move ? 1 : 0;
+      if(!fast) {
+        ++undecided;
+        continue;
+      }
+      if(!*fast) {
+        // refused: where the sums per part find a way (a passage exactly as wide as the piece,
+        // closed in the regularised sum), escape_moves() finds it with them
+        CHECK_FALSE((a_straight_move && !by_parts));
+        if(by_parts) {
+          ++refused;
+          CHECK(DP::internal::escape_moves(ice[t], a_parts, {}, pbox, pstep, (std::chrono::steady_clock::time_point::max)(), "a test", &pair->atomic()));
+        }
+        continue;
+      }
+      ++ways;
+      CHECK(by_parts);
+      std::vector<Point> path{Point(0, 0)};
+      for(const Vector& m : **fast) path.push_back(path.back() + m);
+      CHECK(DP::path_sweep_is_free_2<K>({ice[t]}, **fast, a_parts));
+      // at the end the piece lies beyond a side of the box
+      bool left = true, right = true, below = true, above = true;
+      for(const Point& q : ice[t].vertices()) {
+        const Point e = q + (path.back() - CGAL::ORIGIN);
+        left = left && e.x() <= pbox.xmin();
+        right = right && e.x() >= pbox.xmax();
+        below = below && e.y() <= pbox.ymin();
+        above = above && e.y() >= pbox.ymax();
+      }
+      CHECK((left || right || below || above));
+    }
+  }
+  INFO("ways " << ways << ", straight " << straight << ", refused where the sums per part find one " << refused << ", undecided " << undecided);
+  CHECK(straight >= 10);
+  CHECK(undecided * 10 <= ways);
+  CHECK(refused * 10 <= ways);
+  CHECK(ways + refused + undecided >= straight);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Path peeling: A's shadow along a path against the union of the triangles' sweeps (another
 // construction), the regions of a path peel judged by the verifier as one-piece plans, the
@@ -1635,6 +1739,46 @@ bool same_set(CGAL::Polygon_set_2<K> a, const CGAL::Polygon_set_2<K>& b)
 }
 
 } // namespace
+
+TEST_CASE("peeling: A's shadow within the box from its upper envelope equals the union of its sweeps there", "[upper][peel]")
+{
+  int compared = 0;
+  std::vector<SLB::Interlocked_pair_2<K>> pairs;
+  for(const std::string name : {"cavity", "dumbbell", "four_notch", "mammoth", "spiral", "real/snail", "real/camel"})
+    pairs.push_back(SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt"));
+  std::mt19937 rng(31);
+  for(int k = 0; k < 8; ++k)
+    if(const auto pair = divsep_test::random_pair<K>(k % 2 ? divsep_test::random_star(rng, 7 + k) : divsep_test::random_histogram(rng, 3 + k % 4)))
+      pairs.push_back(*pair);
+  for(const auto& pair : pairs) {
+    const CGAL::Iso_rectangle_2<K> box = DP::planning_box_2(pair);
+    CGAL::Polygon_2<K> frame;
+    for(int i = 0; i < 4; ++i) frame.push_back(box.vertex(i));
+    std::vector<Vector> ds = DP::default_peel_directions(pair.atomic(), 8);
+    ds.push_back(Vector(FT(3) / 7, FT(-5) / 11)); // not a lattice direction
+    for(const Vector& d : ds) {
+      CGAL::Polygon_set_2<K> by_envelope = DP::internal::box_shadow_2(pair.atomic(), d, box);
+      CGAL::Polygon_set_2<K> by_sweeps = DP::shadow_2(pair.atomic(), DP::internal::out_of_box<K>(d, box));
+      by_envelope.intersection(frame);
+      by_sweeps.intersection(frame);
+      CHECK(same_set(by_envelope, by_sweeps));
+      ++compared;
+    }
+  }
+  CHECK(compared >= 150);
+  // the peel of B by either is the same
+  const auto mammoth = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/mammoth.wkt");
+  const CGAL::Iso_rectangle_2<K> box = DP::planning_box_2(mammoth);
+  const CGAL::Polygon_set_2<K> b(mammoth.divisible());
+  for(const Vector& d : {Vector(0, 1), Vector(1, -2)}) {
+    const Vector along = DP::internal::out_of_box<K>(d, box);
+    const DP::Peel_2<K> p = DP::peel_2(b, DP::internal::box_shadow_2(mammoth.atomic(), d, box), d, along);
+    const DP::Peel_2<K> q = DP::peel_2(b, DP::shadow_2(mammoth.atomic(), along), d, along);
+    CHECK(p.area == q.area);
+    CHECK(p.regions.size() == q.regions.size());
+    CHECK(p.area > 0);
+  }
+}
 
 TEST_CASE("path peeling: the shadow along a path, the peel's regions, the lengthened path, the sweep test", "[upper][paths]")
 {

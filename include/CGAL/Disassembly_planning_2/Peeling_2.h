@@ -7,10 +7,13 @@
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Envelope_diagram_1.h>
 #include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/envelope_2.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -73,6 +76,85 @@ CGAL::Polygon_set_2<K> shadow_2(const CGAL::Polygon_2<K>& a, const typename K::V
 {
   return path_shadow_2(a, std::vector<typename K::Vector_2>{along});
 }
+
+namespace internal {
+
+// the four cardinal directions, the four diagonal ones and the eight (2, 1)-like ones between
+// them, counter-clockwise from +x
+template <class K>
+std::vector<typename K::Vector_2> lattice_directions()
+{
+  const int d[16][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 2}, {-1, 1}, {-2, 1},
+                        {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2}, {0, -1}, {1, -2}, {1, -1}, {2, -1}};
+  std::vector<typename K::Vector_2> out;
+  for(const auto& v : d) out.emplace_back(v[0], v[1]);
+  return out;
+}
+
+// A's shadow along d (shadow_2() of a long enough translation, out_of_box()) within `box`, where
+// A lies: the same points of the box, from A's upper envelope in d instead of the union of
+// A's edge sweeps (n log n, not n^2 for the many crossings of those sweeps). In the coordinates
+// (u, v) = (x d_y - y d_x, x d_x + y d_y), exact (a rotation and a scaling: d goes to +v), a
+// point of the box meets A going along +d before it leaves the box exactly when it lies under
+// the upper envelope of A's edges not parallel to d (CGAL::upper_envelope_x_monotone_2()); the
+// polygon returned is the region under that envelope down to below the box, mapped back. Outside
+// the box it differs from the shadow.
+template <class K>
+CGAL::Polygon_set_2<K> box_shadow_2(const CGAL::Polygon_2<K>& a, const typename K::Vector_2& d, const CGAL::Iso_rectangle_2<K>& box)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  typedef CGAL::Arr_segment_traits_2<K> Traits;
+  typedef typename Traits::X_monotone_curve_2 Segment;
+  typedef CGAL::Envelope_diagram_1<Traits> Diagram;
+  const FT dx = d.x(), dy = d.y(), s = dx * dx + dy * dy;
+  // (exact values made at once: the envelope's predicates are degenerate at every vertex, and
+  // exact values computed there from the whole expression each time would cost far more)
+  auto flat = [](FT x) {
+    CGAL::exact(x);
+    return x;
+  };
+  auto to_uv = [&](const Point& p) { return Point(flat(p.x() * dy - p.y() * dx), flat(p.x() * dx + p.y() * dy)); };
+  auto from_uv = [&](const Point& q) { return Point(flat((q.x() * dy + q.y() * dx) / s), flat((q.y() * dy - q.x() * dx) / s)); };
+  std::vector<Segment> edges;
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    const Point p = to_uv(a.vertex(static_cast<int>(i))), q = to_uv(a.vertex(static_cast<int>((i + 1) % a.size())));
+    if(p.x() != q.x()) edges.emplace_back(p, q);
+  }
+  CGAL::Polygon_set_2<K> out;
+  if(edges.empty()) return out;
+  Diagram diagram;
+  CGAL::upper_envelope_x_monotone_2(edges.begin(), edges.end(), diagram);
+  FT low = to_uv(box.vertex(0)).y();
+  for(int k = 1; k < 4; ++k) low = (CGAL::min)(low, to_uv(box.vertex(k)).y());
+  low = low - FT(1);
+  auto at = [](const Segment& e, const FT& u) {
+    const Point &p = e.source(), &q = e.target();
+    return p.y() + (q.y() - p.y()) * (u - p.x()) / (q.x() - p.x());
+  };
+  std::vector<Point> ring; // in (u, v): up at the left, along the envelope, down at the right
+  auto add = [&](const Point& q) {
+    if(ring.empty() || ring.back() != q) ring.push_back(q);
+  };
+  for(auto e = diagram.leftmost(); e != diagram.rightmost();) {
+    const auto v = e->right();
+    const auto next = v->right();
+    const FT u = v->point().x();
+    if(e->is_empty()) add(Point(u, low));
+    else add(Point(u, at(e->curve(), u)));
+    if(next->is_empty()) add(Point(u, low));
+    else add(Point(u, at(next->curve(), u)));
+    e = next;
+  }
+  CGAL::Polygon_2<K> p;
+  for(const Point& q : ring) p.push_back(from_uv(q));
+  if(p.size() < 3) return out;
+  if(p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+  out.insert(p);
+  return out;
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
@@ -151,9 +233,15 @@ Peel_2<K> peel_2(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_se
   std::vector<CGAL::Polygon_with_holes_2<K>> regions;
   free.polygons_with_holes(std::back_inserter(regions));
   if(regions.empty()) return peel;
+  const std::size_t n = regions.size();
+  if(n == 1) { // (nothing to order)
+    peel.area = internal::area_of(regions[0]);
+    peel.regions = std::move(regions);
+    peel.group.push_back(0);
+    return peel;
+  }
   // convex parts of each region, and which region's sweep meets which (a before b when b's
   // sweep meets a)
-  const std::size_t n = regions.size();
   std::vector<std::vector<internal::Convex<K>>> parts(n);
   std::vector<std::vector<internal::Convex<K>>> sweeps(n);
   for(std::size_t r = 0; r < n; ++r)
@@ -202,8 +290,6 @@ template <class K>
 std::vector<typename K::Vector_2> default_peel_directions(const CGAL::Polygon_2<K>& a, std::size_t max_from_edges = 64)
 {
   typedef typename K::Vector_2 Vector;
-  const int d[16][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 2}, {-1, 1}, {-2, 1},
-                        {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2}, {0, -1}, {1, -2}, {1, -1}, {2, -1}};
   std::vector<Vector> ds;
   auto add = [&](const Vector& v) {
     if(v == CGAL::NULL_VECTOR) return;
@@ -211,7 +297,7 @@ std::vector<typename K::Vector_2> default_peel_directions(const CGAL::Polygon_2<
       if(CGAL::determinant(u, v) == 0 && u * v > 0) return;
     ds.push_back(v);
   };
-  for(const auto& v : d) add(Vector(v[0], v[1]));
+  for(const Vector& v : internal::lattice_directions<K>()) add(v);
   std::vector<Vector> from_edges;
   for(std::size_t i = 0; i < a.size(); ++i) {
     const Vector e = a.vertex(static_cast<int>((i + 1) % a.size())) - a.vertex(static_cast<int>(i));

@@ -93,37 +93,9 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
       Ring r = cleaned<K>(Ring(p.vertices_begin(), p.vertices_end()));
       if(!r.empty()) todo.push_back({std::move(r), 0});
     }
-  // The way out of `p` among the convex polygons `obstacles`, found among some of them: first
-  // those whose boxes meet p's box grown by its larger side on every side (and those `in` says),
-  // then, while the way found meets one left out, with those too. A way among some of them that
-  // meets none of the others is one among all; none among some: none among all. Its moves,
-  // rounded and lengthened; none without a way out.
-  auto way_out = [&](const CGAL::Polygon_2<K>& p, const std::vector<CGAL::Polygon_2<K>>& obstacles, std::vector<char> in) {
-    const CGAL::Bbox_2 b = p.bbox();
-    const double g = (CGAL::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
-    const CGAL::Bbox_2 near(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
-    std::vector<CGAL::Polygon_2<K>> chosen;
-    for(std::size_t o = 0; o < obstacles.size(); ++o) {
-      in[o] = in[o] || CGAL::do_overlap(obstacles[o].bbox(), near);
-      if(in[o]) chosen.push_back(obstacles[o]);
-    }
-    for(;;) {
-      check_deadline(limit, "cell escapes");
-      const Translation_space_2<K> space({p}, chosen, box, limit);
-      const auto path = space.escape_path();
-      if(!path) return std::vector<Vector>();
-      std::vector<Vector> moves = snapped_moves(space, *path, step);
-      if(moves.empty()) return moves;
-      moves = lengthened_path_2(moves, box);
-      std::size_t more = 0;
-      for(std::size_t o : path_blockers({p}, moves, obstacles))
-        if(!in[o]) {
-          in[o] = 1;
-          chosen.push_back(obstacles[o]);
-          ++more;
-        }
-      if(more == 0) return moves;
-    }
+  // the way out of `p` among `obstacles` (escape_moves(); A's parts alone: `among_atomic`); none: empty
+  auto way_out = [&](const CGAL::Polygon_2<K>& p, const std::vector<CGAL::Polygon_2<K>>& obstacles, std::vector<char> in, bool among_atomic = false) {
+    return escape_moves(p, obstacles, std::move(in), box, step, limit, "cell escapes", among_atomic ? &atomic : nullptr).value_or(std::vector<Vector>());
   };
   std::vector<CGAL::Polygon_2<K>> rings;
   std::vector<std::vector<Vector>> ways; // per ring: its way out (none: it stays)
@@ -132,7 +104,7 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
       check_deadline(limit, "cell escapes");
       const auto [r, halved] = todo.front(); // (in `todo` until tried: stopped, it stays)
       const CGAL::Polygon_2<K> p(r.begin(), r.end());
-      std::vector<Vector> way = way_out(p, atomic_parts, std::vector<char>(atomic_parts.size(), 0));
+      std::vector<Vector> way = way_out(p, atomic_parts, std::vector<char>(atomic_parts.size(), 0), true);
       todo.pop_front();
       if(!way.empty()) {
         rings.push_back(p);

@@ -61,17 +61,28 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     check_deadline(deadline, "peeling (the shadows)");
     ds.push_back(d);
     long_ds.push_back(out_of_box<K>(d, out.plan.box));
-    shadows.push_back(shadow_2(pair.atomic(), long_ds.back()));
+    shadows.push_back(box_shadow_2(pair.atomic(), d, out.plan.box)); // (B lies in the box)
   }
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
   std::vector<Stage_state<K>> steps{{0, 0, 0, 0, 0, 0, {pair.divisible()}}};
+  // per direction: the area of its last peel, which no later one exceeds (what is left only
+  // shrinks), so a direction whose last area is no more than the best score so far cannot win
+  // (a score is at most the area); none left: the direction is done
+  std::vector<std::optional<FT>> last_area(ds.size());
+  std::vector<char> done(ds.size(), 0);
   while(!remaining.is_empty()) {
     std::size_t best = ds.size();
     Peel_2<K> chosen;
     for(std::size_t k = 0; k < ds.size(); ++k) {
+      if(done[k]) continue;
+      if(best != ds.size() && last_area[k] && *last_area[k] <= chosen.area / FT(static_cast<double>(chosen.regions.size()))) continue;
       check_deadline(deadline, "peeling");
       Peel_2<K> p = peel_2(remaining, shadows[k], ds[k], long_ds[k]);
-      if(p.regions.empty()) continue;
+      last_area[k] = p.area;
+      if(p.regions.empty()) {
+        done[k] = 1;
+        continue;
+      }
       // the most area per region (then the most area)
       const FT score = p.area / FT(static_cast<double>(p.regions.size()));
       const FT chosen_score = best == ds.size() ? FT(0) : chosen.area / FT(static_cast<double>(chosen.regions.size()));
