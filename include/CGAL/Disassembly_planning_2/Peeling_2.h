@@ -107,7 +107,10 @@ CGAL::Polygon_set_2<K> box_shadow_2(const CGAL::Polygon_2<K>& a, const typename 
   typedef CGAL::Arr_segment_traits_2<K> Traits;
   typedef typename Traits::X_monotone_curve_2 Segment;
   typedef CGAL::Envelope_diagram_1<Traits> Diagram;
-  const FT dx = d.x(), dy = d.y(), s = dx * dx + dy * dy;
+  // (d scaled to a largest coordinate of 1: the same direction, and no products of tiny or huge
+  // numbers where A's edges give d)
+  const FT scale = (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y()));
+  const FT dx = d.x() / scale, dy = d.y() / scale, s = dx * dx + dy * dy;
   // (exact values made at once: the envelope's predicates are degenerate at every vertex, and
   // exact values computed there from the whole expression each time would cost far more)
   auto flat = [](FT x) {
