@@ -1606,7 +1606,7 @@ TEST_CASE("translation space: the way out among A alone from one Minkowski sum, 
   const FT step = DP::internal::snap_step(box);
   const CGAL::Polygon_2<K> square = rect(2, 1, 4, 3);
   auto way = [&](const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& piece) {
-    return DP::internal::escape_moves_among_atomic(a, DP::convex_parts_2(a), piece, box, step);
+    return DP::internal::escape_moves_among_atomic(a, DP::convex_parts_2(a), {piece}, box, step);
   };
   auto valid = [&](const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& piece, const std::vector<Vector>& moves) {
     std::vector<Point> path{Point(0, 0)};
@@ -1628,7 +1628,7 @@ TEST_CASE("translation space: the way out among A alone from one Minkowski sum, 
                                            Point(1, 5), Point(l, 5), Point(l, 6), Point(0, 6)});
   const auto behind = way(neck, square);
   CHECK((!behind || !*behind)); // none (or not decided here)
-  CHECK_FALSE(DP::internal::escape_moves(square, DP::convex_parts_2(neck), {}, box, step, (std::chrono::steady_clock::time_point::max)(), "a test", &neck));
+  CHECK_FALSE(DP::internal::escape_moves({square}, DP::convex_parts_2(neck), {}, box, step, (std::chrono::steady_clock::time_point::max)(), "a test", &neck));
   const CGAL::Polygon_2<K> corridor = polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(6, 10), Point(6, 6), Point(9, 6), Point(9, 4), Point(4, 4),
                                                Point(4, 10), Point(0, 10)});
   const auto around = way(corridor, rect(7, 4, 8, 5));
@@ -1658,7 +1658,7 @@ TEST_CASE("translation space: the way out among A alone from one Minkowski sum, 
     const std::vector<CGAL::Polygon_2<K>> a_parts = DP::convex_parts_2(pair->atomic());
     const std::vector<CGAL::Polygon_2<K>> ice = DP::convex_parts_2(pair->divisible());
     for(std::size_t t = 0; t < ice.size(); t += 3) {
-      const auto fast = DP::internal::escape_moves_among_atomic(pair->atomic(), a_parts, ice[t], pbox, pstep);
+      const auto fast = DP::internal::escape_moves_among_atomic(pair->atomic(), a_parts, {ice[t]}, pbox, pstep);
       const bool by_parts = static_cast<bool>(DP::Translation_space_2<K>({ice[t]}, a_parts, pbox).escape_path());
       const FT far = 4 * (pbox.xmax() - pbox.xmin());
       bool a_straight_move = false;
@@ -1675,7 +1675,7 @@ TEST_CASE("translation space: the way out among A alone from one Minkowski sum, 
         CHECK_FALSE((a_straight_move && !by_parts));
         if(by_parts) {
           ++refused;
-          CHECK(DP::internal::escape_moves(ice[t], a_parts, {}, pbox, pstep, (std::chrono::steady_clock::time_point::max)(), "a test", &pair->atomic()));
+          CHECK(DP::internal::escape_moves({ice[t]}, a_parts, {}, pbox, pstep, (std::chrono::steady_clock::time_point::max)(), "a test", &pair->atomic()));
         }
         continue;
       }
@@ -1739,6 +1739,102 @@ bool same_set(CGAL::Polygon_set_2<K> a, const CGAL::Polygon_set_2<K>& b)
 }
 
 } // namespace
+
+TEST_CASE("cell escapes: pieces grown from cells while the union has a way out, verified as plans", "[upper][paths][cells]")
+{
+  const CGAL::Iso_rectangle_2<K> box(Point(-1, -1), Point(11, 11));
+  const FT step = DP::internal::snap_step(box);
+  const auto never = (std::chrono::steady_clock::time_point::max)();
+  // A: an L-shaped corridor of width 2, up a channel x in [4, 6] from y = 4 to the top, and an arm
+  // y in [4, 6] to x = 9
+  const CGAL::Polygon_2<K> corridor = polygon({Point(0, 0), Point(10, 0), Point(10, 10), Point(6, 10), Point(6, 6), Point(9, 6), Point(9, 4), Point(4, 4),
+                                               Point(4, 10), Point(0, 10)});
+  const std::vector<CGAL::Polygon_2<K>> a_parts = DP::convex_parts_2(corridor);
+  // the plan of the grown pieces, the last ones first, B the union of the rings: verified
+  auto verdict = [&](const std::vector<CGAL::Polygon_2<K>>& rings,
+                     const std::vector<std::pair<std::vector<CGAL::Polygon_2<K>>, std::vector<Vector>>>& pieces) {
+    Plan plan;
+    plan.atomic = corridor;
+    CGAL::Polygon_set_2<K> all;
+    all.join(rings.begin(), rings.end());
+    std::vector<CGAL::Polygon_with_holes_2<K>> b;
+    all.polygons_with_holes(std::back_inserter(b));
+    REQUIRE(b.size() == 1);
+    plan.divisible = b.front();
+    plan.box = box;
+    for(const auto& [parts, way] : pieces) {
+      const std::size_t id = plan.pieces.size();
+      plan.pieces.push_back({id, parts});
+      for(const Vector& m : way) plan.moves.push_back({id, m});
+    }
+    return DP::verify_plan_2(plan);
+  };
+  const std::vector<Vector> up{Vector(0, 20)};
+  SECTION("two cells of the channel: one piece, the upper cell's way up")
+  {
+    const std::vector<CGAL::Polygon_2<K>> rings{rect(4, 7, 6, 9), rect(4, 5, 6, 7)};
+    const auto pieces = DP::internal::grown_pieces(corridor, a_parts, rings, {up, up}, {0, 1}, box, step, never);
+    REQUIRE(pieces.size() == 1);
+    CHECK(pieces[0].first.size() == 2);
+    CHECK(pieces[0].second == up);
+    const DP::Plan_verdict v = verdict(rings, pieces);
+    INFO(v.problem);
+    CHECK(v.valid);
+  }
+  SECTION("a cell of the arm and the corner cell: the union leaves by its own way out of the arm")
+  {
+    // the arm cell's way: left into the channel, then up; the corner cell rect(4, 4, 6, 6) is
+    // given the way up, which the arm cell cannot follow (it sweeps through A above the arm)
+    const std::vector<CGAL::Polygon_2<K>> rings{rect(4, 4, 6, 6), rect(6, 4, 7, 6)};
+    const auto pieces = DP::internal::grown_pieces(corridor, a_parts, rings, {up, {Vector(-2, 0), Vector(0, 20)}}, {0, 1}, box, step, never);
+    // (the union, 3 wide, cannot turn up the channel of width 2: the cells stay two pieces)
+    CHECK_FALSE(DP::path_sweep_is_free_2<K>({rings[1]}, up, a_parts));
+    REQUIRE(pieces.size() == 2);
+    CHECK(pieces[0].second == up);
+    const DP::Plan_verdict v = verdict(rings, pieces);
+    INFO(v.problem);
+    CHECK(v.valid);
+  }
+  SECTION("two cells of the arm: the union's way from the Minkowski sum of its outline")
+  {
+    // the first cell given a way the second cannot follow (it turns up into the channel after
+    // a unit to the left, the second would then sweep through A); the union, 3/2 wide, leaves
+    // by its own way out of the arm
+    const std::vector<CGAL::Polygon_2<K>> rings{rect(6, 4, 7, 5), rect(7, 4, FT(15) / 2, 5)};
+    const std::vector<Vector> first_way{Vector(-1, 0), Vector(0, 20)};
+    CHECK(DP::path_sweep_is_free_2<K>({rings[0]}, first_way, a_parts));
+    CHECK_FALSE(DP::path_sweep_is_free_2<K>({rings[1]}, first_way, a_parts));
+    const auto outline = DP::internal::outline_of(rings);
+    REQUIRE(outline);
+    CHECK(outline->area() == FT(3) / 2);
+    const auto pieces = DP::internal::grown_pieces(corridor, a_parts, rings, {first_way, {Vector(-3, 0), Vector(0, 20)}}, {0, 1}, box, step, never);
+    REQUIRE(pieces.size() == 1);
+    CHECK(pieces[0].first.size() == 2);
+    CHECK(pieces[0].second.size() >= 2); // left along the arm, then up: never straight out
+    const DP::Plan_verdict v = verdict(rings, pieces);
+    INFO(v.problem);
+    CHECK(v.valid);
+  }
+  SECTION("a cell that stays (not in the order) is never taken")
+  {
+    // rect(4, 7, 6, 9) goes up; rect(4, 5, 6, 7) below it stays: the piece may not take it, and
+    // the cell below that, not touching the piece, does not join
+    const std::vector<CGAL::Polygon_2<K>> rings{rect(4, 7, 6, 9), rect(4, 5, 6, 7), rect(4, 4, 6, 5)};
+    const auto pieces = DP::internal::grown_pieces(corridor, a_parts, rings, {up, {}, up}, {0, 2}, box, step, never);
+    REQUIRE(pieces.size() == 2);
+    CHECK(pieces[0].first.size() == 1);
+    CHECK(pieces[1].first.size() == 1);
+  }
+  SECTION("the time limit: nothing grows, each cell its own piece")
+  {
+    const std::vector<CGAL::Polygon_2<K>> rings{rect(4, 7, 6, 9), rect(4, 5, 6, 7)};
+    const auto pieces = DP::internal::grown_pieces(corridor, a_parts, rings, {up, up}, {0, 1}, box, step, std::chrono::steady_clock::now());
+    CHECK(pieces.size() == 2);
+  }
+  // pieces of several parts: outline_of() refuses parts that do not make one region
+  CHECK_FALSE(DP::internal::outline_of<K>({rect(0, 0, 1, 1), rect(2, 0, 3, 1)}));
+  CHECK(DP::internal::outline_of<K>({rect(0, 0, 1, 1), rect(1, 0, 2, 1)})->area() == 2);
+}
 
 TEST_CASE("peeling: A's shadow within the box from its upper envelope equals the union of its sweeps there", "[upper][peel]")
 {
@@ -2025,9 +2121,9 @@ TEST_CASE("cell escapes: halves of convex cells, the cells' order, verified plan
     out.plan.box = DP::planning_box_2(pair);
     DP::internal::cell_escape_plan<K>(pair.atomic(), {pair.divisible()}, halvings, (std::chrono::steady_clock::time_point::max)(), stage_end, out, left);
     CHECK(out.cell_regions == out.plan.pieces.size());
-    for(const auto& piece : out.plan.pieces) {
-      REQUIRE(piece.parts.size() == 1);
-      CHECK(piece.parts[0].is_convex());
+    for(const auto& piece : out.plan.pieces) { // (cells, grown into pieces of several)
+      REQUIRE(!piece.parts.empty());
+      for(const auto& part : piece.parts) CHECK(part.is_convex());
     }
     if(!left.empty()) {
       DP::Upper_bound_options<K> o;

@@ -150,7 +150,7 @@ struct Upper_bound_2
   std::vector<std::size_t> peel_region_counts; ///< per peel: its connected regions (pieces)
   std::size_t peel_regions = 0;                ///< pieces made by peeling (connected regions)
   std::size_t path_regions = 0;                ///< pieces made by path peeling (`Grouping::paths`), each one connected region
-  std::size_t cell_regions = 0;                ///< pieces made by cell escapes (`Grouping::paths`), each one convex polygon
+  std::size_t cell_regions = 0;                ///< pieces made by cell escapes (`Grouping::paths`), each of one or more convex cells
   typename K::FT cell_width = 0;               ///< the width of the grouped grid cells (0: no grid grouping)
   std::vector<Grid_round_2> grid_rounds;       ///< the rounds of `grid_grouping_2()` kept
   std::size_t grid_groups = 0;                 ///< pieces made of grouped grid cells

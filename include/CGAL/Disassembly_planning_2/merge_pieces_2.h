@@ -29,24 +29,6 @@ namespace Disassembly_planning_2 {
 
 namespace internal {
 
-// do two convex polygons have edges overlapping in a segment of positive length? Exact.
-template <class K>
-bool share_a_segment(const Convex<K>& a, const Convex<K>& b)
-{
-  for(std::size_t i = 0; i < a.size(); ++i) {
-    const auto& p = a[i];
-    const auto& q = a[(i + 1) % a.size()];
-    const auto lo = (CGAL::min)(p, q), hi = (CGAL::max)(p, q); // lexicographic: the order along the line
-    for(std::size_t j = 0; j < b.size(); ++j) {
-      const auto& r = b[j];
-      const auto& s = b[(j + 1) % b.size()];
-      if(CGAL::orientation(p, q, r) != CGAL::COLLINEAR || CGAL::orientation(p, q, s) != CGAL::COLLINEAR) continue;
-      if((CGAL::max)(lo, (CGAL::min)(r, s)) < (CGAL::min)(hi, (CGAL::max)(r, s))) return true;
-    }
-  }
-  return false;
-}
-
 // The strip a convex polygon sweeps along v (between its support lines parallel to v), as an
 // interval filter: `misses(box)` is true only if the box lies certainly outside the strip, so
 // nothing in it meets the sweep (long diagonal sweeps have boxes that overlap almost everything).

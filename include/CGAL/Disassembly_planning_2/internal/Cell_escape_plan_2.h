@@ -11,8 +11,9 @@
 #include <CGAL/Disassembly_planning_2/Path_peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Translation_space_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Escape_moves_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
-#include <CGAL/Disassembly_planning_2/internal/Path_plan_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 
 #include <CGAL/Polygon_set_2.h>
 
@@ -22,6 +23,7 @@
 #include <cstddef>
 #include <deque>
 #include <iterator>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -62,14 +64,98 @@ std::pair<std::vector<typename K::Point_2>, std::vector<typename K::Point_2>> ha
   return {cleaned<K>(clip_left<K>(r, a, b)), cleaned<K>(clip_left<K>(r, b, a))};
 }
 
+// Growing the pieces of the cell stage (\ref secDPCellEscapes): the rings `rings` that go, in
+// the order `order` (the others stay), each with its way `ways`. In that order,
+// a ring not yet taken starts a piece; a later ring not taken that shares a segment of its
+// boundary with the piece joins it while the union still leaves at the piece's time along a
+// way that meets neither A (`atomic`, in the convex parts `atomic_parts`) nor the rings present
+// then (those staying, those after it in the order not taken): the piece's own way, if the
+// ring's sweep along it is free, or the union's way among A (escape_moves_among_atomic()) if
+// that misses the rings present. The rings between keep their ways: they leave later than
+// before and meet fewer rings. Per piece, its parts and its way, in order. Nothing more grows
+// once `limit` has passed (the pieces made stand).
+template <class K>
+std::vector<std::pair<std::vector<CGAL::Polygon_2<K>>, std::vector<typename K::Vector_2>>>
+grown_pieces(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts, const std::vector<CGAL::Polygon_2<K>>& rings,
+             const std::vector<std::vector<typename K::Vector_2>>& ways, const std::vector<std::size_t>& order,
+             const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& step, std::chrono::steady_clock::time_point limit)
+{
+  typedef typename K::Vector_2 Vector;
+  const std::size_t n = rings.size();
+  std::vector<std::size_t> at(n, n); // position in `order`
+  for(std::size_t i = 0; i < order.size(); ++i) at[order[i]] = i;
+  // the rings that go and share a segment, per ring
+  std::vector<Convex<K>> convex;
+  std::vector<CGAL::Bbox_2> boxes;
+  for(const auto& r : rings) {
+    convex.emplace_back(r.vertices_begin(), r.vertices_end());
+    boxes.push_back(r.bbox());
+  }
+  std::vector<std::vector<std::size_t>> touching(n);
+  for(std::size_t a : order)
+    for(std::size_t b : order)
+      if(a < b && CGAL::do_overlap(boxes[a], boxes[b]) && share_a_segment<K>(convex[a], convex[b])) {
+        touching[a].push_back(b);
+        touching[b].push_back(a);
+      }
+  std::vector<char> taken(n, 0);
+  std::vector<std::pair<std::vector<CGAL::Polygon_2<K>>, std::vector<Vector>>> out;
+  for(std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t c = order[i];
+    if(taken[c]) continue;
+    taken[c] = 1;
+    std::vector<std::size_t> members{c};
+    std::vector<CGAL::Polygon_2<K>> parts{rings[c]};
+    std::vector<Vector> way = ways[c];
+    // A's parts and the rings present at the piece's time (not taken: those after it in the
+    // order and those staying) but `d`
+    auto present = [&](std::size_t d) {
+      std::vector<CGAL::Polygon_2<K>> p = atomic_parts;
+      for(std::size_t e = 0; e < n; ++e)
+        if(e != d && !taken[e]) p.push_back(rings[e]);
+      return p;
+    };
+    for(bool grew = std::chrono::steady_clock::now() < limit; grew && std::chrono::steady_clock::now() < limit;) {
+      grew = false;
+      std::vector<std::size_t> next; // the rings not taken that touch the piece, in order
+      for(std::size_t m : members)
+        for(std::size_t d : touching[m])
+          if(!taken[d]) next.push_back(d);
+      std::sort(next.begin(), next.end(), [&](std::size_t a, std::size_t b) { return at[a] < at[b]; });
+      next.erase(std::unique(next.begin(), next.end()), next.end());
+      for(std::size_t d : next) {
+        if(std::chrono::steady_clock::now() >= limit) break;
+        const std::vector<CGAL::Polygon_2<K>> obstacles = present(d);
+        std::vector<CGAL::Polygon_2<K>> grown = parts;
+        grown.push_back(rings[d]);
+        std::optional<std::vector<Vector>> w;
+        if(path_blockers<K>({rings[d]}, way, obstacles).empty()) w = way;
+        else if(const auto among = escape_moves_among_atomic(atomic, atomic_parts, grown, box, step);
+                among && *among && !(*among)->empty() && path_blockers<K>(grown, **among, obstacles).empty())
+          w = **among;
+        if(!w) continue;
+        taken[d] = 1;
+        members.push_back(d);
+        parts = std::move(grown);
+        way = std::move(*w);
+        grew = true;
+        break;
+      }
+    }
+    out.push_back({std::move(parts), std::move(way)});
+  }
+  return out;
+}
+
 // Cell escapes (\ref secDPCellEscapes): the full convex cells of `material` (of
 // convex_decomposition_2() with A), each halved (halves()) until it has an escape path among A
-// alone (Translation_space_2, the path's points rounded as for path peeling), at most
-// `max_halvings` times. A cell with a path goes after the cells its sweep along the path meets
+// alone (escape_moves(); Translation_space_2 only for cells of at most 6 vertices or halved
+// for the last time), at most `max_halvings` times. A cell with a path goes after the cells its sweep along the path meets
 // (path_blockers()): those in its way leave first, so that it meets nothing but A. Cells left
 // waiting (on one another, or on a cell without a path) are tried again among A and the cells
-// present; those still waiting then stay, with the cells without a path. The cells that go are
-// appended to `out.plan` in that order (counted in `out.cell_regions`); `left` gets what stays.
+// present; those still waiting then stay, with the cells without a path. The cells that go,
+// grown into pieces in that order (grown_pieces()), are appended to `out.plan` (counted in
+// `out.cell_regions`); `left` gets what stays.
 // Cells not tried by `stage_end` stay (then `out.cells_stopped`). Throws Time_limit_reached once
 // `deadline` has passed.
 template <class K>
@@ -94,8 +180,10 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
       if(!r.empty()) todo.push_back({std::move(r), 0});
     }
   // the way out of `p` among `obstacles` (escape_moves(); A's parts alone: `among_atomic`); none: empty
-  auto way_out = [&](const CGAL::Polygon_2<K>& p, const std::vector<CGAL::Polygon_2<K>>& obstacles, std::vector<char> in, bool among_atomic = false) {
-    return escape_moves(p, obstacles, std::move(in), box, step, limit, "cell escapes", among_atomic ? &atomic : nullptr).value_or(std::vector<Vector>());
+  auto way_out = [&](const CGAL::Polygon_2<K>& p, const std::vector<CGAL::Polygon_2<K>>& obstacles, std::vector<char> in, bool among_atomic = false,
+                     bool ask_space = true) {
+    return escape_moves({p}, obstacles, std::move(in), box, step, limit, "cell escapes", among_atomic ? &atomic : nullptr, ask_space)
+        .value_or(std::vector<Vector>());
   };
   std::vector<CGAL::Polygon_2<K>> rings;
   std::vector<std::vector<Vector>> ways; // per ring: its way out (none: it stays)
@@ -104,7 +192,9 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
       check_deadline(limit, "cell escapes");
       const auto [r, halved] = todo.front(); // (in `todo` until tried: stopped, it stays)
       const CGAL::Polygon_2<K> p(r.begin(), r.end());
-      std::vector<Vector> way = way_out(p, atomic_parts, std::vector<char>(atomic_parts.size(), 0), true);
+      // (a cell that can still be halved, not small, is halved at once where the sum finds no way)
+      const bool ask_space = halved == max_halvings || r.size() <= 6;
+      std::vector<Vector> way = way_out(p, atomic_parts, std::vector<char>(atomic_parts.size(), 0), true, ask_space);
       todo.pop_front();
       if(!way.empty()) {
         rings.push_back(p);
@@ -196,9 +286,11 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
     if(std::chrono::steady_clock::now() >= deadline) throw;
     out.cells_stopped = true;
   }
-  for(std::size_t c : order) {
-    Piece_2<K> piece{out.plan.pieces.size(), {rings[c]}};
-    for(const Vector& m : ways[c]) out.plan.moves.push_back({piece.id, m});
+  // the pieces: in that order, each ring that goes grown by the later rings it touches while
+  // the union has a way out among A and the rings present at its time (grown_pieces())
+  for(auto& [parts, way] : grown_pieces(atomic, atomic_parts, rings, ways, order, box, step, limit)) {
+    Piece_2<K> piece{out.plan.pieces.size(), std::move(parts)};
+    for(const Vector& m : way) out.plan.moves.push_back({piece.id, m});
     out.plan.pieces.push_back(std::move(piece));
     ++out.cell_regions;
   }

@@ -203,6 +203,24 @@ private:
   std::vector<CGAL::Bbox_2> m_boxes;
 };
 
+// do two convex polygons have edges overlapping in a segment of positive length? Exact.
+template <class K>
+bool share_a_segment(const Convex<K>& a, const Convex<K>& b)
+{
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    const auto& p = a[i];
+    const auto& q = a[(i + 1) % a.size()];
+    const auto lo = (CGAL::min)(p, q), hi = (CGAL::max)(p, q); // lexicographic: the order along the line
+    for(std::size_t j = 0; j < b.size(); ++j) {
+      const auto& r = b[j];
+      const auto& s = b[(j + 1) % b.size()];
+      if(CGAL::orientation(p, q, r) != CGAL::COLLINEAR || CGAL::orientation(p, q, s) != CGAL::COLLINEAR) continue;
+      if((CGAL::max)(lo, (CGAL::min)(r, s)) < (CGAL::min)(hi, (CGAL::max)(r, s))) return true;
+    }
+  }
+  return false;
+}
+
 } // namespace internal
 } // namespace Disassembly_planning_2
 } // namespace CGAL

@@ -1,0 +1,320 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// This file is part of divsep, an add-on package for CGAL.
+
+#ifndef CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_ESCAPE_MOVES_2_H
+#define CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_ESCAPE_MOVES_2_H
+
+// The way out of one piece: escape paths among A (its configuration-space obstacle, one
+// Minkowski sum) or among A and other material (Translation_space_2), as exact moves.
+
+#include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
+#include <CGAL/Disassembly_planning_2/Path_peeling_2.h>
+#include <CGAL/Disassembly_planning_2/Peeling_2.h>
+#include <CGAL/Disassembly_planning_2/Translation_space_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
+
+#include <CGAL/Partition_traits_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/minkowski_sum_2.h>
+#include <CGAL/partition_2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <vector>
+
+namespace CGAL {
+namespace Disassembly_planning_2 {
+namespace internal {
+
+// The resolution of the probes' paths: the power of two in (s / 2^17, s / 2^16] for
+// the box's longer side s. Any path is sound (the path peel and the blockers decide exactly
+// what follows it), so rounding costs nothing but a little of what fits; unrounded, the points
+// of each path would carry the coordinates of all the cuts before it into the next shadows.
+template <class K>
+typename K::FT snap_step(const CGAL::Iso_rectangle_2<K>& box)
+{
+  typedef typename K::FT FT;
+  const FT target = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin()) / FT(65536);
+  FT s = 1;
+  while(s > target) s /= 2;
+  while(s * 2 <= target) s *= 2;
+  return s;
+}
+
+// `p` rounded to the nearest multiple of `step` in each coordinate
+template <class K>
+typename K::Point_2 snapped(const typename K::Point_2& p, const typename K::FT& step)
+{
+  typedef typename K::FT FT;
+  const FT half(0.5);
+  return typename K::Point_2(FT(static_cast<double>(floor_to_long(p.x() / step + half))) * step,
+                             FT(static_cast<double>(floor_to_long(p.y() / step + half))) * step);
+}
+
+// The moves of the escape path `path` of `space`, each point rounded to multiples of `step`
+// (snapped()) where the rounded one keeps both its segments free (a path sliding along A stays
+// on it: rounded off it, the piece would leave a sliver along A behind)
+// (`is_free(a, b)`: is the move from translation a to translation b free)
+template <class K, class Is_free>
+std::vector<typename K::Vector_2> snapped_moves(const Is_free& is_free, const std::vector<typename K::Point_2>& path, const typename K::FT& step)
+{
+  typedef typename K::Point_2 Point;
+  std::vector<Point> points{path.front()};
+  for(std::size_t i = 1; i < path.size(); ++i) {
+    const Point q = snapped<K>(path[i], step);
+    const bool keeps = q == path[i] || (is_free(points.back(), q) && (i + 1 == path.size() || is_free(q, path[i + 1])));
+    const Point& r = keeps ? q : path[i];
+    if(r != points.back()) points.push_back(r);
+  }
+  return Translation_space_2<K>::moves_of(points);
+}
+
+template <class K>
+std::vector<typename K::Vector_2> snapped_moves(const Translation_space_2<K>& space, const std::vector<typename K::Point_2>& path,
+                                                const typename K::FT& step)
+{
+  return snapped_moves<K>([&](const typename K::Point_2& a, const typename K::Point_2& b) { return space.is_free_segment(a, b); }, path, step);
+}
+
+// The outline of the piece with the convex parts `parts` (their union, its holes filled: a
+// larger piece, so a way out of the outline is one of the piece), counter-clockwise; none if
+// the parts do not make one connected region
+template <class K>
+std::optional<CGAL::Polygon_2<K>> outline_of(const std::vector<CGAL::Polygon_2<K>>& parts)
+{
+  CGAL::Polygon_2<K> out;
+  if(parts.size() == 1) out = parts.front();
+  else {
+    CGAL::Polygon_set_2<K> all;
+    for(CGAL::Polygon_2<K> p : parts) {
+      if(p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+      all.join(p);
+    }
+    std::vector<CGAL::Polygon_with_holes_2<K>> regions;
+    all.polygons_with_holes(std::back_inserter(regions));
+    if(regions.size() != 1 || regions.front().is_unbounded()) return std::nullopt;
+    out = regions.front().outer_boundary();
+  }
+  if(out.size() < 3) return std::nullopt;
+  if(out.orientation() == CGAL::CLOCKWISE) out.reverse_orientation();
+  return out;
+}
+
+// The way out of the piece with the convex parts `parts` among A alone, from its
+// configuration-space obstacle A + (-P) for P the outline of the parts (outline_of()) as one
+// polygon (CGAL::minkowski_sum_2(), a reduced convolution: at full resolution a sum per convex
+// part of A, overlapping one another, costs far more). Translation 0 inside its outer boundary
+// (in a hole, or in it): none (P is enclosed, or passages are closed by the regularised sum:
+// conservative). Otherwise breadth first through the triangles of a constrained triangulation
+// of the frame (as Translation_space_2's) minus the sum, from one at 0 to one on the frame,
+// through the midpoints of the edges crossed, pulled straight where a move stays free (each
+// move checked exactly: the parts' sweeps along it against A's convex parts, path_blockers()),
+// rounded (snapped_moves()) and lengthened beyond `box`. No value: none found this way, ask
+// Translation_space_2 (no outline, the sum cannot be made, 0 on no free triangle, a move not
+// free: it never returns a path that is not free).
+template <class K>
+std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_among_atomic(const CGAL::Polygon_2<K>& atomic,
+                                                                                          const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
+                                                                                          const std::vector<CGAL::Polygon_2<K>>& parts,
+                                                                                          const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& step)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point;
+  typedef typename K::Vector_2 Vector;
+  typedef Decomposition_triangulation<K> T;
+  typedef typename T::Face_handle Face_handle;
+  typedef std::optional<std::vector<Vector>> Way;
+  const std::optional<CGAL::Polygon_2<K>> p = outline_of(parts);
+  if(!p) return std::nullopt;
+  CGAL::Polygon_2<K> minus_p, a = atomic;
+  for(const Point& q : p->vertices()) minus_p.push_back(CGAL::ORIGIN - (q - CGAL::ORIGIN));
+  if(minus_p.orientation() == CGAL::CLOCKWISE) minus_p.reverse_orientation();
+  if(a.orientation() == CGAL::CLOCKWISE) a.reverse_orientation();
+  const CGAL::Polygon_with_holes_2<K> sum = CGAL::minkowski_sum_2(a, minus_p);
+  const CGAL::Polygon_2<K>& outer = sum.outer_boundary();
+  const Point o = CGAL::ORIGIN;
+  if(outer.size() < 3) return std::nullopt;
+  if(outer.bounded_side(o) == CGAL::ON_BOUNDED_SIDE) return Way();
+  // is the move m of the parts placed at translation `from` free of A?
+  auto free_move = [&](const Point& from, const Vector& m) {
+    std::vector<CGAL::Polygon_2<K>> at;
+    for(const auto& part : parts) {
+      at.emplace_back();
+      for(const Point& q : part.vertices()) at.back().push_back(q + (from - o));
+    }
+    return path_blockers<K>(at, {m}, atomic_parts).empty();
+  };
+  // straight out from translation `from` along one of the lattice directions, if free: its move
+  auto straight_out = [&](const Point& from) -> std::optional<Vector> {
+    for(const Vector& d : lattice_directions<K>()) {
+      const Vector m = out_of_box<K>(d, box);
+      if(free_move(from, m)) return m;
+    }
+    return std::nullopt;
+  };
+  if(const auto m = straight_out(o)) return Way(std::vector<Vector>{*m});
+  // the frame: beyond it the piece lies a unit beyond the box (and A)
+  const CGAL::Bbox_2 pb = p->bbox();
+  FT px0 = p->vertex(0).x(), px1 = px0, py0 = p->vertex(0).y(), py1 = py0;
+  for(const Point& q : p->vertices()) {
+    px0 = (CGAL::min)(px0, q.x()); px1 = (CGAL::max)(px1, q.x());
+    py0 = (CGAL::min)(py0, q.y()); py1 = (CGAL::max)(py1, q.y());
+  }
+  (void)pb;
+  const CGAL::Iso_rectangle_2<K> frame(box.xmin() - px1 - 1, box.ymin() - py1 - 1, box.xmax() - px0 + 1, box.ymax() - py0 + 1);
+  T t;
+  t.insert(outer, {}, frame);
+  t.classify(outer, {});
+  typename T::CDT::Locate_type lt;
+  int li = 0;
+  const Face_handle located = t.cdt.locate(o, lt, li);
+  Face_handle f0;
+  auto free_face = [&](Face_handle f) { return !t.cdt.is_infinite(f) && f->info().index != T::none; };
+  if(lt == T::CDT::FACE && free_face(located)) f0 = located;
+  else if(lt == T::CDT::EDGE) {
+    if(free_face(located)) f0 = located;
+    else if(free_face(located->neighbor(li))) f0 = located->neighbor(li);
+  } else if(lt == T::CDT::VERTEX) {
+    auto c = t.cdt.incident_faces(located->vertex(li)), end = c;
+    do {
+      if(free_face(c)) f0 = c;
+    } while(f0 == Face_handle() && ++c != end);
+  }
+  if(f0 == Face_handle()) return std::nullopt;
+  // breadth first to a triangle on the frame
+  std::map<Face_handle, Face_handle> from{{f0, Face_handle()}};
+  std::vector<Face_handle> queue{f0};
+  Face_handle last;
+  int frame_edge = -1;
+  for(std::size_t q = 0; q < queue.size() && last == Face_handle(); ++q) {
+    const Face_handle f = queue[q];
+    for(int i = 0; i < 3; ++i) {
+      const Face_handle g = f->neighbor(i);
+      if(t.cdt.is_infinite(g)) {
+        last = f;
+        frame_edge = i;
+        break;
+      }
+      if(!free_face(g) || from.count(g) != 0) continue;
+      from.emplace(g, f);
+      queue.push_back(g);
+    }
+  }
+  if(last == Face_handle()) return Way(); // (the free triangles at 0 do not reach the frame)
+  auto midpoint = [](Face_handle f, int i) {
+    return CGAL::midpoint(f->vertex(T::CDT::ccw(i))->point(), f->vertex(T::CDT::cw(i))->point());
+  };
+  std::vector<Point> points{midpoint(last, frame_edge)};
+  for(Face_handle f = last; from.at(f) != Face_handle(); f = from.at(f)) {
+    const Face_handle g = from.at(f);
+    points.push_back(midpoint(f, f->index(g)));
+  }
+  points.push_back(o);
+  std::reverse(points.begin(), points.end());
+  // moves checked exactly against A's parts
+  auto is_free = [&](const Point& u, const Point& v) { return u == v || free_move(u, v - u); };
+  // (straight out as soon as a point of the pulled path allows it)
+  std::vector<Point> pulled{points.front()};
+  std::optional<Vector> exit;
+  for(std::size_t i = 0; i + 1 < points.size();) {
+    std::size_t j = i + 1;
+    while(j + 1 < points.size() && is_free(points[i], points[j + 1])) ++j;
+    if(!is_free(points[i], points[j])) return std::nullopt;
+    pulled.push_back(points[j]);
+    i = j;
+    if(i + 1 < points.size() && (exit = straight_out(points[i]))) break;
+  }
+  std::vector<Vector> moves = snapped_moves<K>(is_free, pulled, step);
+  if(exit) {
+    // (from where the snapped path ends: the last point stays as it was, unless it is the start)
+    const Point end = std::accumulate(moves.begin(), moves.end(), o, [](const Point& q, const Vector& m) { return q + m; });
+    const auto from_end = end == pulled.back() ? exit : straight_out(end);
+    if(!from_end) return std::nullopt;
+    moves.push_back(*from_end);
+  }
+  if(moves.empty()) return Way(moves);
+  moves = lengthened_path_2(moves, box);
+  if(!path_blockers<K>(parts, moves, atomic_parts).empty()) return std::nullopt;
+  return Way(moves);
+}
+
+// The way out of the piece with the convex parts `parts` among the convex polygons `obstacles`,
+// found among some of them: first those whose boxes meet the piece's box grown by its larger
+// side on every side (and
+// those `in` marks), then, while the way found meets one left out, with those too. A way among
+// some of them that meets none of the others is one among all; none among some: none among all
+// (far from the piece, obstacles cost the sums of the translation space and change nothing). With
+// `atomic`, A itself, whose convex parts `obstacles` are: escape_moves_among_atomic() first (and
+// only, unless `ask_space`: at full resolution a translation space among A's parts near a
+// large piece takes seconds where the sum takes a tenth). Its moves
+// (snapped_moves() to multiples of `step`, then lengthened_path_2() to beyond `box`); none
+// without a way out. Throws Time_limit_reached once `limit` has passed.
+template <class K>
+std::optional<std::vector<typename K::Vector_2>> escape_moves(const std::vector<CGAL::Polygon_2<K>>& parts, const std::vector<CGAL::Polygon_2<K>>& obstacles,
+                                                              std::vector<char> in, const CGAL::Iso_rectangle_2<K>& box,
+                                                              const typename K::FT& step, std::chrono::steady_clock::time_point limit,
+                                                              const char* stage, const CGAL::Polygon_2<K>* atomic = nullptr, bool ask_space = true)
+{
+  typedef typename K::Vector_2 Vector;
+  if(atomic) { // (the obstacles: A's parts alone)
+    check_deadline(limit, stage);
+    // (a way is taken; none is made sure of below: the regularised sum closes the passages
+    // exactly as wide as the piece, which the sums per part keep)
+    const auto way = escape_moves_among_atomic(*atomic, obstacles, parts, box, step);
+    if(way && *way) return *way;
+    if(!ask_space) return std::nullopt;
+  }
+  CGAL::Bbox_2 b;
+  for(const auto& part : parts) b += part.bbox();
+  const double g = (CGAL::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
+  const CGAL::Bbox_2 near(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
+  in.resize(obstacles.size(), 0);
+  std::vector<CGAL::Polygon_2<K>> chosen;
+  for(std::size_t o = 0; o < obstacles.size(); ++o) {
+    in[o] = in[o] || CGAL::do_overlap(obstacles[o].bbox(), near);
+    if(in[o]) chosen.push_back(obstacles[o]);
+  }
+  for(;;) {
+    check_deadline(limit, stage);
+    const Translation_space_2<K> space(parts, chosen, box, limit);
+    const auto path = space.escape_path();
+    if(!path) return std::nullopt;
+    std::vector<Vector> moves = snapped_moves(space, *path, step);
+    if(moves.empty()) return moves;
+    moves = lengthened_path_2(moves, box);
+    std::size_t more = 0;
+    for(std::size_t o : path_blockers(parts, moves, obstacles))
+      if(!in[o]) {
+        in[o] = 1;
+        chosen.push_back(obstacles[o]);
+        ++more;
+      }
+    if(more == 0) return moves;
+  }
+}
+
+// A in convex parts, fewer than its triangles (the Hertel-Mehlhorn merge, CGAL's
+// approx_convex_partition_2()): the fewer the parts, the fewer the sums a probe's translation
+// space is made of
+template <class K>
+std::vector<CGAL::Polygon_2<K>> merged_convex_parts(CGAL::Polygon_2<K> a)
+{
+  typedef CGAL::Partition_traits_2<K> Traits;
+  if(a.orientation() == CGAL::CLOCKWISE) a.reverse_orientation();
+  std::vector<typename Traits::Polygon_2> parts;
+  CGAL::approx_convex_partition_2(a.vertices_begin(), a.vertices_end(), std::back_inserter(parts), Traits());
+  std::vector<CGAL::Polygon_2<K>> out;
+  for(const auto& p : parts) out.emplace_back(p.vertices_begin(), p.vertices_end());
+  return out;
+}
+
+} // namespace internal
+} // namespace Disassembly_planning_2
+} // namespace CGAL
+
+#endif // CGAL_DISASSEMBLY_PLANNING_2_INTERNAL_ESCAPE_MOVES_2_H
