@@ -1831,6 +1831,26 @@ TEST_CASE("cell escapes: pieces grown from cells while the union has a way out, 
     const auto pieces = DP::internal::grown_pieces(corridor, a_parts, rings, {up, up}, {0, 1}, box, step, std::chrono::steady_clock::now());
     CHECK(pieces.size() == 2);
   }
+  // A's sum with the sums of other material: a cell at the corner of the channel closes the
+  // way out of the arm; a cell elsewhere in the arm is passed by
+  {
+    const CGAL::Polygon_2<K> piece = rect(7, 4, 8, 5);
+    const auto alone = DP::internal::escape_moves_among_atomic(corridor, a_parts, {piece}, box, step);
+    REQUIRE(alone);
+    REQUIRE(*alone);
+    const auto closed = DP::internal::escape_moves_among_atomic(corridor, a_parts, {piece}, box, step, {rect(4, 4, 6, 6)});
+    CHECK((!closed || !*closed));
+    CHECK_FALSE(DP::internal::escape_moves_among_atomic_and(corridor, a_parts, {piece}, {rect(4, 4, 6, 6)}, box, step, never, "a test"));
+    const std::vector<CGAL::Polygon_2<K>> aside{rect(8, 5, 9, 6), rect(0, -1, 1, 0)};
+    const auto passed = DP::internal::escape_moves_among_atomic_and(corridor, a_parts, {piece}, aside, box, step, never, "a test");
+    REQUIRE(passed);
+    CHECK(passed->size() >= 2);
+    CHECK(DP::path_sweep_is_free_2<K>({piece}, *passed, a_parts));
+    CHECK(DP::path_sweep_is_free_2<K>({piece}, *passed, aside));
+    // overlapping the piece already: none
+    const auto overlapping = DP::internal::escape_moves_among_atomic(corridor, a_parts, {piece}, box, step, {rect(7, 4, 9, 6)});
+    CHECK((!overlapping || !*overlapping));
+  }
   // pieces of several parts: outline_of() refuses parts that do not make one region
   CHECK_FALSE(DP::internal::outline_of<K>({rect(0, 0, 1, 1), rect(2, 0, 3, 1)}));
   CHECK(DP::internal::outline_of<K>({rect(0, 0, 1, 1), rect(1, 0, 2, 1)})->area() == 2);

@@ -267,14 +267,19 @@ void cell_escape_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
         check_deadline(limit, "cell escapes (the rings waiting)");
         std::vector<char> hit(n, 0);
         for(std::size_t b : waits_for[c]) hit[b] = 1;
-        std::vector<CGAL::Polygon_2<K>> obstacles = atomic_parts;
+        std::vector<CGAL::Polygon_2<K>> obstacles = atomic_parts, present;
         std::vector<char> in(obstacles.size(), 0);
         for(std::size_t d = 0; d < n; ++d)
           if(d != c && !gone[d]) {
             obstacles.push_back(rings[d]);
+            present.push_back(rings[d]);
             in.push_back(hit[d]);
           }
-        std::vector<Vector> way = way_out(rings[c], obstacles, std::move(in));
+        // (first among A's sum and the sums of the rings present, then the translation space)
+        std::vector<Vector> way =
+            escape_moves_among_atomic_and(atomic, atomic_parts, {rings[c]}, present, box, step, limit, "cell escapes (the rings waiting)")
+                .value_or(std::vector<Vector>());
+        if(way.empty()) way = way_out(rings[c], obstacles, std::move(in));
         if(way.empty()) continue;
         ways[c] = std::move(way);
         go(c);

@@ -117,11 +117,14 @@ std::optional<CGAL::Polygon_2<K>> outline_of(const std::vector<CGAL::Polygon_2<K
 // rounded (snapped_moves()) and lengthened beyond `box`. No value: none found this way, ask
 // Translation_space_2 (no outline, the sum cannot be made, 0 on no free triangle, a move not
 // free: it never returns a path that is not free).
+// With `others` (convex polygons: material present), their sums with -P are obstacles too
+// (the triangles inside them are not free) and the moves are checked against them as well.
 template <class K>
 std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_among_atomic(const CGAL::Polygon_2<K>& atomic,
                                                                                           const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
                                                                                           const std::vector<CGAL::Polygon_2<K>>& parts,
-                                                                                          const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& step)
+                                                                                          const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& step,
+                                                                                          const std::vector<CGAL::Polygon_2<K>>& others = {})
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
@@ -147,7 +150,7 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
       at.emplace_back();
       for(const Point& q : part.vertices()) at.back().push_back(q + (from - o));
     }
-    return path_blockers<K>(at, {m}, atomic_parts).empty();
+    return path_blockers<K>(at, {m}, atomic_parts).empty() && (others.empty() || path_blockers<K>(at, {m}, others).empty());
   };
   // straight out from translation `from` along one of the lattice directions, if free: its move
   auto straight_out = [&](const Point& from) -> std::optional<Vector> {
@@ -167,9 +170,27 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   }
   (void)pb;
   const CGAL::Iso_rectangle_2<K> frame(box.xmin() - px1 - 1, box.ymin() - py1 - 1, box.xmax() - px0 + 1, box.ymax() - py0 + 1);
+  std::vector<CGAL::Polygon_2<K>> other_sums;
+  for(CGAL::Polygon_2<K> q : others) {
+    if(q.orientation() == CGAL::CLOCKWISE) q.reverse_orientation();
+    other_sums.push_back(CGAL::minkowski_sum_2(q, minus_p).outer_boundary());
+    if(other_sums.back().bounded_side(o) == CGAL::ON_BOUNDED_SIDE) return Way(); // (overlapping already)
+  }
   T t;
   t.insert(outer, {}, frame);
+  for(const auto& q : other_sums) t.constrain(q);
   t.classify(outer, {});
+  // (every edge of the sums is a constraint: each triangle lies inside or outside each of them)
+  if(!other_sums.empty())
+    for(auto f = t.cdt.finite_faces_begin(); f != t.cdt.finite_faces_end(); ++f) {
+      if(f->info().index == T::none) continue;
+      const Point c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+      for(const auto& q : other_sums)
+        if(q.bounded_side(c) == CGAL::ON_BOUNDED_SIDE) {
+          f->info().index = T::none;
+          break;
+        }
+    }
   typename T::CDT::Locate_type lt;
   int li = 0;
   const Face_handle located = t.cdt.locate(o, lt, li);
@@ -239,8 +260,59 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   }
   if(moves.empty()) return Way(moves);
   moves = lengthened_path_2(moves, box);
-  if(!path_blockers<K>(parts, moves, atomic_parts).empty()) return std::nullopt;
+  if(!path_blockers<K>(parts, moves, atomic_parts).empty() || (!others.empty() && !path_blockers<K>(parts, moves, others).empty())) return std::nullopt;
   return Way(moves);
+}
+
+// Of `obstacles`, those near the piece with the convex parts `parts` (their boxes meet the
+// piece's box grown by its larger side on every side) or marked in `in` (resized to them, the
+// near ones marked too)
+template <class K>
+std::vector<CGAL::Polygon_2<K>> near_obstacles(const std::vector<CGAL::Polygon_2<K>>& parts, const std::vector<CGAL::Polygon_2<K>>& obstacles,
+                                               std::vector<char>& in)
+{
+  CGAL::Bbox_2 b;
+  for(const auto& part : parts) b += part.bbox();
+  const double g = (CGAL::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
+  const CGAL::Bbox_2 near(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
+  in.resize(obstacles.size(), 0);
+  std::vector<CGAL::Polygon_2<K>> chosen;
+  for(std::size_t o = 0; o < obstacles.size(); ++o) {
+    in[o] = in[o] || CGAL::do_overlap(obstacles[o].bbox(), near);
+    if(in[o]) chosen.push_back(obstacles[o]);
+  }
+  return chosen;
+}
+
+// The way out of the piece with the convex parts `parts` among A (`atomic`, in the convex parts
+// `atomic_parts`) and the convex polygons `others`, from A's sum as one polygon and the sums of
+// some of the others (escape_moves_among_atomic()): first those near the piece
+// (near_obstacles()), then, while the way found meets one left out, with those too. None: no
+// way found so (the regularised sums close passages exactly as wide as the piece: not a proof
+// that there is none). Throws Time_limit_reached once `limit` has passed.
+template <class K>
+std::optional<std::vector<typename K::Vector_2>> escape_moves_among_atomic_and(const CGAL::Polygon_2<K>& atomic,
+                                                                               const std::vector<CGAL::Polygon_2<K>>& atomic_parts,
+                                                                               const std::vector<CGAL::Polygon_2<K>>& parts,
+                                                                               const std::vector<CGAL::Polygon_2<K>>& others,
+                                                                               const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& step,
+                                                                               std::chrono::steady_clock::time_point limit, const char* stage)
+{
+  std::vector<char> in;
+  std::vector<CGAL::Polygon_2<K>> chosen = near_obstacles(parts, others, in);
+  for(;;) {
+    check_deadline(limit, stage);
+    const auto way = escape_moves_among_atomic(atomic, atomic_parts, parts, box, step, chosen);
+    if(!way || !*way || (*way)->empty()) return std::nullopt;
+    std::size_t more = 0;
+    for(std::size_t o : path_blockers(parts, **way, others))
+      if(!in[o]) {
+        in[o] = 1;
+        chosen.push_back(others[o]);
+        ++more;
+      }
+    if(more == 0) return **way;
+  }
 }
 
 // The way out of the piece with the convex parts `parts` among the convex polygons `obstacles`,
@@ -269,16 +341,7 @@ std::optional<std::vector<typename K::Vector_2>> escape_moves(const std::vector<
     if(way && *way) return *way;
     if(!ask_space) return std::nullopt;
   }
-  CGAL::Bbox_2 b;
-  for(const auto& part : parts) b += part.bbox();
-  const double g = (CGAL::max)(b.xmax() - b.xmin(), b.ymax() - b.ymin());
-  const CGAL::Bbox_2 near(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
-  in.resize(obstacles.size(), 0);
-  std::vector<CGAL::Polygon_2<K>> chosen;
-  for(std::size_t o = 0; o < obstacles.size(); ++o) {
-    in[o] = in[o] || CGAL::do_overlap(obstacles[o].bbox(), near);
-    if(in[o]) chosen.push_back(obstacles[o]);
-  }
+  std::vector<CGAL::Polygon_2<K>> chosen = near_obstacles(parts, obstacles, in);
   for(;;) {
     check_deadline(limit, stage);
     const Translation_space_2<K> space(parts, chosen, box, limit);
