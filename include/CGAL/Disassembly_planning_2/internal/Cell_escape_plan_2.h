@@ -150,10 +150,11 @@ grown_pieces(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2
 // Cell escapes (\ref secDPCellEscapes): the full convex cells of `material` (of
 // convex_decomposition_2() with A), each halved (halves()) until it has an escape path among A
 // alone (escape_moves(); Translation_space_2 only for cells of at most 6 vertices or halved
-// for the last time), at most `max_halvings` times. A cell with a path goes after the cells its sweep along the path meets
-// (path_blockers()): those in its way leave first, so that it meets nothing but A. Cells left
-// waiting (on one another, or on a cell without a path) are tried again among A and the cells
-// present; those still waiting then stay, with the cells without a path. The cells that go,
+// for the last time), at most `max_halvings` times. A cell with a path goes after the cells its
+// sweep along the path meets (path_blockers()): those in its way leave first, so that it meets
+// nothing but A. Cells left waiting (on one another, or on a cell without a path) are tried
+// again among A and the cells present (escape_moves_among_atomic_and(), then escape_moves());
+// those still waiting then stay, with the cells without a path. The cells that go,
 // grown into pieces in that order (grown_pieces()), are appended to `out.plan` (counted in
 // `out.cell_regions`); `left` gets what stays.
 // Cells not tried by `stage_end` stay (then `out.cells_stopped`). Throws Time_limit_reached once
