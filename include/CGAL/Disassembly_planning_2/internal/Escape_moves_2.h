@@ -16,6 +16,7 @@
 
 #include <CGAL/Partition_traits_2.h>
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/bounding_box.h>
 #include <CGAL/minkowski_sum_2.h>
 #include <CGAL/partition_2.h>
 
@@ -126,7 +127,6 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
                                                                                           const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& step,
                                                                                           const std::vector<CGAL::Polygon_2<K>>& others = {})
 {
-  typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
   typedef typename K::Vector_2 Vector;
   typedef Decomposition_triangulation<K> T;
@@ -162,14 +162,8 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   };
   if(const auto m = straight_out(o)) return Way(std::vector<Vector>{*m});
   // the frame: beyond it the piece lies a unit beyond the box (and A)
-  const CGAL::Bbox_2 pb = p->bbox();
-  FT px0 = p->vertex(0).x(), px1 = px0, py0 = p->vertex(0).y(), py1 = py0;
-  for(const Point& q : p->vertices()) {
-    px0 = (CGAL::min)(px0, q.x()); px1 = (CGAL::max)(px1, q.x());
-    py0 = (CGAL::min)(py0, q.y()); py1 = (CGAL::max)(py1, q.y());
-  }
-  (void)pb;
-  const CGAL::Iso_rectangle_2<K> frame(box.xmin() - px1 - 1, box.ymin() - py1 - 1, box.xmax() - px0 + 1, box.ymax() - py0 + 1);
+  const CGAL::Iso_rectangle_2<K> pr = CGAL::bounding_box(p->vertices_begin(), p->vertices_end());
+  const CGAL::Iso_rectangle_2<K> frame(box.xmin() - pr.xmax() - 1, box.ymin() - pr.ymax() - 1, box.xmax() - pr.xmin() + 1, box.ymax() - pr.ymin() + 1);
   std::vector<CGAL::Polygon_2<K>> other_sums;
   for(CGAL::Polygon_2<K> q : others) {
     if(q.orientation() == CGAL::CLOCKWISE) q.reverse_orientation();
