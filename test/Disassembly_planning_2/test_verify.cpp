@@ -141,6 +141,47 @@ TEST_CASE("verifier: B with a hole around A, pieces leaving through the cleared 
   CHECK_THAT(problem(p), Catch::Contains("overlaps"));
 }
 
+// The overlap tests filter their orientations by interval arithmetic on enclosures of the
+// vertices: where two polygons overlap, touch or miss each other by 2^-80 (far below the
+// intervals' width at these coordinates, some of them not doubles at all), the exact test must
+// decide, in the verifier's kernel, the planners' eager one and Epeck.
+TEST_CASE("geometry: overlap tests decide exactly where the intervals cannot", "[verify][geometry]")
+{
+  namespace PG = DP::internal;
+  namespace VG = DP::internal::verification;
+  auto check = [](auto kernel_tag) {
+    typedef decltype(kernel_tag) EK;
+    typedef typename EK::FT EFT;
+    typedef typename EK::Point_2 EP;
+    typedef std::vector<EP> Ring;
+    const EFT tiny = EFT(EFT(1) / EFT(double(1ull << 40)) / EFT(double(1ull << 40)));
+    const std::vector<EFT> slants{EFT(0), EFT(EFT(1) / EFT(3)), EFT(EFT(-2) / EFT(7))};
+    for(const EFT& dx : slants) // the shared edge: vertical or slanted
+      for(int s : {-1, 0, 1}) {
+        // p's right edge from (1, 0) to (1 + dx, 1); q's left edge the same, shifted by s * tiny
+        const EFT shift = EFT(s) * tiny;
+        const Ring p{EP(0, 0), EP(1, 0), EP(EFT(1 + dx), 1), EP(0, 1)};
+        const Ring q{EP(EFT(1 + shift), 0), EP(3, 0), EP(3, 1), EP(EFT(1 + dx + shift), 1)};
+        const bool expected = s >= 0; // touching (s = 0) or apart: the interiors miss each other
+        CHECK(VG::interiors_disjoint<EK>(p, q) == expected);
+        CHECK(VG::interiors_disjoint<EK>(q, p) == expected);
+        CHECK(PG::interiors_disjoint<EK>(p, q) == expected);
+        CHECK(PG::interiors_disjoint<EK>(q, p) == expected);
+        // a sweep of q to the left by 2 * tiny reaches into p (q starts at most tiny away)
+        const auto v = typename EK::Vector_2(EFT(-2 * tiny), 0);
+        const Ring vs = VG::swept_hull<EK>(q, v), ps = PG::swept_hull<EK>(q, v);
+        CHECK(VG::interiors_disjoint<EK>(vs, p) == false);
+        CHECK(PG::interiors_disjoint<EK>(ps, p) == false);
+        const auto w = typename EK::Vector_2(tiny, 0); // to the right: no nearer
+        CHECK(VG::interiors_disjoint<EK>(VG::swept_hull<EK>(q, w), p) == expected);
+        CHECK(PG::interiors_disjoint<EK>(PG::swept_hull<EK>(q, w), p) == expected);
+      }
+  };
+  check(VG::Kernel());
+  check(PG::Exact_kernel());
+  check(K());
+}
+
 // The planners and the verifier have their own geometry (internal/Planning_geometry_2.h and
 // internal/Verification_geometry_2.h), written apart: here they must agree, on seeded convex
 // polygons with small integer corners (touching, overlapping, nested, apart, collinear edges).

@@ -129,12 +129,14 @@ public:
   {
     m_parts.assign(n, {});
     m_boxes.assign(n, {});
+    m_enclosed.assign(n, {});
     m_piece_box.assign(n, CGAL::Bbox_2());
     for(std::size_t k = 0; k < n; ++k)
       for(const auto& p : m_plan.pieces[k].parts) {
         const CGAL::Polygon_2<EK> e = converted(p);
         m_parts[k].push_back(Ring(e.vertices_begin(), e.vertices_end()));
         m_boxes[k].push_back(bbox_of<EK>(m_parts[k].back()));
+        m_enclosed[k].push_back(enclosures<EK>(m_parts[k].back()));
         m_piece_box[k] += m_boxes[k].back();
       }
     const CGAL::Polygon_2<EK> ea = converted(m_plan.atomic);
@@ -283,9 +285,11 @@ private:
     if(own && (late() || !short_way(p, q) || !sweeps_free(p, m_moves[q], q, p) || !ends_beyond_the_same_side(p, q, m_total[q]))) return false;
     for(std::size_t r = p + 1; r < q; ++r) {
       if(m_gone[r] || !CGAL::do_overlap(way_of(r, false).box, m_piece_box[p])) continue;
-      for(const auto& [swept, b] : way_of(r, true).sweeps)
+      for(const auto& [swept, b] : way_of(r, true).sweeps) {
+        std::vector<Enclosure> es; // (made once a box overlaps)
         for(std::size_t j = 0; j < m_parts[p].size(); ++j)
-          if(CGAL::do_overlap(b, m_boxes[p][j]) && !interiors_disjoint<EK>(swept, m_parts[p][j])) return false;
+          if(CGAL::do_overlap(b, m_boxes[p][j]) && !disjoint(swept, es, p, j)) return false;
+      }
     }
     if(!own) take_way(q, m_straight[w].moves, m_straight[w].exact, m_straight[w].exact[0]);
     return true;
@@ -378,10 +382,11 @@ private:
         const Ring sweep = swept_hull<EK>(m_parts[x][i], m_straight[w].exact[0]);
         const CGAL::Bbox_2 b = bbox_of<EK>(sweep);
         const Sweep_strip<EK> strip(m_parts[x][i], m_straight[w].exact[0]);
+        std::vector<Enclosure> es; // (made once a box overlaps)
         for(std::size_t r = p + 1; r < n; ++r) {
           if(r == q || m_gone[r] || !CGAL::do_overlap(b, m_piece_box[r]) || strip.misses(m_piece_box[r])) continue;
           for(std::size_t j = 0; j < m_parts[r].size(); ++j)
-            if(CGAL::do_overlap(b, m_boxes[r][j]) && !strip.misses(m_boxes[r][j]) && !interiors_disjoint<EK>(sweep, m_parts[r][j])) {
+            if(CGAL::do_overlap(b, m_boxes[r][j]) && !strip.misses(m_boxes[r][j]) && !disjoint(sweep, es, r, j)) {
               m_blocker[x][w] = m_owner[r][j];
               return false;
             }
@@ -417,15 +422,24 @@ private:
         const Ring sweep = swept_hull<EK>(at, v);
         if(m_a_triangles.meets(sweep)) return false;
         const CGAL::Bbox_2 b = bbox_of<EK>(sweep);
+        std::vector<Enclosure> es; // (made once a box overlaps)
         for(std::size_t r = p + 1; r < n; ++r) {
           if(r == q || m_gone[r] || !CGAL::do_overlap(b, m_piece_box[r])) continue;
           for(std::size_t j = 0; j < m_parts[r].size(); ++j)
-            if(CGAL::do_overlap(b, m_boxes[r][j]) && !interiors_disjoint<EK>(sweep, m_parts[r][j])) return false;
+            if(CGAL::do_overlap(b, m_boxes[r][j]) && !disjoint(sweep, es, r, j)) return false;
         }
       }
       offset = offset + v;
     }
     return true;
+  }
+
+  // do the interiors of `sweep` (its vertices' enclosures in `es`, made here if empty) and of
+  // part j of piece r miss each other?
+  bool disjoint(const Ring& sweep, std::vector<Enclosure>& es, std::size_t r, std::size_t j) const
+  {
+    if(es.empty()) es = enclosures<EK>(sweep);
+    return interiors_disjoint<EK>(sweep, es, m_parts[r][j], m_enclosed[r][j]);
   }
 
   // do p and q, moved by `offset`, lie beyond one same side of the box?
@@ -463,6 +477,7 @@ private:
     for(std::size_t j = 0; j < m_parts[q].size(); ++j) {
       m_parts[p].push_back(m_parts[q][j]);
       m_boxes[p].push_back(m_boxes[q][j]);
+      m_enclosed[p].push_back(m_enclosed[q][j]);
       m_owner[p].push_back(m_owner[q][j]);
     }
     m_piece_box[p] += m_piece_box[q];
@@ -483,6 +498,7 @@ private:
   std::vector<std::size_t> m_index;          // piece id -> position
   std::vector<std::vector<Ring>> m_parts;    // per piece, in the exact kernel
   std::vector<std::vector<CGAL::Bbox_2>> m_boxes;
+  std::vector<std::vector<std::vector<Enclosure>>> m_enclosed; // per piece and part: its vertices' enclosures
   std::vector<CGAL::Bbox_2> m_piece_box;
   Boxed<EK> m_a_triangles;
   std::vector<bool> m_gone;                  // merged into an earlier piece

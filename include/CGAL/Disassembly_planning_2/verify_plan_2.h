@@ -54,6 +54,7 @@ struct Parts
   std::vector<std::vector<std::size_t>> ids;           // per piece: its parts' numbers
   std::vector<CGAL::Bbox_2> boxes;
   std::vector<Exact_box<K>> exact_boxes;
+  std::vector<std::vector<Enclosure>> enclosed; // per part: its vertices' enclosures
 
   const Convex<K>& part(std::size_t g) const { return of_piece[owner[g].first][owner[g].second]; }
   std::string name(const Plan_2<K>& plan, std::size_t g) const
@@ -111,6 +112,7 @@ std::string read_parts(const Plan_2<K>& plan, Parts<K>& ps, typename K::FT& area
       ps.owner.push_back({i, j});
       ps.boxes.push_back(bbox_of<K>(ps.of_piece[i][j]));
       ps.exact_boxes.emplace_back(ps.of_piece[i][j]);
+      ps.enclosed.push_back(enclosures<K>(ps.of_piece[i][j]));
     }
   }
   return {};
@@ -155,7 +157,7 @@ std::string tiling_problem(const Plan_2<K>& plan, const Parts<K>& ps, const type
     const Convex<K>& p = ps.part(g);
     std::size_t hit = static_cast<std::size_t>(-1);
     grid.for_each_candidate(ps.boxes[g], [&](std::size_t h) {
-      if(hit == static_cast<std::size_t>(-1) && CGAL::do_overlap(ps.boxes[g], ps.boxes[h]) && !interiors_disjoint<K>(ps.part(h), p)) hit = h;
+      if(hit == static_cast<std::size_t>(-1) && CGAL::do_overlap(ps.boxes[g], ps.boxes[h]) && !interiors_disjoint<K>(ps.part(h), ps.enclosed[h], p, ps.enclosed[g])) hit = h;
     });
     if(hit != static_cast<std::size_t>(-1)) return ps.name(plan, g) + " overlaps " + ps.name(plan, hit);
     grid.insert(g, ps.boxes[g]);
@@ -163,7 +165,7 @@ std::string tiling_problem(const Plan_2<K>& plan, const Parts<K>& ps, const type
   const Boxed<K> outside_b = outside_of_b(plan, ps);
   for(std::size_t g = 0; g < ps.owner.size(); ++g) {
     out_of_time(g, deadline, "the tiling");
-    if(outside_b.first_overlap(ps.part(g)) != static_cast<std::size_t>(-1)) return ps.name(plan, g) + " is not inside B";
+    if(outside_b.first_overlap(ps.part(g), ps.enclosed[g]) != static_cast<std::size_t>(-1)) return ps.name(plan, g) + " is not inside B";
   }
   typename K::FT b_area = CGAL::abs(plan.divisible.outer_boundary().area());
   for(auto h = plan.divisible.holes_begin(); h != plan.divisible.holes_end(); ++h) b_area -= CGAL::abs(h->area());
@@ -190,20 +192,17 @@ bool beyond_a_side(const std::vector<Convex<K>>& parts, const CGAL::Iso_rectangl
 
 // the part of a piece still present, other than piece i's, whose interior the sweep meets; or -1
 template <class K>
-std::size_t first_part_swept(const Convex<K>& swept, std::size_t i, const Parts<K>& ps, Box_grid& grid)
+std::size_t first_part_swept(const Convex<K>& swept, const std::vector<Enclosure>& hull, std::size_t i, const Parts<K>& ps, Box_grid& grid)
 {
   // only the grid cells the sweep may meet (an interval test against its edges), the parts
   // whose exact boxes overlap its own
   const CGAL::Bbox_2 sb = bbox_of<K>(swept);
   const Exact_box<K> sx(swept);
-  typedef CGAL::Interval_nt<false> I;
-  std::vector<std::array<I, 2>> hull;
-  for(const auto& q : swept) hull.push_back({I(CGAL::to_interval(q.x())), I(CGAL::to_interval(q.y()))});
   auto x_range = [&](double ylo, double yhi) { return x_extent(hull, ylo, yhi); };
   std::size_t hit = static_cast<std::size_t>(-1);
   grid.for_each_candidate(sb, [&](std::size_t h) {
     if(hit == static_cast<std::size_t>(-1) && ps.owner[h].first != i && CGAL::do_overlap(sb, ps.boxes[h]) &&
-       sx.interiors_overlap(ps.exact_boxes[h]) && !interiors_disjoint<K>(swept, ps.part(h)))
+       sx.interiors_overlap(ps.exact_boxes[h]) && !interiors_disjoint<K>(swept, hull, ps.part(h), ps.enclosed[h]))
       hit = h;
   }, x_range);
   return hit;
@@ -226,8 +225,9 @@ std::string moves_problem(const Plan_2<K>& plan, Parts<K>& ps, Box_grid& grid, T
     if(gone[i]) continue; // out of the box already: nothing left to hit
     for(std::size_t j = 0; j < ps.of_piece[i].size(); ++j) {
       const Convex<K> swept = swept_hull<K>(ps.of_piece[i][j], mv.translation);
-      if(a_triangles.first_overlap(swept) != static_cast<std::size_t>(-1)) return name + ": part " + std::to_string(j) + " sweeps through A";
-      const std::size_t hit = first_part_swept(swept, i, ps, grid); // (gone pieces are no longer in the grid)
+      const std::vector<Enclosure> enclosed = enclosures<K>(swept);
+      if(a_triangles.first_overlap(swept, enclosed) != static_cast<std::size_t>(-1)) return name + ": part " + std::to_string(j) + " sweeps through A";
+      const std::size_t hit = first_part_swept(swept, enclosed, i, ps, grid); // (gone pieces are no longer in the grid)
       if(hit != static_cast<std::size_t>(-1)) return name + ": part " + std::to_string(j) + " sweeps through " + ps.name(plan, hit);
     }
     for(std::size_t j = 0; j < ps.of_piece[i].size(); ++j) {
@@ -236,6 +236,7 @@ std::string moves_problem(const Plan_2<K>& plan, Parts<K>& ps, Box_grid& grid, T
       for(auto& q : ps.of_piece[i][j]) q = q + mv.translation;
       ps.boxes[g] = bbox_of<K>(ps.of_piece[i][j]);
       ps.exact_boxes[g] = Exact_box<K>(ps.of_piece[i][j]);
+      ps.enclosed[g] = enclosures<K>(ps.of_piece[i][j]);
     }
     gone[i] = beyond_a_side<K>(ps.of_piece[i], plan.box);
     if(!gone[i])
@@ -297,7 +298,9 @@ pieces and the moves, and checks:
 
 Only orientation predicates and exact sums of areas are used, on the plan's coordinates
 converted to exact rationals (`CGAL::Exact_rational`, any kernel: a plan in doubles is
-verified exactly too); boxes filter the pairs, and a sweep is only compared with the parts
+verified exactly too); an orientation is computed in interval arithmetic on enclosures of the
+coordinates made once per polygon, and exactly wherever the intervals leave its sign open;
+boxes filter the pairs, and a sweep is only compared with the parts
 near the sweep itself, not with everything in its bounding box. The verifier shares no
 geometry code with the planners.
 

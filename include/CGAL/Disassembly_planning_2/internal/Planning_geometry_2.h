@@ -14,6 +14,7 @@
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Filtered_kernel.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
@@ -22,6 +23,7 @@
 #include <CGAL/ch_graham_andrew.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <iterator>
 #include <utility>
@@ -58,20 +60,53 @@ CGAL::Polygon_with_holes_2<Exact_kernel> converted(const CGAL::Polygon_with_hole
 template <class K>
 using Convex = std::vector<typename K::Point_2>;
 
-/// Do the interiors of the convex polygons `p` and `q` miss each other? They do iff the line
-/// of an edge of one of them has the other in its closed right side.
+/// Interval enclosures of the vertices of a convex polygon: the overlap tests filter their
+/// orientations on them (for exact rationals, converting a coordinate to an interval costs far
+/// more than the interval arithmetic).
+typedef std::array<CGAL::Interval_nt<false>, 2> Enclosure;
+
 template <class K>
-bool interiors_disjoint(const Convex<K>& p, const Convex<K>& q)
+std::vector<Enclosure> enclosures(const Convex<K>& p)
 {
-  auto an_edge_separates = [](const Convex<K>& r, const Convex<K>& s) {
+  std::vector<Enclosure> out;
+  out.reserve(p.size());
+  std::transform(p.begin(), p.end(), std::back_inserter(out), [](const typename K::Point_2& v) {
+    return Enclosure{CGAL::Interval_nt<false>(CGAL::to_interval(v.x())), CGAL::Interval_nt<false>(CGAL::to_interval(v.y()))};
+  });
+  return out;
+}
+
+/// Do the interiors of the convex polygons `p` and `q` (their vertices enclosed by `ep` and `eq`)
+/// miss each other? They do iff the line of an edge of one of them has the other in its closed
+/// right side. Exact: an orientation the intervals leave uncertain is decided by the kernel.
+template <class K>
+bool interiors_disjoint(const Convex<K>& p, const std::vector<Enclosure>& ep, const Convex<K>& q, const std::vector<Enclosure>& eq)
+{
+  auto left_turn = [](const typename K::Point_2& a, const typename K::Point_2& b, const typename K::Point_2& c,
+                      const Enclosure& ea, const Enclosure& eb, const Enclosure& ec) {
+    {
+      CGAL::Protect_FPU_rounding<true> upward;
+      const CGAL::Uncertain<CGAL::Orientation> o = CGAL::orientationC2(ea[0], ea[1], eb[0], eb[1], ec[0], ec[1]);
+      if(CGAL::is_certain(o)) return CGAL::get_certain(o) == CGAL::LEFT_TURN;
+    }
+    return CGAL::left_turn(a, b, c);
+  };
+  auto an_edge_separates = [&](const Convex<K>& r, const std::vector<Enclosure>& er, const Convex<K>& s, const std::vector<Enclosure>& es) {
     for(std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-      const auto& a = r[j];
-      const auto& b = r[i];
-      if(std::none_of(s.begin(), s.end(), [&](const typename K::Point_2& v) { return CGAL::left_turn(a, b, v); })) return true;
+      bool none_left = true;
+      for(std::size_t k = 0; k < s.size() && none_left; ++k) none_left = !left_turn(r[j], r[i], s[k], er[j], er[i], es[k]);
+      if(none_left) return true;
     }
     return false;
   };
-  return an_edge_separates(p, q) || an_edge_separates(q, p);
+  return an_edge_separates(p, ep, q, eq) || an_edge_separates(q, eq, p, ep);
+}
+
+/// Do the interiors of the convex polygons `p` and `q` miss each other?
+template <class K>
+bool interiors_disjoint(const Convex<K>& p, const Convex<K>& q)
+{
+  return interiors_disjoint<K>(p, enclosures<K>(p), q, enclosures<K>(q));
 }
 
 template <class K>
@@ -180,6 +215,7 @@ public:
   void add(Convex<K> p)
   {
     m_boxes.push_back(bbox_of<K>(p));
+    m_enclosed.push_back(enclosures<K>(p));
     m_polygons.push_back(std::move(p));
   }
 
@@ -189,8 +225,12 @@ public:
   bool meets(const Convex<K>& q, const Misses& misses) const
   {
     const CGAL::Bbox_2 b = bbox_of<K>(q);
+    std::vector<Enclosure> eq; // (made once a box overlaps)
     for(std::size_t i = 0; i < m_polygons.size(); ++i)
-      if(CGAL::do_overlap(b, m_boxes[i]) && !misses(m_boxes[i]) && !interiors_disjoint<K>(m_polygons[i], q)) return true;
+      if(CGAL::do_overlap(b, m_boxes[i]) && !misses(m_boxes[i])) {
+        if(eq.empty()) eq = enclosures<K>(q);
+        if(!interiors_disjoint<K>(m_polygons[i], m_enclosed[i], q, eq)) return true;
+      }
     return false;
   }
   bool meets(const Convex<K>& q) const
@@ -200,6 +240,7 @@ public:
 
 private:
   std::vector<Convex<K>> m_polygons;
+  std::vector<std::vector<Enclosure>> m_enclosed; // per polygon, its vertices' enclosures
   std::vector<CGAL::Bbox_2> m_boxes;
 };
 

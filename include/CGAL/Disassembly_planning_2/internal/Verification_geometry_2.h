@@ -54,26 +54,59 @@ CGAL::Polygon_2<Kernel> converted(const CGAL::Polygon_2<K>& p)
 template <class K>
 using Convex = std::vector<typename K::Point_2>; // counter-clockwise
 
-// Convex polygons with disjoint interiors have a separating line through an edge of one of
-// them: the other lies in the closed outer side of that edge. Exact (orientation only).
+/// Interval enclosures of a point's coordinates: orientation tests filter on them (converting an
+/// exact rational to an interval costs far more than the interval arithmetic).
+typedef std::array<CGAL::Interval_nt<false>, 2> Enclosure;
+
 template <class K>
-bool separated_by_an_edge_of(const Convex<K>& p, const Convex<K>& q)
+std::vector<Enclosure> enclosures(const Convex<K>& p)
+{
+  std::vector<Enclosure> out;
+  out.reserve(p.size());
+  for(const auto& v : p) out.push_back({CGAL::Interval_nt<false>(CGAL::to_interval(v.x())), CGAL::Interval_nt<false>(CGAL::to_interval(v.y()))});
+  return out;
+}
+
+// the orientation of (a, b, c): by interval arithmetic on their enclosures where that decides,
+// exactly otherwise
+template <class K>
+CGAL::Orientation orientation(const typename K::Point_2& a, const typename K::Point_2& b, const typename K::Point_2& c,
+                              const Enclosure& ea, const Enclosure& eb, const Enclosure& ec)
+{
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const CGAL::Uncertain<CGAL::Orientation> o = CGAL::orientationC2(ea[0], ea[1], eb[0], eb[1], ec[0], ec[1]);
+    if(CGAL::is_certain(o)) return CGAL::get_certain(o);
+  }
+  return CGAL::orientation(a, b, c);
+}
+
+// Convex polygons with disjoint interiors have a separating line through an edge of one of
+// them: the other lies in the closed outer side of that edge. Exact (orientation only; `ep`
+// and `eq` enclose the vertices of p and q).
+template <class K>
+bool separated_by_an_edge_of(const Convex<K>& p, const std::vector<Enclosure>& ep, const Convex<K>& q, const std::vector<Enclosure>& eq)
 {
   for(std::size_t i = 0; i < p.size(); ++i) {
-    const auto& a = p[i];
-    const auto& b = p[(i + 1) % p.size()];
+    const std::size_t j = (i + 1) % p.size();
     bool outside = true;
-    for(const auto& v : q)
-      if(CGAL::orientation(a, b, v) == CGAL::LEFT_TURN) { outside = false; break; }
+    for(std::size_t k = 0; k < q.size() && outside; ++k)
+      outside = orientation<K>(p[i], p[j], q[k], ep[i], ep[j], eq[k]) != CGAL::LEFT_TURN;
     if(outside) return true;
   }
   return false;
 }
 
 template <class K>
+bool interiors_disjoint(const Convex<K>& p, const std::vector<Enclosure>& ep, const Convex<K>& q, const std::vector<Enclosure>& eq)
+{
+  return separated_by_an_edge_of<K>(p, ep, q, eq) || separated_by_an_edge_of<K>(q, eq, p, ep);
+}
+
+template <class K>
 bool interiors_disjoint(const Convex<K>& p, const Convex<K>& q)
 {
-  return separated_by_an_edge_of<K>(p, q) || separated_by_an_edge_of<K>(q, p);
+  return interiors_disjoint<K>(p, enclosures<K>(p), q, enclosures<K>(q));
 }
 
 template <class K>
@@ -199,20 +232,22 @@ template <class K>
 struct Boxed
 {
   std::vector<Convex<K>> polygons;
+  std::vector<std::vector<Enclosure>> enclosed; // per polygon, its vertices' enclosures
   std::vector<CGAL::Bbox_2> boxes;
 
   void add(Convex<K> p)
   {
     boxes.push_back(bbox_of<K>(p));
+    enclosed.push_back(enclosures<K>(p));
     polygons.push_back(std::move(p));
   }
 
-  // the first polygon whose interior meets q's, or npos
-  std::size_t first_overlap(const Convex<K>& q) const
+  // the first polygon whose interior meets q's (its vertices enclosed by `eq`), or npos
+  std::size_t first_overlap(const Convex<K>& q, const std::vector<Enclosure>& eq) const
   {
     const CGAL::Bbox_2 b = bbox_of<K>(q);
     for(std::size_t i = 0; i < polygons.size(); ++i)
-      if(CGAL::do_overlap(b, boxes[i]) && !interiors_disjoint<K>(polygons[i], q)) return i;
+      if(CGAL::do_overlap(b, boxes[i]) && !interiors_disjoint<K>(polygons[i], enclosed[i], q, eq)) return i;
     return static_cast<std::size_t>(-1);
   }
 };
