@@ -841,6 +841,15 @@ TEST_CASE("planner: bad options and limits are refused clearly", "[upper]")
   CHECK_THROWS_AS(DP::upper_bound_2(pair, o), std::length_error);
   o.grouping = DP::Grouping::paper;
   CHECK_THROWS_AS(DP::upper_bound_2(pair, o), std::length_error);
+  // a grid plan of more moves than allowed (the cavity's has 119): refused the same way
+  o.max_components = 400000;
+  o.max_moves = 118;
+  o.grouping = DP::Grouping::none;
+  CHECK_THROWS_WITH(DP::upper_bound_2(pair, o), Catch::Contains("more than 118 moves"));
+  o.max_moves = 119;
+  CHECK(DP::upper_bound_2(pair, o).moves() == 119);
+  o.max_moves = 1000000;
+  o.max_components = 10;
   // too fine a grid for the plan without grouping: the peels still take all of the cavity's B
   for(DP::Grouping g : {DP::Grouping::peel, DP::Grouping::paths, DP::Grouping::best}) {
     INFO(DP::to_string(g));

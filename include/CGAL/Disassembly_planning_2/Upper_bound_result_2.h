@@ -84,6 +84,7 @@ struct Upper_bound_options
   std::size_t lattice = 0;             ///< Steiner points of a lattice of this many cells across the box in the convex decomposition (`convex_decomposition_2()`; 0: none)
   bool verify = true;                  ///< run `verify_plan_2()` on the plan before returning it
   std::size_t max_components = 400000;  ///< refuse a finer grid (each component takes a few KB)
+  std::size_t max_moves = 1000000;     ///< refuse a grid plan that makes the plan's moves more than this many (the verification's time grows with them)
   std::size_t max_merge_pieces = 300;  ///< merge adjacent pieces (`merge_pieces_2()`) in plans of at most this many pieces (0: never)
   std::size_t max_grid_cells = 250000;  ///< grouped cells (`grid_grouping_2()`) only on grids of at most this many cells (each round scans them all)
   std::size_t max_path_pieces = 1000;  ///< with `Grouping::paths`: at most this many pieces made by path peeling (the rest: as `peel`)

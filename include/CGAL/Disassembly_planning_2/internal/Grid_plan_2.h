@@ -75,6 +75,10 @@ public:
     for(std::size_t p : m_out.polygon_order) {
       check_deadline(m_options.deadline, "grid plan (its moves)");
       plan_polygon(p);
+      if(m_out.plan.moves.size() > m_options.max_moves) {
+        m_problem = "the grid plan would have more than " + std::to_string(m_options.max_moves) + " moves";
+        return false;
+      }
     }
     m_out.timings.plan = since(t);
     return true;
