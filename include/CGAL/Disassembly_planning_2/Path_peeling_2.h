@@ -78,8 +78,8 @@ Path_peel_2<K> path_peel_2(const CGAL::Polygon_set_2<K>& remaining, const CGAL::
 {
   Path_peel_2<K> peel;
   peel.moves = moves;
-  CGAL::Polygon_set_2<K> free = remaining;
-  free.difference(shadow);
+  CGAL::Polygon_set_2<K> free;
+  free.difference(remaining, shadow); // (into the empty set: no copy of `remaining` first)
   std::vector<CGAL::Polygon_with_holes_2<K>> regions;
   free.polygons_with_holes(std::back_inserter(regions));
   std::vector<std::size_t> order(regions.size());

@@ -231,8 +231,8 @@ Peel_2<K> peel_2(const CGAL::Polygon_set_2<K>& remaining, const CGAL::Polygon_se
   Peel_2<K> peel;
   peel.direction = direction;
   peel.translation = translation;
-  CGAL::Polygon_set_2<K> free = remaining;
-  free.difference(shadow);
+  CGAL::Polygon_set_2<K> free;
+  free.difference(remaining, shadow); // (into the empty set: no copy of `remaining` first)
   std::vector<CGAL::Polygon_with_holes_2<K>> regions;
   free.polygons_with_holes(std::back_inserter(regions));
   if(regions.empty()) return peel;

@@ -255,10 +255,9 @@ void evaluate(Path_candidate<K>& cand, const CGAL::Polygon_set_2<K>& remaining, 
   cand.blockers.clear();
   CGAL::Polygon_set_2<K> clipped;
   if(cand.window) {
-    clipped = remaining;
     CGAL::Polygon_2<K> w;
     for(int i = 0; i < 4; ++i) w.push_back(cand.window->vertex(i));
-    clipped.intersection(w);
+    clipped.intersection(remaining, CGAL::Polygon_set_2<K>(w)); // (into the empty set: no copy of `remaining` first)
   }
   const Path_peel_2<K> peel = path_peel_2(cand.window ? clipped : remaining, cand.shadow, cand.moves);
   cand.dead = peel.regions.empty();

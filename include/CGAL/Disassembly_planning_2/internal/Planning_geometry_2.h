@@ -26,6 +26,7 @@
 #include <array>
 #include <cstddef>
 #include <iterator>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -65,13 +66,28 @@ using Convex = std::vector<typename K::Point_2>;
 /// more than the interval arithmetic).
 typedef std::array<CGAL::Interval_nt<false>, 2> Enclosure;
 
+// (points of a lazy kernel such as Epeck have their approximation at hand: `x()` would make a
+// new lazy number per coordinate)
+template <class P, class = void>
+struct Has_approximation : std::false_type
+{};
+template <class P>
+struct Has_approximation<P, std::void_t<decltype(std::declval<const P&>().approx())>> : std::true_type
+{};
+
 template <class K>
 std::vector<Enclosure> enclosures(const Convex<K>& p)
 {
+  typedef typename K::Point_2 Point;
   std::vector<Enclosure> out;
   out.reserve(p.size());
-  std::transform(p.begin(), p.end(), std::back_inserter(out), [](const typename K::Point_2& v) {
-    return Enclosure{CGAL::Interval_nt<false>(CGAL::to_interval(v.x())), CGAL::Interval_nt<false>(CGAL::to_interval(v.y()))};
+  std::transform(p.begin(), p.end(), std::back_inserter(out), [](const Point& v) {
+    if constexpr(Has_approximation<Point>::value) {
+      const auto& a = v.approx();
+      return Enclosure{CGAL::Interval_nt<false>(a.x()), CGAL::Interval_nt<false>(a.y())};
+    } else {
+      return Enclosure{CGAL::Interval_nt<false>(CGAL::to_interval(v.x())), CGAL::Interval_nt<false>(CGAL::to_interval(v.y()))};
+    }
   });
   return out;
 }
