@@ -1268,6 +1268,44 @@ TEST_CASE("merging: two pieces that can leave together by a new way merge", "[up
   CHECK(DP::verify_plan_2(later_way).valid);
 }
 
+TEST_CASE("merging: two pieces that leave together only along their union's escape path merge", "[upper][merge]")
+{
+  // A: a block with a corridor, up from the pocket [0, 6/5] x [0, 16/5], then right along
+  // [0, 6] x [2, 16/5] out of A; B: the unit square in the pocket's lower left corner, in two
+  // halves. The upper half leaves first, up by 9/5 and right; the lower one up by 5/2 and right.
+  // Together they can take neither way (up by 9/5 they meet the corridor's floor going right, up
+  // by 5/2 its ceiling) nor a straight one, but their union's escape path among A (up by 2 to
+  // 11/5, then right) is free: merged only when merging may take escape paths.
+  const FT x1 = FT(6) / FT(5), top = FT(16) / FT(5);
+  Plan plan;
+  plan.atomic = polygon({Point(-1, -1), Point(6, -1), Point(6, 2), Point(x1, 2), Point(x1, 0), Point(0, 0), Point(0, top), Point(6, top),
+                         Point(6, 4), Point(-1, 4)});
+  plan.divisible = CGAL::Polygon_with_holes_2<K>(rect(0, 0, 1, 1));
+  plan.box = CGAL::Iso_rectangle_2<K>(Point(-2, -2), Point(8, 5));
+  plan.pieces.push_back({0, {rect(0, FT(1) / FT(2), 1, 1)}});
+  plan.pieces.push_back({1, {rect(0, 0, 1, FT(1) / FT(2))}});
+  plan.moves = {{0, Vector(0, FT(9) / FT(5))}, {0, Vector(10, 0)}, {1, Vector(0, FT(5) / FT(2))}, {1, Vector(10, 0)}};
+  REQUIRE(DP::verify_plan_2(plan).valid);
+  const auto never = (std::chrono::steady_clock::time_point::max)();
+  const std::vector<Vector> straight = DP::internal::lattice_directions<K>();
+  Plan without = plan;
+  CHECK(DP::merge_pieces_2<K>(without, nullptr, never, nullptr, straight).size() == 2);
+  Plan with = plan;
+  const auto made_of = DP::merge_pieces_2<K>(with, nullptr, never, nullptr, straight, true);
+  REQUIRE(made_of.size() == 1);
+  CHECK(made_of[0] == std::vector<std::size_t>{0, 1});
+  const auto v = DP::verify_plan_2(with);
+  INFO(v.problem);
+  CHECK(v.valid);
+  CHECK(with.moves.size() >= 2); // (no straight way out)
+  CHECK(with.moves.front().translation != plan.moves.front().translation);
+  CHECK(with.moves.front().translation != plan.moves[2].translation);
+  // escape paths alone, without straight ways: the same
+  Plan alone = plan;
+  CHECK(DP::merge_pieces_2<K>(alone, nullptr, never, nullptr, {}, true).size() == 1);
+  CHECK(DP::verify_plan_2(alone).valid);
+}
+
 // plans of the planner, unmerged, then merged with and without new ways: valid, made of the
 // input pieces; on the leaves new ways are taken and give fewer pieces
 TEST_CASE("merging with new ways: valid, fewer pieces, on the leaves and the bundled shapes", "[upper][merge]")

@@ -7,6 +7,7 @@
 #include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Escape_moves_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
 
 #include <CGAL/Bbox_2.h>
@@ -90,9 +91,10 @@ public:
   typedef typename EK::Vector_2 Vector;
   typedef Convex<EK> Ring;
 
-  // `directions`: the straight moves two pieces may take together instead of their own
-  explicit Piece_merger(Plan_2<K>& plan, const std::vector<typename K::Vector_2>& directions = {})
-    : m_plan(plan), n(plan.pieces.size()), m_made_of(n)
+  // `directions`: the straight moves two pieces may take together instead of their own;
+  // `escape_paths`: their union's escape path among A too
+  explicit Piece_merger(Plan_2<K>& plan, const std::vector<typename K::Vector_2>& directions = {}, bool escape_paths = false)
+    : m_plan(plan), n(plan.pieces.size()), m_made_of(n), m_escape(escape_paths)
   {
     for(std::size_t k = 0; k < n; ++k) m_made_of[k] = {k};
     CGAL::Cartesian_converter<K, EK> to_exact;
@@ -161,8 +163,11 @@ public:
   // greedy, in plan order: every later piece q that touches p and can follow it merges into
   // it; failing that, p and q merge if together they can leave at p's time by q's moves or by
   // one of the straight moves (p then takes that way), or at q's time, p waiting at rest (p
-  // then merges into q). False if `deadline` ended it (the merges made stand).
-  bool merge_all(std::chrono::steady_clock::time_point deadline)
+  // then merges into q). With `escapes`, instead, p and q merge only if together they can leave
+  // at p's time along their union's escape path among A (p then takes it): the costly way, for
+  // the pairs left once the others merge nothing. False if `deadline` ended it (the merges made
+  // stand).
+  bool merge_all(std::chrono::steady_clock::time_point deadline, bool escapes = false)
   {
     auto late = [&] { return deadline != (std::chrono::steady_clock::time_point::max)() && std::chrono::steady_clock::now() >= deadline; };
     for(std::size_t p = 0; p < n; ++p) {
@@ -172,6 +177,18 @@ public:
         grew = false;
         for(std::size_t q = p + 1; q < n && !m_gone[p]; ++q) {
           if(m_gone[q] || !CGAL::do_overlap(m_piece_box[p], m_piece_box[q]) || !touch(p, q)) continue;
+          if(escapes) {
+            // (a pair without an escape path is not tried again until p or q changes)
+            auto tried = m_escape_tried.find({p, q});
+            if(tried != m_escape_tried.end() && tried->second == std::make_pair(m_version[p], m_version[q])) continue;
+            if(escape_together(p, q, late)) {
+              merge(p, q);
+              grew = true;
+            } else if(!late()) {
+              m_escape_tried[{p, q}] = {m_version[p], m_version[q]};
+            }
+            continue;
+          }
           if(can_follow(p, q)) {
             merge(p, q);
             grew = true;
@@ -292,6 +309,34 @@ private:
       }
     }
     if(!own) take_way(q, m_straight[w].moves, m_straight[w].exact, m_straight[w].exact[0]);
+    return true;
+  }
+
+  // may p and q leave together at p's time along the escape path of their union among A alone
+  // (escape_moves_among_atomic(): A's sum with the union's outline), if the sweeps of both
+  // along it miss A and every piece present then and both end beyond one side of the box? If
+  // so, p takes it.
+  template <class Late>
+  bool escape_together(std::size_t p, std::size_t q, const Late& late)
+  {
+    if(!m_escape || late()) return false;
+    if(m_atomic_parts.empty()) {
+      m_atomic_parts = merged_convex_parts(m_plan.atomic);
+      m_step = snap_step(m_plan.box);
+    }
+    std::vector<CGAL::Polygon_2<K>> parts = m_plan.pieces[p].parts;
+    parts.insert(parts.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
+    const auto way = escape_moves_among_atomic(m_plan.atomic, m_atomic_parts, parts, m_plan.box, m_step);
+    if(!way || !*way || (*way)->empty()) return false;
+    CGAL::Cartesian_converter<K, EK> to_exact;
+    std::vector<Vector> exact;
+    Vector total = CGAL::NULL_VECTOR;
+    for(const auto& m : **way) {
+      exact.push_back(to_exact(m));
+      total = total + exact.back();
+    }
+    if(!sweeps_free(p, exact, p, q) || !sweeps_free(q, exact, p, q) || !ends_beyond_the_same_side(p, q, total)) return false;
+    take_way(p, **way, std::move(exact), total);
     return true;
   }
 
@@ -512,6 +557,10 @@ private:
   std::vector<Swept_way> m_ways;             // per piece
   std::vector<std::size_t> m_version;        // per piece: how often its parts or moves changed
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t>> m_tried; // pairs without a new way, at their versions
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t>> m_escape_tried; // pairs without an escape path, at their versions
+  bool m_escape;                             // escape_together() asked
+  std::vector<CGAL::Polygon_2<K>> m_atomic_parts; // A in convex parts (once escape_together() asks)
+  typename K::FT m_step;                     // snap_step() of the box
 };
 
 } // namespace internal
@@ -527,10 +576,14 @@ When Q cannot, P and Q still merge if together they can leave by a new way: at P
 straight move along one of `directions` (scaled to leave the box) or by Q's moves (the sweeps of
 both pieces' parts miss A and every piece still present, and both end beyond the same box side;
 the pieces between P and Q only lose an obstacle); or at Q's time, P waiting at rest, if no
-piece that moves between P's and Q's times sweeps through P. None of the other pieces moves
+piece that moves between P's and Q's times sweeps through P; or, with `escape_paths`, at P's time
+along the escape path of their union among A alone (the configuration-space obstacle of the
+union's outline, \ref secDPCellEscapes), if the sweeps of both pieces' parts along it miss A and
+every piece still present and both end beyond the same box side. None of the other pieces moves
 differently. Q's moves are tried only when P's parts times Q's moves make at most 1,000 sweeps.
-Without `directions` (the default) only the first kind of merge is made. Greedy, in plan order,
-in passes until one merges nothing. Requires each piece's moves to be consecutive in the plan, in
+Without `directions` and `escape_paths` (the defaults) only the first kind of merge is made. Greedy, in plan order,
+in passes until one merges nothing; escape paths (each a Minkowski sum) only in a pass of their
+own once the other ways merge nothing, and again after any pass that merged. Requires each piece's moves to be consecutive in the plan, in
 the order of the pieces (as the planners make them); otherwise nothing is merged. Returns, per
 piece of the merged plan, the pieces of the input it is made of (the first one: its place in
 the order, and its moves unless it took a new way); adds to `regions_fewer`, if given, how many connected regions of
@@ -540,18 +593,23 @@ stand, each valid on its own; `*stopped`, if given, is set).
 template <class K>
 std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr,
                                                      std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
-                                                     bool* stopped = nullptr, const std::vector<typename K::Vector_2>& directions = {})
+                                                     bool* stopped = nullptr, const std::vector<typename K::Vector_2>& directions = {},
+                                                     bool escape_paths = false)
 {
-  internal::Piece_merger<K> merger(plan, directions);
+  internal::Piece_merger<K> merger(plan, directions, escape_paths);
   if(!merger.read_moves()) return merger.unmerged();
   merger.set_up();
-  for(;;) { // passes until one merges nothing
+  // passes until one merges nothing; then, with `escape_paths`, a pass by escape paths, and
+  // again, until that merges nothing either
+  for(bool escapes = false;;) {
     const std::size_t before = merger.merges();
-    if(!merger.merge_all(deadline)) {
+    if(!merger.merge_all(deadline, escapes)) {
       if(stopped) *stopped = true;
       break;
     }
-    if(merger.merges() == before) break;
+    if(merger.merges() != before) escapes = false;
+    else if(escape_paths && !escapes) escapes = true;
+    else break;
   }
   if(regions_fewer) *regions_fewer += merger.regions_joined();
   return merger.result();
@@ -573,7 +631,7 @@ void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options)
   // from A's edges made merging up to ten times slower for one merge more, on gecko and canada)
   std::vector<typename K::Vector_2> directions = default_peel_directions(out.plan.atomic);
   directions.resize((std::min)(directions.size(), std::size_t(16)));
-  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped, directions);
+  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped, directions, true);
   out.truncated = out.truncated || stopped;
   for(const auto& m : made_of)
     for(std::size_t k = 1; k < m.size(); ++k) {

@@ -91,11 +91,11 @@ std::optional<CGAL::Polygon_2<K>> outline_of(const std::vector<CGAL::Polygon_2<K
   CGAL::Polygon_2<K> out;
   if(parts.size() == 1) out = parts.front();
   else {
-    CGAL::Polygon_set_2<K> all;
-    for(CGAL::Polygon_2<K> p : parts) {
+    std::vector<CGAL::Polygon_2<K>> ccw = parts;
+    for(CGAL::Polygon_2<K>& p : ccw)
       if(p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
-      all.join(p);
-    }
+    CGAL::Polygon_set_2<K> all;
+    all.join(ccw.begin(), ccw.end()); // (all at once: joined one by one, many parts cost quadratic time)
     std::vector<CGAL::Polygon_with_holes_2<K>> regions;
     all.polygons_with_holes(std::back_inserter(regions));
     if(regions.size() != 1 || regions.front().is_unbounded()) return std::nullopt;
