@@ -45,7 +45,7 @@ out=benchmark/RESULTS-upper-bound.md
   echo "the cells never moved); with peeling (\`--grouping peel\`: connected regions that leave along one direction at once,"
   echo "greedily over the 16 cardinal, diagonal and (2, 1) directions and up to 64 of A's edge directions and normals, then"
   echo "grouped cells with multi-step paths if that makes fewer pieces, then the grid plan: regions in peels + grouped"
-  echo "pieces + grid components); both followed by merging (a piece merges into an adjacent one it can follow, or the two leave together by a new way: one of 16 straight directions, the later one's moves, or at the later one's time, the earlier waiting; the"
+  echo "pieces + grid components); both followed by merging (a piece merges into an adjacent one it can follow, or the two leave together by a new way: one of 16 straight directions, the later one's moves, or at the later one's time, the earlier waiting; or along their union's escape path among A; the"
   echo "counts before merging, then how many pieces merged away; pieces = connected regions after merging);"
   echo "with path peeling (\`--grouping paths\`, path peeling for at most 10 s after the same peels, then cell escapes for at most 10 s: the \`paths\` plan's own"
   echo "count; where it has fewer pieces than \`peel\`: peel regions + pieces along paths + cell escapes + grouped + grid components;"
