@@ -224,8 +224,9 @@ divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0
   "-DEXPECT_FILES=${OUT}/paths.json" -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --json ${OUT}/paths.json)
 divsep_cli_test(verify_paths 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/mammoth.wkt ${OUT}/paths.json)
 set_tests_properties(cli_verify_paths PROPERTIES DEPENDS cli_upper_bound_paths)
-# real outlines: pieces along paths, verified
-foreach(shape chile kangaroo)
+# real outlines where the paths plan is kept (on chile the merged peel plan has fewer pieces):
+# pieces along paths, verified
+foreach(shape camel kangaroo)
   divsep_cli_test(upper_bound_paths_${shape} 0 "-DSTDOUT_MATCH=path peeling [1-9][0-9]*, .*grouping: paths .*verified: yes"
     -- upper-bound ${DIVSEP_DATA_DIR}/real/${shape}.wkt --grouping paths)
 endforeach()
