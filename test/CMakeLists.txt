@@ -236,6 +236,10 @@ divsep_cli_test(upper_bound_cells_snail 0 "-DSTDOUT_MATCH=cell escapes [1-9][0-9
   -- upper-bound ${DIVSEP_DATA_DIR}/real/snail.wkt --grouping paths)
 divsep_cli_test(upper_bound_path_seconds_zero 0 "-DSTDOUT_MATCH=grouping: peel .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+.; path peeling ended at --path-seconds"
   -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --path-seconds 0)
+divsep_cli_test(upper_bound_simplified 0 "-DSTDOUT_MATCH=simplified A: 64 -> [0-9]+ vertices .*upper bound: [0-9]+ pieces.*verified: yes"
+  -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping peel --simplify-above 10 --simplify 0.01)
+divsep_cli_test(upper_bound_bad_simplify 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=simplify -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --simplify 0)
+divsep_cli_test(upper_bound_bad_simplify_above 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=simplify-above -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --simplify-above -3)
 divsep_cli_test(upper_bound_bad_path_seconds 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=path-seconds -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --path-seconds -1)
 divsep_cli_test(upper_bound_paper 0 "-DSTDOUT_MATCH=pieces per stage: grouped cells [0-9]+ .[0-9]+ cells in [0-9]+ rounds: .*grouping: paper .pieces: none [0-9]+ paper [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
   "-DEXPECT_FILES=${OUT}/paper.json" -- upper-bound ${DIVSEP_DATA_DIR}/spiral.wkt --grouping paper --json ${OUT}/paper.json)

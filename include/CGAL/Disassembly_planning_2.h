@@ -17,6 +17,7 @@ the "divsep-plan-1" JSON and the figures.
 #include <CGAL/Disassembly_planning_2/Cell_grid_2.h>
 #include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
 #include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
+#include <CGAL/Disassembly_planning_2/Outer_simplification_2.h>
 #include <CGAL/Disassembly_planning_2/Path_peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>

@@ -913,7 +913,7 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   CHECK(cells == ub.grid_cells);
   if(ub.merges == 0) CHECK(ub.first_component >= ub.peels.size() + (ub.grid_rounds.empty() ? 0 : 1));
   CHECK(ub.plan.pieces.size() <= ub.pieces()); // a plan entry holds one region or more
-  CHECK(ub.pieces() == ub.peel_regions + ub.path_regions + ub.cell_regions + ub.grid_groups + ub.components() - ub.merged_regions);
+  CHECK(ub.pieces() == ub.peel_regions + ub.path_regions + ub.cell_regions + ub.sliver_regions + ub.grid_groups + ub.components() - ub.merged_regions);
   if(ub.grouping != DP::Grouping::paths) CHECK(ub.path_regions + ub.cell_regions == 0);
   if(ub.plan.pieces.size() <= 400) {
     // the count, directly: the connected regions of every plan entry's parts
@@ -2296,4 +2296,163 @@ TEST_CASE("cell escapes: halves of convex cells, the cells' order, verified plan
   CHECK(planned.cell_regions > 20);
   CHECK(planned.components() == 0);
   CHECK(planned.pieces() < 200);
+}
+
+namespace {
+
+// A cup (a pocket open upwards) whose edges are cut into steps of 1/4, every other point pushed
+// 1/50 off the edge (alternately out and in): 720 vertices, wiggles far smaller than the pocket
+CGAL::Polygon_2<K> wavy_cup()
+{
+  const std::vector<std::pair<int, int>> corners{{0, 0}, {40, 0}, {40, 30}, {30, 30}, {30, 10}, {10, 10}, {10, 30}, {0, 30}};
+  CGAL::Polygon_2<K> a;
+  for(std::size_t k = 0; k < corners.size(); ++k) {
+    const auto [x0, y0] = corners[k];
+    const auto [x1, y1] = corners[(k + 1) % corners.size()];
+    const int steps = 4 * (std::abs(x1 - x0) + std::abs(y1 - y0));
+    const FT dx = FT(x1 - x0) / steps, dy = FT(y1 - y0) / steps;
+    const FT len = FT(std::abs(x1 - x0) + std::abs(y1 - y0));
+    const Vector normal(FT(y1 - y0) / len / 50, -FT(x1 - x0) / len / 50); // outward (A counter-clockwise)
+    for(int s = 0; s < steps; ++s) {
+      const Point p(FT(x0) + dx * s, FT(y0) + dy * s);
+      a.push_back(s % 2 == 0 ? p : p + (s % 4 == 1 ? normal : -normal));
+    }
+  }
+  return a;
+}
+
+bool contains(const CGAL::Polygon_2<K>& outer, const CGAL::Polygon_2<K>& inner)
+{
+  CGAL::Polygon_set_2<K> d(inner);
+  d.difference(CGAL::Polygon_set_2<K>(outer));
+  return d.is_empty();
+}
+
+} // namespace
+
+TEST_CASE("outer simplification: simple, contains the polygon, fewer vertices, keeps what it is told; bad input", "[upper][simplify]")
+{
+  const CGAL::Polygon_2<K> cup = wavy_cup();
+  REQUIRE(cup.size() == 720);
+  REQUIRE(cup.is_simple());
+  REQUIRE(cup.orientation() == CGAL::COUNTERCLOCKWISE);
+  const CGAL::Polygon_2<K> s = DP::outer_simplification_2(cup, FT(1) / 10);
+  CHECK(s.is_simple());
+  CHECK(s.orientation() == CGAL::COUNTERCLOCKWISE);
+  CHECK(contains(s, cup));
+  CHECK(s.size() < 40); // the wiggles (1/25 deep) go, the cup's 8 corners need a few more
+  CHECK(s.area() < cup.area() + FT(8)); // a band of a few 1/50 around a boundary of 180
+  // the pocket stays a pocket: its middle is outside
+  CHECK(s.bounded_side(Point(20, 20)) == CGAL::ON_UNBOUNDED_SIDE);
+  // clockwise input: the same polygon, counter-clockwise
+  CGAL::Polygon_2<K> cw = cup;
+  cw.reverse_orientation();
+  const CGAL::Polygon_2<K> s2 = DP::outer_simplification_2(cw, FT(1) / 10);
+  CHECK(s2.orientation() == CGAL::COUNTERCLOCKWISE);
+  CHECK(contains(s2, cup));
+  // a tolerance of 0: nothing changes; one too small for any wiggle: only the collinear
+  // vertices go (between a point pushed out and one pushed in), the area stays
+  CHECK(DP::outer_simplification_2(cup, FT(0)).size() == cup.size());
+  const CGAL::Polygon_2<K> collinear = DP::outer_simplification_2(cup, FT(1) / 10000);
+  CHECK(collinear.size() < cup.size());
+  CHECK(collinear.size() > cup.size() / 2);
+  CHECK(collinear.area() == cup.area());
+  // at most `max_vertices` steps taken down to
+  CHECK(DP::outer_simplification_2(cup, FT(1) / 10, 300).size() == 300);
+  // kept vertices stay, at their places: those of the pocket's floor
+  std::vector<char> keep(cup.size(), 0);
+  std::vector<Point> kept;
+  for(std::size_t i = 0; i < cup.size(); ++i)
+    if(cup[i].y() < FT(10) + FT(1) / 10 && cup[i].y() > FT(10) - FT(1) / 10 && cup[i].x() > FT(11) && cup[i].x() < FT(29)) {
+      keep[i] = 1;
+      kept.push_back(cup[i]);
+    }
+  REQUIRE(kept.size() > 50);
+  const CGAL::Polygon_2<K> s3 = DP::outer_simplification_2(cup, FT(1) / 10, 0, keep);
+  CHECK(contains(s3, cup));
+  CHECK(s3.is_simple());
+  for(const Point& q : kept) CHECK(std::find(s3.vertices_begin(), s3.vertices_end(), q) != s3.vertices_end());
+  // random polygons: simple and containing, whatever the tolerance
+  std::mt19937 rng(7);
+  for(int k = 0; k < 40; ++k) {
+    const auto pair = divsep_test::random_pair<K>(divsep_test::random_star(rng, 10 + 3 * k));
+    if(!pair) continue;
+    for(const FT& tol : {FT(1) / 4, FT(2), FT(8)}) {
+      const CGAL::Polygon_2<K> r = DP::outer_simplification_2(pair->atomic(), tol);
+      INFO("star " << k << " tolerance " << tol);
+      CHECK(r.is_simple());
+      CHECK(contains(r, pair->atomic()));
+      CHECK(r.size() <= pair->atomic().size());
+    }
+  }
+  // bad input
+  CGAL::Polygon_2<K> bow;
+  for(const Point& q : {Point(0, 0), Point(2, 2), Point(2, 0), Point(0, 2)}) bow.push_back(q);
+  CHECK_THROWS_AS(DP::outer_simplification_2(bow, FT(1)), SLB::Invalid_input);
+  CHECK_THROWS_AS(DP::outer_simplification_2(CGAL::Polygon_2<K>(), FT(1)), SLB::Invalid_input);
+  CHECK_THROWS_AS(DP::outer_simplification_2(cup, FT(-1)), SLB::Invalid_input);
+  CHECK_THROWS_AS(DP::outer_simplification_2(cup, FT(1), 0, std::vector<char>(3, 0)), SLB::Invalid_input);
+}
+
+TEST_CASE("planning among the simplified A: verified against A itself, the slivers placed, the count direct", "[upper][simplify]")
+{
+  auto check = [](const SLB::Interlocked_pair_2<K>& pair, DP::Upper_bound_options<K> o) {
+    o.verify = false;
+    const DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
+    const DP::Plan_verdict v = DP::verify_plan_2(ub.plan);
+    INFO("verifier: " << v.problem);
+    REQUIRE(v.valid);
+    CHECK(DP::is_plan_for(ub.plan, pair)); // A itself, B itself
+    CHECK(ub.plan.box == DP::planning_box_2(pair, o.margin));
+    std::size_t direct = 0;
+    for(const auto& piece : ub.plan.pieces) {
+      CGAL::Polygon_set_2<K> u;
+      u.join(piece.parts.begin(), piece.parts.end());
+      direct += u.number_of_polygons_with_holes();
+    }
+    CHECK(direct == ub.pieces());
+    CHECK(ub.slivers_carried <= ub.sliver_triangles);
+    return ub;
+  };
+  const SLB::Interlocked_pair_2<K> cup(wavy_cup());
+  DP::Upper_bound_options<K> o;
+  o.grouping = DP::Grouping::peel;
+  const DP::Upper_bound_2<K> ub = check(cup, o);
+  CHECK(ub.simplified_vertices > 0);
+  CHECK(ub.simplified_vertices < 40);
+  CHECK(ub.sliver_triangles > 0);
+  CHECK(ub.slivers_carried > 0);
+  // off: A itself (too many vertices for this test's time: only that nothing is simplified is asked)
+  o.simplify_above = 0;
+  o.deadline = std::chrono::steady_clock::now();
+  try {
+    const DP::Upper_bound_2<K> plain = DP::upper_bound_2(cup, o);
+    CHECK(plain.simplified_vertices == 0);
+  } catch(const DP::Time_limit_reached&) {
+  }
+  // on the bundled shapes, simplified although small, every grouping
+  for(const char* name : {"mammoth", "spiral", "cavity"}) {
+    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
+    for(DP::Grouping g : {DP::Grouping::none, DP::Grouping::peel, DP::Grouping::paths, DP::Grouping::best}) {
+      DP::Upper_bound_options<K> s;
+      s.simplify_above = 3;
+      s.simplify_tolerance = 0.01;
+      s.grouping = g;
+      s.path_seconds = 2;
+      INFO(name << " " << DP::to_string(g));
+      check(pair, s);
+    }
+  }
+  // seeded random polygons
+  std::mt19937 rng(11);
+  for(int k = 0; k < 20; ++k) {
+    const auto pair = divsep_test::random_pair<K>(divsep_test::random_star(rng, 12 + k));
+    if(!pair) continue;
+    DP::Upper_bound_options<K> s;
+    s.simplify_above = 3;
+    s.simplify_tolerance = 0.02;
+    s.grouping = DP::Grouping::peel;
+    INFO("star " << k);
+    check(*pair, s);
+  }
 }

@@ -566,6 +566,9 @@ int command_upper_bound(const std::vector<std::string>& args)
     "--path-seconds; then cell escapes: convex cells of what is left, halved until each has a\n"
     "way out among A, leave one after another, for at most --path-seconds more); the grid plan\n"
     "takes what is left; best (the default) keeps the plan with the fewest pieces.\n"
+    "An A of more than --simplify-above vertices is planned among a simpler polygon containing\n"
+    "it (within --simplify times the box side of A), the slivers between the two carried along\n"
+    "by the pieces next to them, sent after them, or planned by cell escapes and the grid.\n"
     "The plan is verified exactly (as by divsep verify) before anything is printed.\n\nOptions");
   opts.add_options()
     ("help,h", "this help")
@@ -575,6 +578,8 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
     ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid) | best (none, paper, peel and paths; fewest pieces)")
     ("path-seconds", po::value<double>()->default_value(10), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces, and so do the cell escapes after it (the plan then depends on the machine's speed; 0: neither)")
+    ("simplify-above", po::value<long>()->default_value(400), "plan among the outer simplification of A when A has more than N vertices (0: never)")
+    ("simplify", po::value<double>()->default_value(0.002), "the tolerance of that simplification, relative to the box side (greater than 0, at most 0.05)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
     ("time-limit", po::value<double>(), "seconds for the whole run, verification included; with --grouping best the other groupings get half of what the plan without grouping leaves; nothing verified in time: exit 4")
     ("no-merge", "keep the triangles (no Hertel-Mehlhorn merge into larger convex polygons)")
@@ -603,6 +608,11 @@ int command_upper_bound(const std::vector<std::string>& args)
   else throw Usage_error("--grouping must be none, paper, peel, paths or best, not '" + grouping + "'");
   o.path_seconds = vm["path-seconds"].as<double>();
   if(!(o.path_seconds >= 0) || !(o.path_seconds < 1e9)) throw Usage_error("--path-seconds must be >= 0 (and below 1e9)");
+  const long above = vm["simplify-above"].as<long>();
+  if(above < 0) throw Usage_error("--simplify-above must not be negative");
+  o.simplify_above = static_cast<std::size_t>(above);
+  o.simplify_tolerance = vm["simplify"].as<double>();
+  if(!(o.simplify_tolerance > 0) || !(o.simplify_tolerance <= 0.05)) throw Usage_error("--simplify must be greater than 0 and at most 0.05");
   if(vm.count("time-limit")) {
     const double limit = vm["time-limit"].as<double>();
     if(!(limit >= 0) || !(limit < 1e9)) throw Usage_error("--time-limit must be >= 0 (and below 1e9)");
@@ -627,6 +637,10 @@ int command_upper_bound(const std::vector<std::string>& args)
               << (r.cell_width != 0 ? " (the paper's single grid, shared with the grouped cells)\n" : " (one grid per polygon; the paper's single grid: " + w_text(r.grid.width) + ")\n");
   else
     std::cout << "grid: none (nothing was left for the grid plan)\n";
+  if(r.simplified_vertices != 0)
+    std::cout << "simplified A: " << pair.atomic().size() << " -> " << r.simplified_vertices << " vertices (the plan below made among it); slivers between: "
+              << r.sliver_triangles << " triangles, " << r.slivers_carried << " carried along, " << r.sliver_regions
+              << " pieces sent after those next to them, the rest by cell escapes and the grid\n";
   std::cout << "pieces per stage:";
   if(r.grouping == DP::Grouping::peel || r.grouping == DP::Grouping::paths) {
     std::cout << " peeling " << r.peel_regions << " (in " << r.peels.size() << " peels, directions";
@@ -634,7 +648,8 @@ int command_upper_bound(const std::vector<std::string>& args)
       std::cout << " " << point_text(CGAL::ORIGIN + r.peels[k]) << " x" << r.peel_region_counts[k];
     std::cout << "),";
   }
-  if(r.grouping == DP::Grouping::paths) std::cout << " path peeling " << r.path_regions << ", cell escapes " << r.cell_regions << ",";
+  if(r.grouping == DP::Grouping::paths || r.cell_regions != 0) std::cout << " path peeling " << r.path_regions << ", cell escapes " << r.cell_regions << ",";
+  if(r.simplified_vertices != 0) std::cout << " slivers sent after " << r.sliver_regions << ",";
   if(r.cell_width != 0) {
     std::cout << " grouped cells " << r.grid_groups << " (" << r.grid_cells << " cells in " << r.grid_rounds.size() << " rounds: ";
     const char* names[4] = {"+x", "+y", "-x", "-y"};
@@ -663,7 +678,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   std::cout << "\n"
             << "upper bound: " << r.pieces() << " pieces, " << r.moves() << " moves\n"
             << "verified: " << (r.verification.valid ? "yes" : "no") << " (" << r.verification.timings.total << " s)\n"
-            << "seconds: peeling " << s.peeling << ", path peeling " << s.path_peeling << ", cell escapes " << s.cell_escapes << ", grouping " << s.grouping << ", merging " << s.merging << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
+            << "seconds: peeling " << s.peeling << ", path peeling " << s.path_peeling << ", cell escapes " << s.cell_escapes << ", grouping " << s.grouping << ", merging " << s.merging << ", simplification " << s.simplification << ", decomposition " << s.decomposition << ", transit squares " << s.transit_squares << ", grid " << s.grid
             << ", components " << s.components << ", plan " << s.plan << ", verification " << s.verification << ", total " << s.total << "\n";
   const std::string name = std::filesystem::path(input).stem().string();
   if(vm.count("json")) {

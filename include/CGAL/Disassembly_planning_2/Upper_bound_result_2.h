@@ -97,6 +97,11 @@ struct Upper_bound_options
   /// With `Grouping::paths`: a convex cell without a way out among A is halved at most this many
   /// times in the cell escapes (\ref secDPCellEscapes); what has no way out then goes to the grid plan.
   std::size_t max_halvings = 4;
+  /// An A of more than this many vertices is simplified first (\ref secDPSimplified): the plan is
+  /// made among `outer_simplification_2()` of A, the slivers between the two carried along (0: never).
+  std::size_t simplify_above = 400;
+  /// The tolerance of that simplification, relative to the box side (at most this far from A's boundary).
+  double simplify_tolerance = 0.002;
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
   /*!
   The end of the whole computation, verification included. Every stage looks at the clock: the
@@ -169,6 +174,10 @@ struct Upper_bound_2
   /// Cell escapes ended at `Upper_bound_options::path_seconds` in the `paths` plan made (kept or
   /// not), the cells not tried left to the grid plan.
   bool cells_stopped = false;
+  std::size_t simplified_vertices = 0;         ///< the vertices of the simplified A the plan was made among (0: A itself, \ref secDPSimplified)
+  std::size_t sliver_triangles = 0;            ///< the triangles of the slivers of B between A and its simplification
+  std::size_t slivers_carried = 0;             ///< of them, those carried along by the pieces next to them
+  std::size_t sliver_regions = 0;              ///< pieces of slivers sent after the pieces next to them
   std::size_t merges = 0;                      ///< pieces merged into an adjacent one (`merge_pieces_2()`)
   std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
   Plan_verdict verification;                   ///< of `plan` (not run when the options say so)
@@ -180,6 +189,7 @@ struct Upper_bound_2
     double cell_escapes = 0;    ///< cell escapes (`Grouping::paths`)
     double grouping = 0;        ///< grouped grid cells
     double merging = 0;         ///< `merge_pieces_2()`
+    double simplification = 0;  ///< the simplification of A and its slivers (beyond the plan made among the simplified A)
     double decomposition = 0;   ///< `convex_decomposition_2()`
     double transit_squares = 0; ///< `transit_squares_2()`
     double grid = 0;            ///< the grid, its tree and the polygons' grids
@@ -200,7 +210,7 @@ struct Upper_bound_2
   /// the grid components (pieces of the plan from `first_component` on)
   std::size_t components() const { return component_cell.size(); }
   /// the pieces B is cut into: every connected region a piece (a plan entry of a peel may move several at once)
-  std::size_t pieces() const { return peel_regions + path_regions + cell_regions + grid_groups + components() - merged_regions; }
+  std::size_t pieces() const { return peel_regions + path_regions + cell_regions + sliver_regions + grid_groups + components() - merged_regions; }
   std::size_t moves() const { return plan.moves.size(); } ///< the moves of the plan
 };
 

@@ -5,6 +5,7 @@
 #define CGAL_DISASSEMBLY_PLANNING_2_UPPER_BOUND_2_H
 
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Simplified_plan_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Staged_plans_2.h>
 #include <CGAL/Disassembly_planning_2/merge_pieces_2.h>
 #include <CGAL/Disassembly_planning_2/planning_box_2.h>
@@ -93,6 +94,13 @@ too fine (`options.max_components`), `peel`, `paths` and `best` still plan what 
 (`pieces_without_grouping` is then 0). Every connected region counts as a piece (`pieces()`),
 whether or not it shares a plan entry.
 
+When A has more than `options.simplify_above` vertices (\ref secDPSimplified), the plan is made
+first among `outer_simplification_2()` of A (a simple polygon containing A, within
+`options.simplify_tolerance` of the box side of A's boundary) with the grouping asked for; the slivers of B inside
+the simplified A are then carried along by the pieces next to them, sent right after them, or
+planned by cell escapes and the grid plan among A alone. Where that cannot be done, A itself is
+planned as above.
+
 Unless `options.verify` is false, the plan is checked by `verify_plan_2()` before it is returned.
 `options.deadline` bounds all of it (see `Upper_bound_options::deadline`).
 
@@ -108,6 +116,15 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
                                const Upper_bound_options<K>& options = Upper_bound_options<K>())
 {
   check_planning_range_2(planning_box_2(pair, options.margin));
+  if(options.simplify_above > 0 && options.simplify_tolerance > 0 && pair.atomic().size() > options.simplify_above) {
+    // among a simpler polygon containing A, if that can be done; A itself otherwise
+    std::string why;
+    auto plan_of = [](const Separation_lower_bound_2::Interlocked_pair_2<K>& p, const Upper_bound_options<K>& o) { return upper_bound_2<K>(p, o); };
+    if(std::optional<Upper_bound_2<K>> s = internal::simplified_plan<K>(pair, options, plan_of, why)) {
+      internal::merged(*s, options);
+      return internal::verified(std::move(*s), options);
+    }
+  }
   // the plan without grouping first: its grid gives the grouped cells' width, its components
   // the grouped plans' budget (they fall back to no grouping at all where the grid gets too
   // fine); where its grid is too fine, only the peels can make a plan; only the plan kept is verified
