@@ -278,6 +278,22 @@ std::vector<CGAL::Polygon_with_holes_2<K>> send_slivers_after(Plan_2<K>& plan, c
   return left;
 }
 
+// `r` with points added on its edges longer than `most` (equally spaced, exact), so that its
+// triangles are no longer than that along the edges
+template <class K>
+CGAL::Polygon_2<K> subdivided(const CGAL::Polygon_2<K>& r, const typename K::FT& most)
+{
+  CGAL::Polygon_2<K> out;
+  const double m = CGAL::to_double(most);
+  for(auto e = r.edges_begin(); e != r.edges_end(); ++e) {
+    out.push_back(e->source());
+    const double l = std::sqrt(CGAL::to_double(e->squared_length()));
+    const int pieces = m > 0 ? static_cast<int>((std::min)(std::ceil(l / m), 4096.0)) : 1;
+    for(int i = 1; i < pieces; ++i) out.push_back(e->source() + e->to_vector() * (typename K::FT(i) / typename K::FT(pieces)));
+  }
+  return out;
+}
+
 // The plan of `pair` made among the outer simplification of A (\ref secDPSimplified): with
 // tolerance `options.simplify_tolerance` times the box side; B less the simplified A planned by
 // `plan_of` (called with the simplification off and no verification), the slivers of B inside the
@@ -340,8 +356,13 @@ std::optional<Upper_bound_2<K>> simplified_plan(const Separation_lower_bound_2::
   out.simplified_vertices = simplified.size();
   const auto moves = moves_per_piece(out.plan);
   std::vector<CGAL::Polygon_2<K>> tris;
-  for(const PWH& s : ss)
-    for(auto& t : triangles_of(s)) tris.push_back(std::move(t));
+  // (the slivers' long edges cut into pieces of 8 tolerances: long thin triangles along a wall,
+  // taken by one piece, would be in the way of all the others along it)
+  for(const PWH& s : ss) {
+    PWH cut(subdivided(s.outer_boundary(), length * 8));
+    for(auto h = s.holes_begin(); h != s.holes_end(); ++h) cut.add_hole(subdivided(*h, length * 8));
+    for(auto& t : triangles_of(cut)) tris.push_back(std::move(t));
+  }
   out.sliver_triangles = tris.size();
   const std::vector<CGAL::Polygon_2<K>> atomic_parts = merged_convex_parts(atomic);
   std::vector<PWH> left;
