@@ -95,8 +95,8 @@ too fine (`options.max_components`), `peel`, `paths` and `best` still plan what 
 whether or not it shares a plan entry.
 
 When A has more than `options.simplify_above` vertices (\ref secDPSimplified), the plan is made
-first among `outer_simplification_2()` of A (a simple polygon containing A, within
-`options.simplify_tolerance` of the box side of A's boundary) with the grouping asked for; the slivers of B inside
+first among `outer_simplification_2()` of A (a simple polygon containing A, each of its steps
+moving the boundary at most `options.simplify_tolerance` times the box side) with the grouping asked for; the slivers of B inside
 the simplified A are then carried along by the pieces next to them, sent right after them, or
 planned by cell escapes and the grid plan among A alone. Where that cannot be done, A itself is
 planned as above.

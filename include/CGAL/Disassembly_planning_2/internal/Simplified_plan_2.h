@@ -301,7 +301,7 @@ CGAL::Polygon_2<K> subdivided(const CGAL::Polygon_2<K>& r, const typename K::FT&
 // (send_slivers_after()), the rest by cell escapes (to their end) and the
 // grid plan. Not merged, not verified. None, with `problem` saying why, where that cannot be
 // done (nothing to simplify; the simplified instance invalid or in another box; the rest's grid
-// too fine or the plan on the simplified A impossible).
+// too fine or the plan on the simplified A impossible or refused).
 template <class K, class Planner>
 std::optional<Upper_bound_2<K>> simplified_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options,
                                                 const Planner& plan_of, std::string& problem)
@@ -347,6 +347,9 @@ std::optional<Upper_bound_2<K>> simplified_plan(const Separation_lower_bound_2::
   try {
     out = plan_of(*simple, sub);
   } catch(const std::length_error& e) {
+    problem = std::string("on the simplified A: ") + e.what();
+    return std::nullopt;
+  } catch(const Separation_lower_bound_2::Invalid_input& e) { // (refused there, A itself may do)
     problem = std::string("on the simplified A: ") + e.what();
     return std::nullopt;
   }
