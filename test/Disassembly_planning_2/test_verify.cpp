@@ -883,6 +883,18 @@ TEST_CASE("planner: bad options and limits are refused clearly", "[upper]")
 
 namespace {
 
+// the piece count, directly: the connected regions of every plan entry's parts
+std::size_t direct_pieces(const DP::Plan_2<K>& plan)
+{
+  std::size_t direct = 0;
+  for(const auto& piece : plan.pieces) {
+    CGAL::Polygon_set_2<K> u;
+    u.join(piece.parts.begin(), piece.parts.end());
+    direct += u.number_of_polygons_with_holes();
+  }
+  return direct;
+}
+
 DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP::Grouping g = DP::Grouping::peel)
 {
   DP::Upper_bound_options<K> o;
@@ -916,14 +928,7 @@ DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP:
   CHECK(ub.pieces() == ub.peel_regions + ub.path_regions + ub.cell_regions + ub.sliver_regions + ub.grid_groups + ub.components() - ub.merged_regions);
   if(ub.grouping != DP::Grouping::paths) CHECK(ub.path_regions + ub.cell_regions == 0);
   if(ub.plan.pieces.size() <= 400) {
-    // the count, directly: the connected regions of every plan entry's parts
-    std::size_t direct = 0;
-    for(const auto& piece : ub.plan.pieces) {
-      CGAL::Polygon_set_2<K> u;
-      u.join(piece.parts.begin(), piece.parts.end());
-      direct += u.number_of_polygons_with_holes();
-    }
-    CHECK(direct == ub.pieces());
+    CHECK(direct_pieces(ub.plan) == ub.pieces());
   }
   if(ub.cell_width != 0) {
     // grouped cells: the paper's single grid everywhere
@@ -2404,13 +2409,7 @@ TEST_CASE("planning among the simplified A: verified against A itself, the slive
     REQUIRE(v.valid);
     CHECK(DP::is_plan_for(ub.plan, pair)); // A itself, B itself
     CHECK(ub.plan.box == DP::planning_box_2(pair, o.margin));
-    std::size_t direct = 0;
-    for(const auto& piece : ub.plan.pieces) {
-      CGAL::Polygon_set_2<K> u;
-      u.join(piece.parts.begin(), piece.parts.end());
-      direct += u.number_of_polygons_with_holes();
-    }
-    CHECK(direct == ub.pieces());
+    CHECK(direct_pieces(ub.plan) == ub.pieces());
     CHECK(ub.slivers_carried <= ub.sliver_triangles);
     return ub;
   };

@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <limits>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -78,6 +79,27 @@ std::size_t regions_of(const std::vector<CGAL::Polygon_2<K>>& parts)
   return u.number_of_polygons_with_holes();
 }
 
+// The moves of each piece of `plan`, by its position in plan.pieces, if each piece's moves are
+// consecutive and in the order of the pieces (as the planners make them); none otherwise
+template <class K>
+std::optional<std::vector<std::vector<typename K::Vector_2>>> moves_per_piece(const Plan_2<K>& plan)
+{
+  const std::size_t n = plan.pieces.size();
+  std::vector<std::size_t> index(n, n); // piece id -> position
+  for(std::size_t k = 0; k < n; ++k) {
+    if(plan.pieces[k].id >= n) return std::nullopt;
+    index[plan.pieces[k].id] = k;
+  }
+  std::vector<std::vector<typename K::Vector_2>> moves(n);
+  std::size_t last = 0;
+  for(const auto& m : plan.moves) {
+    if(m.piece >= n || index[m.piece] == n || index[m.piece] < last) return std::nullopt;
+    last = index[m.piece];
+    moves[last].push_back(m.translation);
+  }
+  return moves;
+}
+
 } // namespace internal
 
 namespace internal {
@@ -108,21 +130,13 @@ public:
   // each piece's moves, consecutive and in the pieces' order; false if they are not
   bool read_moves()
   {
+    auto moves = moves_per_piece(m_plan);
+    if(!moves) return false;
     CGAL::Cartesian_converter<K, EK> to_exact;
+    m_kmoves = std::move(*moves);
     m_moves.assign(n, {});
-    m_kmoves.assign(n, {});
-    m_index.assign(n, n);
-    for(std::size_t k = 0; k < n; ++k) {
-      if(m_plan.pieces[k].id >= n) return false;
-      m_index[m_plan.pieces[k].id] = k;
-    }
-    std::size_t last = 0;
-    for(const auto& m : m_plan.moves) {
-      if(m.piece >= n || m_index[m.piece] == n || m_index[m.piece] < last) return false;
-      last = m_index[m.piece];
-      m_moves[last].push_back(to_exact(m.translation));
-      m_kmoves[last].push_back(m.translation);
-    }
+    for(std::size_t k = 0; k < n; ++k)
+      for(const auto& v : m_kmoves[k]) m_moves[k].push_back(to_exact(v));
     return true;
   }
 
@@ -492,17 +506,11 @@ private:
   {
     CGAL::Cartesian_converter<K, EK> to_exact;
     const CGAL::Iso_rectangle_2<EK> box(to_exact(m_plan.box.min()), to_exact(m_plan.box.max()));
-    bool sides[4] = {true, true, true, true}; // x <= xmin, x >= xmax, y <= ymin, y >= ymax
+    unsigned sides = 15;
     for(std::size_t k : {p, q})
       for(const Ring& part : m_parts[k])
-        for(const auto& x : part) {
-          const auto y = x + offset;
-          sides[0] = sides[0] && y.x() <= box.xmin();
-          sides[1] = sides[1] && y.x() >= box.xmax();
-          sides[2] = sides[2] && y.y() <= box.ymin();
-          sides[3] = sides[3] && y.y() >= box.ymax();
-        }
-    return sides[0] || sides[1] || sides[2] || sides[3];
+        for(const auto& x : part) sides &= box_sides_of<EK>(x + offset, box);
+    return sides != 0;
   }
 
   // do p and q touch along a segment of positive length (two of their convex parts share one)?
@@ -540,7 +548,6 @@ private:
   std::vector<std::vector<Vector>> m_moves;  // per piece
   std::vector<std::vector<typename K::Vector_2>> m_kmoves; // the same in the input kernel
   std::vector<Way> m_straight;               // the straight moves out of the box
-  std::vector<std::size_t> m_index;          // piece id -> position
   std::vector<std::vector<Ring>> m_parts;    // per piece, in the exact kernel
   std::vector<std::vector<CGAL::Bbox_2>> m_boxes;
   std::vector<std::vector<std::vector<Enclosure>>> m_enclosed; // per piece and part: its vertices' enclosures

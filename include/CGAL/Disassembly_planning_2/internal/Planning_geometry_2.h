@@ -131,6 +131,16 @@ CGAL::Bbox_2 bbox_of(const Convex<K>& p)
   return CGAL::bbox_2(p.begin(), p.end());
 }
 
+/// The sides of `box` beyond which the point `y` lies (closed half-planes): bits 1, 2, 4, 8 for
+/// x <= xmin, x >= xmax, y <= ymin, y >= ymax. A set of points lies beyond the sides of the AND
+/// of its points' bits. Exact.
+template <class K>
+unsigned box_sides_of(const typename K::Point_2& y, const CGAL::Iso_rectangle_2<K>& box)
+{
+  return (y.x() <= box.xmin() ? 1u : 0u) | (y.x() >= box.xmax() ? 2u : 0u) | (y.y() <= box.ymin() ? 4u : 0u) |
+         (y.y() >= box.ymax() ? 8u : 0u);
+}
+
 /// The nonzero direction `d` scaled to twice the side of `box` (its larger extent) in x or y,
 /// whichever is larger: a translation that takes anything inside the box out of it.
 template <class K>

@@ -34,38 +34,13 @@ namespace CGAL {
 namespace Disassembly_planning_2 {
 namespace internal {
 
-// The moves of each piece of `plan`, if each piece's moves are consecutive and in the order of
-// the pieces (as the planners make them); none otherwise
-template <class K>
-std::optional<std::vector<std::vector<typename K::Vector_2>>> moves_per_piece(const Plan_2<K>& plan)
-{
-  std::vector<std::vector<typename K::Vector_2>> moves(plan.pieces.size());
-  std::size_t at = 0;
-  for(const auto& m : plan.moves) {
-    if(m.piece >= plan.pieces.size() || m.piece < at) return std::nullopt;
-    if(m.piece != at && !moves[m.piece].empty()) return std::nullopt;
-    at = m.piece;
-    moves[m.piece].push_back(m.translation);
-  }
-  for(std::size_t k = 0; k < plan.pieces.size(); ++k)
-    if(plan.pieces[k].id != k) return std::nullopt;
-  return moves;
-}
-
-// The sides of `box` beyond which all of `parts`, moved by `offset`, lie (closed half-planes):
-// bits 1, 2, 4, 8 for x <= xmin, x >= xmax, y <= ymin, y >= ymax. Exact.
+// The sides of `box` beyond which all of `parts`, moved by `offset`, lie (box_sides_of())
 template <class K>
 unsigned sides_beyond(const std::vector<CGAL::Polygon_2<K>>& parts, const typename K::Vector_2& offset, const CGAL::Iso_rectangle_2<K>& box)
 {
   unsigned sides = 15;
   for(const auto& part : parts)
-    for(const auto& x : part.vertices()) {
-      const auto y = x + offset;
-      if(!(y.x() <= box.xmin())) sides &= ~1u;
-      if(!(y.x() >= box.xmax())) sides &= ~2u;
-      if(!(y.y() <= box.ymin())) sides &= ~4u;
-      if(!(y.y() >= box.ymax())) sides &= ~8u;
-    }
+    for(const auto& x : part.vertices()) sides &= box_sides_of<K>(x + offset, box);
   return sides;
 }
 
@@ -357,7 +332,9 @@ std::optional<Upper_bound_2<K>> simplified_plan(const Separation_lower_bound_2::
   out.plan.atomic = atomic;
   out.plan.divisible = pair.divisible();
   out.simplified_vertices = simplified.size();
-  const auto moves = moves_per_piece(out.plan);
+  bool ids_are_positions = true; // (carry_slivers() and send_slivers_after() take the one for the other)
+  for(std::size_t k = 0; k < out.plan.pieces.size(); ++k) ids_are_positions = ids_are_positions && out.plan.pieces[k].id == k;
+  const auto moves = ids_are_positions ? moves_per_piece(out.plan) : std::nullopt;
   std::vector<CGAL::Polygon_2<K>> tris;
   // (the slivers' long edges cut into pieces of 8 tolerances: long thin triangles along a wall,
   // taken by one piece, would be in the way of all the others along it)
