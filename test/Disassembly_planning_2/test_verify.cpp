@@ -1309,6 +1309,38 @@ TEST_CASE("merging: two pieces that leave together only along their union's esca
   Plan alone = plan;
   CHECK(DP::merge_pieces_2<K>(alone, nullptr, never, nullptr, {}, true).size() == 1);
   CHECK(DP::verify_plan_2(alone).valid);
+  // escape paths among an outline containing A: one that leaves the corridor open (A grown on
+  // the far side, fewer vertices than A's there would not matter) finds the same merge; A's
+  // convex hull holds the pieces (less them, they are a hole, filled): no path, no merge, valid
+  const CGAL::Polygon_2<K> grown = polygon({Point(-2, -2), Point(6, -2), Point(6, 2), Point(x1, 2), Point(x1, 0), Point(0, 0), Point(0, top),
+                                            Point(6, top), Point(6, 5), Point(-2, 5)});
+  Plan open = plan;
+  REQUIRE(DP::merge_pieces_2<K>(open, nullptr, never, nullptr, {}, true, &grown).size() == 1);
+  CHECK(DP::verify_plan_2(open).valid);
+  CHECK(open.moves.size() >= 2);
+  const CGAL::Polygon_2<K> hull = rect(-1, -1, 6, 4);
+  Plan closed = plan;
+  CHECK(DP::merge_pieces_2<K>(closed, nullptr, never, nullptr, {}, true, &hull).size() == 2);
+  CHECK(DP::verify_plan_2(closed).valid);
+  // an outline that does not contain A (A shifted into the corridor) guides the search only:
+  // whatever it finds is checked against A, the plan stays valid
+  CGAL::Polygon_2<K> shifted;
+  for(const Point& x : plan.atomic.vertices()) shifted.push_back(x + Vector(FT(1) / FT(2), FT(1) / FT(2)));
+  Plan wrong = plan;
+  DP::merge_pieces_2<K>(wrong, nullptr, never, nullptr, {}, true, &shifted);
+  CHECK(DP::verify_plan_2(wrong).valid);
+  // an outline beyond the plan's box, or not simple: not used (A itself: the same merge)
+  for(const CGAL::Polygon_2<K>& bad : {rect(-3, -3, 7, 6), polygon({Point(-2, -2), Point(8, 5), Point(8, -2), Point(-2, 5)})}) {
+    Plan ignored = plan;
+    CHECK(DP::merge_pieces_2<K>(ignored, nullptr, never, nullptr, {}, true, &bad).size() == 1);
+    CHECK(DP::verify_plan_2(ignored).valid);
+  }
+  // clockwise outline: the same as counter-clockwise
+  CGAL::Polygon_2<K> cw = grown;
+  cw.reverse_orientation();
+  Plan turned = plan;
+  CHECK(DP::merge_pieces_2<K>(turned, nullptr, never, nullptr, {}, true, &cw).size() == 1);
+  CHECK(DP::verify_plan_2(turned).valid);
 }
 
 // plans of the planner, unmerged, then merged with and without new ways: valid, made of the
@@ -1406,6 +1438,44 @@ TEST_CASE("merging: never breaks a plan of the planner", "[upper][merge]")
     INFO(wkt);
     if(const auto pair = divsep_test::random_pair<K>(wkt)) check_merged(*pair);
   }
+}
+
+TEST_CASE("merging: a piece of many parts is coarsened to its regions' convex parts, the same material", "[upper][merge]")
+{
+  // a 4 x 4 block of unit squares and, apart, a 3 x 3 one: 25 parts, two regions
+  std::vector<CGAL::Polygon_2<K>> parts;
+  for(int i = 0; i < 4; ++i)
+    for(int j = 0; j < 4; ++j) parts.push_back(rect(i, j, i + 1, j + 1));
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j) parts.push_back(rect(10 + i, j, 11 + i, j + 1));
+  parts[3].reverse_orientation(); // (either orientation)
+  std::vector<CGAL::Polygon_2<K>> coarse = parts;
+  DP::internal::coarsen_parts(coarse);
+  CHECK(coarse.size() == 2); // the two squares, each convex
+  FT area = 0;
+  for(const auto& c : coarse) {
+    CHECK(c.is_convex());
+    CHECK(c.orientation() == CGAL::COUNTERCLOCKWISE);
+    area += c.area();
+  }
+  CHECK(area == 25);
+  Plan two;
+  two.pieces.push_back({0, coarse});
+  CHECK(direct_pieces(two) == 2);
+  // an L of 9 unit squares: fewer convex parts than squares, the same area
+  std::vector<CGAL::Polygon_2<K>> ell;
+  for(int i = 0; i < 5; ++i) ell.push_back(rect(i, 0, i + 1, 1));
+  for(int j = 1; j < 5; ++j) ell.push_back(rect(0, j, 1, j + 1));
+  DP::internal::coarsen_parts(ell);
+  CHECK(ell.size() >= 2);
+  CHECK(ell.size() < 9);
+  area = 0;
+  for(const auto& c : ell) area += CGAL::abs(c.area());
+  CHECK(area == 9);
+  // at most 8 parts: left as they are
+  std::vector<CGAL::Polygon_2<K>> few(parts.begin(), parts.begin() + 8);
+  DP::internal::coarsen_parts(few);
+  CHECK(few.size() == 8);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -115,9 +115,17 @@ public:
 
   // `directions`: the straight moves two pieces may take together instead of their own;
   // `escape_paths`: their union's escape path among A too
-  explicit Piece_merger(Plan_2<K>& plan, const std::vector<typename K::Vector_2>& directions = {}, bool escape_paths = false)
+  // `escape_outline`: a polygon containing A among which those paths are looked for (checked
+  // against A itself); not used unless simple and in the plan's box
+  explicit Piece_merger(Plan_2<K>& plan, const std::vector<typename K::Vector_2>& directions = {}, bool escape_paths = false,
+                        const CGAL::Polygon_2<K>* escape_outline = nullptr)
     : m_plan(plan), n(plan.pieces.size()), m_made_of(n), m_escape(escape_paths)
   {
+    if(escape_outline && escape_outline->size() >= 3 && escape_outline->is_simple() &&
+       std::all_of(escape_outline->vertices_begin(), escape_outline->vertices_end(), [&](const typename K::Point_2& x) { return !plan.box.has_on_unbounded_side(x); })) {
+      m_outline = *escape_outline;
+      if(m_outline->orientation() == CGAL::CLOCKWISE) m_outline->reverse_orientation();
+    }
     for(std::size_t k = 0; k < n; ++k) m_made_of[k] = {k};
     CGAL::Cartesian_converter<K, EK> to_exact;
     for(const auto& d : directions) {
@@ -340,7 +348,7 @@ private:
     }
     std::vector<CGAL::Polygon_2<K>> parts = m_plan.pieces[p].parts;
     parts.insert(parts.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
-    const auto way = escape_moves_among_atomic(m_plan.atomic, m_atomic_parts, parts, m_plan.box, m_step);
+    const auto way = escape_moves_among_atomic(escape_obstacle(parts), m_atomic_parts, parts, m_plan.box, m_step);
     if(!way || !*way || (*way)->empty()) return false;
     CGAL::Cartesian_converter<K, EK> to_exact;
     std::vector<Vector> exact;
@@ -352,6 +360,34 @@ private:
     if(!sweeps_free(p, exact, p, q) || !sweeps_free(q, exact, p, q) || !ends_beyond_the_same_side(p, q, total)) return false;
     take_way(p, **way, std::move(exact), total);
     return true;
+  }
+
+  // the polygon among which the piece with the convex parts `parts` looks for its escape path:
+  // A; with an escape outline A' (containing A), the region of A' less the piece that holds A
+  // (a point inside A's first convex part), its holes filled: it contains A, not the piece, and
+  // has few more vertices than A'. The path's moves are checked against A's parts all the same.
+  CGAL::Polygon_2<K> escape_obstacle(const std::vector<CGAL::Polygon_2<K>>& parts) const
+  {
+    if(!m_outline || m_atomic_parts.empty()) return m_plan.atomic;
+    typedef typename K::FT FT;
+    const CGAL::Polygon_2<K>& first = m_atomic_parts.front();
+    FT sx = 0, sy = 0;
+    for(const auto& x : first.vertices()) {
+      sx += x.x();
+      sy += x.y();
+    }
+    const typename K::Point_2 inside(sx / FT(static_cast<int>(first.size())), sy / FT(static_cast<int>(first.size())));
+    std::vector<CGAL::Polygon_2<K>> ccw = parts;
+    for(auto& c : ccw)
+      if(c.orientation() == CGAL::CLOCKWISE) c.reverse_orientation();
+    CGAL::Polygon_set_2<K> piece, h(*m_outline);
+    piece.join(ccw.begin(), ccw.end());
+    h.difference(piece);
+    std::vector<CGAL::Polygon_with_holes_2<K>> regions;
+    h.polygons_with_holes(std::back_inserter(regions));
+    for(const auto& r : regions)
+      if(!r.is_unbounded() && r.outer_boundary().bounded_side(inside) == CGAL::ON_BOUNDED_SIDE) return r.outer_boundary();
+    return m_plan.atomic;
   }
 
   // the first straight way by which `first` and `second` may leave together at `first`'s time
@@ -567,6 +603,7 @@ private:
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t>> m_escape_tried; // pairs without an escape path, at their versions
   bool m_escape;                             // escape_together() asked
   std::vector<CGAL::Polygon_2<K>> m_atomic_parts; // A in convex parts (once escape_together() asks)
+  std::optional<CGAL::Polygon_2<K>> m_outline; // the escape outline, counter-clockwise
   typename K::FT m_step;                     // snap_step() of the box
 };
 
@@ -586,7 +623,11 @@ the pieces between P and Q only lose an obstacle); or at Q's time, P waiting at 
 piece that moves between P's and Q's times sweeps through P; or, with `escape_paths`, at P's time
 along the escape path of their union among A alone (the configuration-space obstacle of the
 union's outline, \ref secDPCellEscapes), if the sweeps of both pieces' parts along it miss A and
-every piece still present and both end beyond the same box side. None of the other pieces moves
+every piece still present and both end beyond the same box side; given `escape_outline`, a
+simple polygon containing A of fewer vertices (an outer simplification, \ref secDPSimplified),
+in the plan's box, that path is looked for among the region of the outline less the union that holds A instead of
+A itself (a sum of far fewer vertices; the path's moves are checked against A all the same, so
+an outline that does not contain A costs merges, never validity). None of the other pieces moves
 differently. Q's moves are tried only when P's parts times Q's moves make at most 1,000 sweeps.
 Without `directions` and `escape_paths` (the defaults) only the first kind of merge is made. Greedy, in plan order,
 in passes until one merges nothing; escape paths (each a Minkowski sum) only in a pass of their
@@ -601,9 +642,9 @@ template <class K>
 std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr,
                                                      std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
                                                      bool* stopped = nullptr, const std::vector<typename K::Vector_2>& directions = {},
-                                                     bool escape_paths = false)
+                                                     bool escape_paths = false, const CGAL::Polygon_2<K>* escape_outline = nullptr)
 {
-  internal::Piece_merger<K> merger(plan, directions, escape_paths);
+  internal::Piece_merger<K> merger(plan, directions, escape_paths, escape_outline);
   if(!merger.read_moves()) return merger.unmerged();
   merger.set_up();
   // passes until one merges nothing; then, with `escape_paths`, a pass by escape paths, and
@@ -624,10 +665,39 @@ std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_
 
 namespace internal {
 
-// merging on a plan of the planner (if small enough), its counts kept exact: the merged grid
+// `parts` (of one piece: interiors disjoint) as the convex parts of the regions of their union
+// (convex_parts_of()) where those are fewer (grouped grid cells: a piece of hundreds of cells
+// is a polygon of tens of vertices) and cover the same area, exactly: the same material, fewer
+// sweeps to test
+template <class K>
+void coarsen_parts(std::vector<CGAL::Polygon_2<K>>& parts)
+{
+  if(parts.size() <= 8) return;
+  std::vector<CGAL::Polygon_2<K>> ccw = parts;
+  typename K::FT area = 0;
+  for(auto& c : ccw) {
+    if(c.orientation() == CGAL::CLOCKWISE) c.reverse_orientation();
+    area += c.area();
+  }
+  CGAL::Polygon_set_2<K> u;
+  u.join(ccw.begin(), ccw.end());
+  std::vector<CGAL::Polygon_with_holes_2<K>> regions;
+  u.polygons_with_holes(std::back_inserter(regions));
+  std::vector<CGAL::Polygon_2<K>> fewer;
+  typename K::FT fewer_area = 0;
+  for(const auto& r : regions)
+    for(auto& c : convex_parts_of(r)) {
+      fewer_area += CGAL::abs(c.area());
+      fewer.push_back(std::move(c));
+    }
+  if(fewer.size() < parts.size() && fewer_area == area) parts = std::move(fewer);
+}
+
+// merging on a plan of the planner (if small enough; escape paths among `escape_outline` if
+// given, see merge_pieces_2(); each piece's parts coarsened first), its counts kept exact: the merged grid
 // components leave the component lists, the regions fewer beyond them go to `merged_regions`
 template <class K>
-void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options)
+void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options, const CGAL::Polygon_2<K>* escape_outline = nullptr)
 {
   if(out.plan.pieces.size() > options.max_merge_pieces || out.plan.pieces.size() < 2) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -638,7 +708,8 @@ void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options)
   // from A's edges made merging up to ten times slower for one merge more, on gecko and canada)
   std::vector<typename K::Vector_2> directions = default_peel_directions(out.plan.atomic);
   directions.resize((std::min)(directions.size(), std::size_t(16)));
-  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped, directions, true);
+  for(auto& piece : out.plan.pieces) coarsen_parts(piece.parts);
+  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped, directions, true, escape_outline);
   out.truncated = out.truncated || stopped;
   for(const auto& m : made_of)
     for(std::size_t k = 1; k < m.size(); ++k) {

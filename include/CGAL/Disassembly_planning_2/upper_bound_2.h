@@ -120,8 +120,9 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     // among a simpler polygon containing A, if that can be done; A itself otherwise
     std::string why;
     auto plan_of = [](const Separation_lower_bound_2::Interlocked_pair_2<K>& p, const Upper_bound_options<K>& o) { return upper_bound_2<K>(p, o); };
-    if(std::optional<Upper_bound_2<K>> s = internal::simplified_plan<K>(pair, options, plan_of, why)) {
-      internal::merged(*s, options);
+    CGAL::Polygon_2<K> outline;
+    if(std::optional<Upper_bound_2<K>> s = internal::simplified_plan<K>(pair, options, plan_of, why, &outline)) {
+      internal::merged(*s, options, &outline); // (escape paths among the simplified A less the pieces: far fewer vertices)
       return internal::verified(std::move(*s), options);
     }
   }

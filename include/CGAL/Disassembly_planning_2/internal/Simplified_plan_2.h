@@ -276,10 +276,11 @@ CGAL::Polygon_2<K> subdivided(const CGAL::Polygon_2<K>& r, const typename K::FT&
 // (send_slivers_after()), the rest by cell escapes (to their end) and the
 // grid plan. Not merged, not verified. None, with `problem` saying why, where that cannot be
 // done (nothing to simplify; the simplified instance invalid or in another box; the rest's grid
-// too fine or the plan on the simplified A impossible or refused).
+// too fine or the plan on the simplified A impossible or refused). The simplified A into
+// `outline`, if given, with the plan.
 template <class K, class Planner>
 std::optional<Upper_bound_2<K>> simplified_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Upper_bound_options<K>& options,
-                                                const Planner& plan_of, std::string& problem)
+                                                const Planner& plan_of, std::string& problem, CGAL::Polygon_2<K>* outline = nullptr)
 {
   typedef std::chrono::steady_clock Clock;
   typedef CGAL::Polygon_with_holes_2<K> PWH;
@@ -385,6 +386,7 @@ std::optional<Upper_bound_2<K>> simplified_plan(const Separation_lower_bound_2::
   }
   out.timings.simplification = before + std::chrono::duration<double>(Clock::now() - t1).count();
   out.timings.total += out.timings.simplification;
+  if(outline) *outline = simplified;
   return out;
 }
 
