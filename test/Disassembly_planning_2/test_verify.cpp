@@ -2017,6 +2017,29 @@ TEST_CASE("cell escapes: pieces grown from cells while the union has a way out, 
   // pieces of several parts: outline_of() refuses parts that do not make one region
   CHECK_FALSE(DP::internal::outline_of<K>({rect(0, 0, 1, 1), rect(2, 0, 3, 1)}));
   CHECK(DP::internal::outline_of<K>({rect(0, 0, 1, 1), rect(1, 0, 2, 1)})->area() == 2);
+  // unions of grid cells: the vertices between two on one line go (the same polygon)
+  CHECK(DP::internal::outline_of<K>({rect(0, 0, 1, 1), rect(1, 0, 2, 1)})->size() == 4);
+  {
+    std::vector<CGAL::Polygon_2<K>> cells, ell;
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j) cells.push_back(rect(i, j, i + 1, j + 1));
+    const auto square = DP::internal::outline_of<K>(cells);
+    REQUIRE(square);
+    CHECK(square->size() == 4);
+    CHECK(square->area() == 9);
+    for(int i = 0; i < 4; ++i) ell.push_back(rect(i, 0, i + 1, 1));
+    for(int j = 1; j < 4; ++j) ell.push_back(rect(0, j, 1, j + 1));
+    const auto l = DP::internal::outline_of<K>(ell);
+    REQUIRE(l);
+    CHECK(l->size() == 6);
+    CHECK(l->area() == 7);
+    CHECK(l->is_simple());
+    // a triangle with points on its edges: the triangle; a triangle stays one
+    const CGAL::Polygon_2<K> dotted = polygon({Point(0, 0), Point(1, 0), Point(2, 0), Point(2, 1), Point(1, FT(1) / FT(2))});
+    CHECK(DP::internal::without_straight_vertices(dotted).size() == 3);
+    CHECK(DP::internal::without_straight_vertices(dotted).area() == dotted.area());
+    CHECK(DP::internal::without_straight_vertices(rect(0, 0, 1, 1)).size() == 4);
+  }
 }
 
 TEST_CASE("peeling: A's shadow within the box from its upper envelope equals the union of its sweeps there", "[upper][peel]")

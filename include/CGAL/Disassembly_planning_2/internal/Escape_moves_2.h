@@ -82,8 +82,34 @@ std::vector<typename K::Vector_2> snapped_moves(const Translation_space_2<K>& sp
   return snapped_moves<K>([&](const typename K::Point_2& a, const typename K::Point_2& b) { return space.is_free_segment(a, b); }, path, step);
 }
 
+// `r` without its vertices that lie strictly between their neighbours on one line: the same
+// polygon (unions of grid cells have nine in ten of their vertices so), exact
+template <class K>
+CGAL::Polygon_2<K> without_straight_vertices(const CGAL::Polygon_2<K>& r)
+{
+  typedef typename K::Point_2 Point;
+  std::vector<Point> v(r.vertices_begin(), r.vertices_end());
+  for(bool changed = true; changed && v.size() > 3;) {
+    changed = false;
+    std::vector<Point> kept;
+    for(std::size_t i = 0; i < v.size(); ++i) {
+      const Point& before = kept.empty() ? v.back() : kept.back();
+      const Point& after = i + 1 < v.size() ? v[i + 1] : kept.front();
+      if(v.size() - (i - kept.size()) > 3 && CGAL::collinear(before, v[i], after) &&
+         CGAL::collinear_are_strictly_ordered_along_line(before, v[i], after)) {
+        changed = true;
+        continue;
+      }
+      kept.push_back(v[i]);
+    }
+    v = std::move(kept);
+  }
+  return CGAL::Polygon_2<K>(v.begin(), v.end());
+}
+
 // The outline of the piece with the convex parts `parts` (their union, its holes filled: a
-// larger piece, so a way out of the outline is one of the piece), counter-clockwise; none if
+// larger piece, so a way out of the outline is one of the piece), counter-clockwise, without
+// straight vertices (without_straight_vertices(): the same polygon, a smaller sum); none if
 // the parts do not make one connected region
 template <class K>
 std::optional<CGAL::Polygon_2<K>> outline_of(const std::vector<CGAL::Polygon_2<K>>& parts)
@@ -99,7 +125,7 @@ std::optional<CGAL::Polygon_2<K>> outline_of(const std::vector<CGAL::Polygon_2<K
     std::vector<CGAL::Polygon_with_holes_2<K>> regions;
     all.polygons_with_holes(std::back_inserter(regions));
     if(regions.size() != 1 || regions.front().is_unbounded()) return std::nullopt;
-    out = regions.front().outer_boundary();
+    out = without_straight_vertices(regions.front().outer_boundary());
   }
   if(out.size() < 3) return std::nullopt;
   if(out.orientation() == CGAL::CLOCKWISE) out.reverse_orientation();
@@ -109,7 +135,9 @@ std::optional<CGAL::Polygon_2<K>> outline_of(const std::vector<CGAL::Polygon_2<K
 // The way out of the piece with the convex parts `parts` among A alone, from its
 // configuration-space obstacle A + (-P) for P the outline of the parts (outline_of()) as one
 // polygon (CGAL::minkowski_sum_2(), a reduced convolution: at full resolution a sum per convex
-// part of A, overlapping one another, costs far more). Translation 0 inside its outer boundary
+// part of A, overlapping one another, costs far more). First straight out along one of the
+// lattice directions, if that move is free (checked exactly, as every move below; no sum then).
+// Translation 0 inside its outer boundary
 // (in a hole, or in it): none (P is enclosed, or passages are closed by the regularised sum:
 // conservative). Otherwise breadth first through the triangles of a constrained triangulation
 // of the frame (as Translation_space_2's) minus the sum, from one at 0 to one on the frame,
@@ -138,11 +166,7 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   for(const Point& q : p->vertices()) minus_p.push_back(CGAL::ORIGIN - (q - CGAL::ORIGIN));
   if(minus_p.orientation() == CGAL::CLOCKWISE) minus_p.reverse_orientation();
   if(a.orientation() == CGAL::CLOCKWISE) a.reverse_orientation();
-  const CGAL::Polygon_with_holes_2<K> sum = CGAL::minkowski_sum_2(a, minus_p);
-  const CGAL::Polygon_2<K>& outer = sum.outer_boundary();
   const Point o = CGAL::ORIGIN;
-  if(outer.size() < 3) return std::nullopt;
-  if(outer.bounded_side(o) == CGAL::ON_BOUNDED_SIDE) return Way();
   // is the move m of the parts placed at translation `from` free of A?
   auto free_move = [&](const Point& from, const Vector& m) {
     std::vector<CGAL::Polygon_2<K>> at;
@@ -160,7 +184,12 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
     }
     return std::nullopt;
   };
+  // (straight out first: no sum needed, at full resolution the sum is most of the cost)
   if(const auto m = straight_out(o)) return Way(std::vector<Vector>{*m});
+  const CGAL::Polygon_with_holes_2<K> sum = CGAL::minkowski_sum_2(a, minus_p);
+  const CGAL::Polygon_2<K>& outer = sum.outer_boundary();
+  if(outer.size() < 3) return std::nullopt;
+  if(outer.bounded_side(o) == CGAL::ON_BOUNDED_SIDE) return Way();
   // the frame: beyond it the piece lies a unit beyond the box (and A)
   const CGAL::Iso_rectangle_2<K> pr = CGAL::bounding_box(p->vertices_begin(), p->vertices_end());
   const CGAL::Iso_rectangle_2<K> frame(box.xmin() - pr.xmax() - 1, box.ymin() - pr.ymax() - 1, box.xmax() - pr.xmin() + 1, box.ymax() - pr.ymin() + 1);
