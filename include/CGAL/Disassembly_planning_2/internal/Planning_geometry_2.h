@@ -98,6 +98,32 @@ std::vector<Enclosure> enclosures(const Convex<K>& p)
 template <class K>
 bool interiors_disjoint(const Convex<K>& p, const std::vector<Enclosure>& ep, const Convex<K>& q, const std::vector<Enclosure>& eq)
 {
+  // first all in intervals, under one rounding mode: an edge separates certainly (no vertex of
+  // the other certainly or possibly left of it), or certainly not (one certainly left); decided
+  // if one edge separates certainly or all certainly do not
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    auto separates = [](const std::vector<Enclosure>& er, const std::vector<Enclosure>& es) {
+      bool unknown = false;
+      for(std::size_t i = 0, j = er.size() - 1; i < er.size(); j = i++) {
+        bool certainly_not = false, possibly_not = false;
+        for(std::size_t k = 0; k < es.size() && !certainly_not; ++k) {
+          const CGAL::Uncertain<CGAL::Orientation> o = CGAL::orientationC2(er[j][0], er[j][1], er[i][0], er[i][1], es[k][0], es[k][1]);
+          if(!CGAL::is_certain(o)) possibly_not = true;
+          else if(CGAL::get_certain(o) == CGAL::LEFT_TURN) certainly_not = true;
+        }
+        if(!certainly_not && !possibly_not) return CGAL::make_uncertain(true);
+        if(!certainly_not) unknown = true;
+      }
+      return unknown ? CGAL::Uncertain<bool>::indeterminate() : CGAL::make_uncertain(false);
+    };
+    const CGAL::Uncertain<bool> a = separates(ep, eq);
+    if(CGAL::is_certain(a) && CGAL::get_certain(a)) return true;
+    const CGAL::Uncertain<bool> b = separates(eq, ep);
+    if(CGAL::is_certain(b) && CGAL::get_certain(b)) return true;
+    if(CGAL::is_certain(a) && CGAL::is_certain(b)) return false;
+  }
+  // then exactly where the intervals left it open
   auto left_turn = [](const typename K::Point_2& a, const typename K::Point_2& b, const typename K::Point_2& c,
                       const Enclosure& ea, const Enclosure& eb, const Enclosure& ec) {
     {
