@@ -1310,18 +1310,25 @@ TEST_CASE("merging: two pieces that leave together only along their union's esca
   CHECK(DP::merge_pieces_2<K>(alone, nullptr, never, nullptr, {}, true).size() == 1);
   CHECK(DP::verify_plan_2(alone).valid);
   // escape paths among an outline containing A: one that leaves the corridor open (A grown on
-  // the far side, fewer vertices than A's there would not matter) finds the same merge; A's
-  // convex hull holds the pieces (less them, they are a hole, filled): no path, no merge, valid
+  // the far side) finds the same merge; one that narrows the corridor below the union's height
+  // finds none (the outline is what the path is looked for among); A's convex hull holds the
+  // pieces (less them, they are a hole: no path among it), so A itself is asked: merged
   const CGAL::Polygon_2<K> grown = polygon({Point(-2, -2), Point(6, -2), Point(6, 2), Point(x1, 2), Point(x1, 0), Point(0, 0), Point(0, top),
                                             Point(6, top), Point(6, 5), Point(-2, 5)});
   Plan open = plan;
   REQUIRE(DP::merge_pieces_2<K>(open, nullptr, never, nullptr, {}, true, &grown).size() == 1);
   CHECK(DP::verify_plan_2(open).valid);
   CHECK(open.moves.size() >= 2);
-  const CGAL::Polygon_2<K> hull = rect(-1, -1, 6, 4);
+  const FT low = FT(29) / FT(10);
+  const CGAL::Polygon_2<K> narrowed = polygon({Point(-1, -1), Point(6, -1), Point(6, 2), Point(x1, 2), Point(x1, 0), Point(0, 0), Point(0, top),
+                                               Point(3, top), Point(3, low), Point(4, low), Point(4, top), Point(6, top), Point(6, 4), Point(-1, 4)});
   Plan closed = plan;
-  CHECK(DP::merge_pieces_2<K>(closed, nullptr, never, nullptr, {}, true, &hull).size() == 2);
+  CHECK(DP::merge_pieces_2<K>(closed, nullptr, never, nullptr, {}, true, &narrowed).size() == 2);
   CHECK(DP::verify_plan_2(closed).valid);
+  const CGAL::Polygon_2<K> hull = rect(-1, -1, 6, 4);
+  Plan holding = plan;
+  CHECK(DP::merge_pieces_2<K>(holding, nullptr, never, nullptr, {}, true, &hull).size() == 1);
+  CHECK(DP::verify_plan_2(holding).valid);
   // an outline that does not contain A (A shifted into the corridor) guides the search only:
   // whatever it finds is checked against A, the plan stays valid
   CGAL::Polygon_2<K> shifted;

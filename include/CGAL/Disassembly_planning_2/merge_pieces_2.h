@@ -364,7 +364,7 @@ private:
 
   // the polygon among which the piece with the convex parts `parts` looks for its escape path:
   // A; with an escape outline A' (containing A), the region of A' less the piece that holds A
-  // (a point inside A's first convex part), its holes filled: it contains A, not the piece, and
+  // (a point inside A's first convex part) if it has no holes: it contains A, not the piece, and
   // has few more vertices than A'. The path's moves are checked against A's parts all the same.
   CGAL::Polygon_2<K> escape_obstacle(const std::vector<CGAL::Polygon_2<K>>& parts) const
   {
@@ -385,8 +385,10 @@ private:
     h.difference(piece);
     std::vector<CGAL::Polygon_with_holes_2<K>> regions;
     h.polygons_with_holes(std::back_inserter(regions));
+    // (a hole: part of the piece inside A', in a gap the outline bridges, which no path among A'
+    // leaves; then A itself)
     for(const auto& r : regions)
-      if(!r.is_unbounded() && r.outer_boundary().bounded_side(inside) == CGAL::ON_BOUNDED_SIDE) return r.outer_boundary();
+      if(!r.is_unbounded() && r.outer_boundary().bounded_side(inside) == CGAL::ON_BOUNDED_SIDE && r.number_of_holes() == 0) return r.outer_boundary();
     return m_plan.atomic;
   }
 
@@ -626,7 +628,7 @@ union's outline, \ref secDPCellEscapes), if the sweeps of both pieces' parts alo
 every piece still present and both end beyond the same box side; given `escape_outline`, a
 simple polygon containing A of fewer vertices (an outer simplification, \ref secDPSimplified),
 in the plan's box, that path is looked for among the region of the outline less the union that holds A instead of
-A itself (a sum of far fewer vertices; the path's moves are checked against A all the same, so
+A itself (unless that region has holes, part of the union inside the outline: then among A; a sum of far fewer vertices; the path's moves are checked against A all the same, so
 an outline that does not contain A costs merges, never validity). None of the other pieces moves
 differently. Q's moves are tried only when P's parts times Q's moves make at most 1,000 sweeps.
 Without `directions` and `escape_paths` (the defaults) only the first kind of merge is made. Greedy, in plan order,
