@@ -345,6 +345,16 @@ private:
     if(m_atomic_parts.empty()) {
       m_atomic_parts = merged_convex_parts(m_plan.atomic);
       m_step = snap_step(m_plan.box);
+      if(!m_atomic_parts.empty()) { // (the vertex centroid of A's first convex part)
+        typedef typename K::FT FT;
+        const CGAL::Polygon_2<K>& first = m_atomic_parts.front();
+        FT sx = 0, sy = 0;
+        for(const auto& x : first.vertices()) {
+          sx += x.x();
+          sy += x.y();
+        }
+        m_inside_a = typename K::Point_2(sx / FT(static_cast<int>(first.size())), sy / FT(static_cast<int>(first.size())));
+      }
     }
     std::vector<CGAL::Polygon_2<K>> parts = m_plan.pieces[p].parts;
     parts.insert(parts.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
@@ -369,14 +379,6 @@ private:
   CGAL::Polygon_2<K> escape_obstacle(const std::vector<CGAL::Polygon_2<K>>& parts) const
   {
     if(!m_outline || m_atomic_parts.empty()) return m_plan.atomic;
-    typedef typename K::FT FT;
-    const CGAL::Polygon_2<K>& first = m_atomic_parts.front();
-    FT sx = 0, sy = 0;
-    for(const auto& x : first.vertices()) {
-      sx += x.x();
-      sy += x.y();
-    }
-    const typename K::Point_2 inside(sx / FT(static_cast<int>(first.size())), sy / FT(static_cast<int>(first.size())));
     std::vector<CGAL::Polygon_2<K>> ccw = parts;
     for(auto& c : ccw)
       if(c.orientation() == CGAL::CLOCKWISE) c.reverse_orientation();
@@ -388,7 +390,7 @@ private:
     // (a hole: part of the piece inside A', in a gap the outline bridges, which no path among A'
     // leaves; then A itself)
     for(const auto& r : regions)
-      if(!r.is_unbounded() && r.outer_boundary().bounded_side(inside) == CGAL::ON_BOUNDED_SIDE && r.number_of_holes() == 0) return r.outer_boundary();
+      if(!r.is_unbounded() && r.outer_boundary().bounded_side(m_inside_a) == CGAL::ON_BOUNDED_SIDE && r.number_of_holes() == 0) return r.outer_boundary();
     return m_plan.atomic;
   }
 
@@ -606,6 +608,7 @@ private:
   bool m_escape;                             // escape_together() asked
   std::vector<CGAL::Polygon_2<K>> m_atomic_parts; // A in convex parts (once escape_together() asks)
   std::optional<CGAL::Polygon_2<K>> m_outline; // the escape outline, counter-clockwise
+  typename K::Point_2 m_inside_a;             // a point inside A (once escape_together() asks)
   typename K::FT m_step;                     // snap_step() of the box
 };
 

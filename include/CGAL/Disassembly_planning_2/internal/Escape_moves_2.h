@@ -162,10 +162,6 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   typedef std::optional<std::vector<Vector>> Way;
   const std::optional<CGAL::Polygon_2<K>> p = outline_of(parts);
   if(!p) return std::nullopt;
-  CGAL::Polygon_2<K> minus_p, a = atomic;
-  for(const Point& q : p->vertices()) minus_p.push_back(CGAL::ORIGIN - (q - CGAL::ORIGIN));
-  if(minus_p.orientation() == CGAL::CLOCKWISE) minus_p.reverse_orientation();
-  if(a.orientation() == CGAL::CLOCKWISE) a.reverse_orientation();
   const Point o = CGAL::ORIGIN;
   // is the move m of the parts placed at translation `from` free of A?
   auto free_move = [&](const Point& from, const Vector& m) {
@@ -186,6 +182,10 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   };
   // (straight out first: no sum needed, at full resolution the sum is most of the cost)
   if(const auto m = straight_out(o)) return Way(std::vector<Vector>{*m});
+  CGAL::Polygon_2<K> minus_p, a = atomic;
+  for(const Point& q : p->vertices()) minus_p.push_back(CGAL::ORIGIN - (q - CGAL::ORIGIN));
+  if(minus_p.orientation() == CGAL::CLOCKWISE) minus_p.reverse_orientation();
+  if(a.orientation() == CGAL::CLOCKWISE) a.reverse_orientation();
   const CGAL::Polygon_with_holes_2<K> sum = CGAL::minkowski_sum_2(a, minus_p);
   const CGAL::Polygon_2<K>& outer = sum.outer_boundary();
   if(outer.size() < 3) return std::nullopt;
