@@ -241,6 +241,9 @@ divsep_cli_test(upper_bound_simplified 0 "-DSTDOUT_MATCH=simplified A: 64 -> [0-
 divsep_cli_test(upper_bound_bad_simplify 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=simplify -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --simplify 0)
 divsep_cli_test(upper_bound_bad_simplify_above 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=simplify-above -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --simplify-above -3)
 divsep_cli_test(upper_bound_bad_path_seconds 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=path-seconds -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --path-seconds -1)
+divsep_cli_test(upper_bound_bad_peel_restarts 2 -DONE_LINE_STDERR=ON -DSTDERR_MATCH=peel-restarts -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --peel-restarts -1)
+divsep_cli_test(upper_bound_peel_restarts_none 0 "-DSTDOUT_MATCH=upper bound: 4 pieces"
+  -- upper-bound ${DIVSEP_DATA_DIR}/cavity.wkt --grouping peel --peel-restarts 0)
 divsep_cli_test(upper_bound_paper 0 "-DSTDOUT_MATCH=pieces per stage: grouped cells [0-9]+ .[0-9]+ cells in [0-9]+ rounds: .*grouping: paper .pieces: none [0-9]+ paper [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
   "-DEXPECT_FILES=${OUT}/paper.json" -- upper-bound ${DIVSEP_DATA_DIR}/spiral.wkt --grouping paper --json ${OUT}/paper.json)
 divsep_cli_test(verify_paper 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/spiral.wkt ${OUT}/paper.json)

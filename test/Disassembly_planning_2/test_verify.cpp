@@ -895,9 +895,8 @@ std::size_t direct_pieces(const DP::Plan_2<K>& plan)
   return direct;
 }
 
-DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP::Grouping g = DP::Grouping::peel)
+DP::Upper_bound_2<K> checked_grouped(const SLB::Interlocked_pair_2<K>& pair, DP::Grouping g = DP::Grouping::peel, DP::Upper_bound_options<K> o = {})
 {
-  DP::Upper_bound_options<K> o;
   o.verify = false;
   o.grouping = g;
   DP::Upper_bound_2<K> ub = DP::upper_bound_2(pair, o);
@@ -988,6 +987,37 @@ TEST_CASE("peeling: the ray argument on a U-shaped A", "[upper][peel]")
   CHECK(ub.peel_region_counts == std::vector<std::size_t>{1, 1});
   CHECK(ub.pieces() == 2);
   CHECK(ub.components() == 0);
+}
+
+TEST_CASE("peeling: restarts from the next best first peels take the cavity's B in three pieces", "[upper][peel]")
+{
+  // The cavity: A = the box [0, 10] x [0, 8] less the trapezoid (2, 3), (8, 3), (7, 8), (3, 8),
+  // wider at the bottom. Upwards leave the band above A, the columns beside it and the cavity's
+  // part under its opening, x in [3, 7]: the greedy's first peel. What is left is three regions
+  // (the band under A and the two wedges of the cavity beside its opening), each a piece: four.
+  // Along (-1, 5), the cavity's right side, leave instead the band above, the left column and
+  // the parallelogram (4, 3), (8, 3), (7, 8), (3, 8) of the cavity; then the band under A with
+  // the right column along +x, and the triangle (2, 3), (4, 3), (3, 8) along (1, 5), its left
+  // side: three pieces, which a restart from that first peel finds.
+  const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/cavity.wkt");
+  DP::Upper_bound_options<K> o;
+  o.peel_restarts = 0;
+  const auto greedy = checked_grouped(pair, DP::Grouping::peel, o);
+  REQUIRE(!greedy.peels.empty());
+  CHECK(greedy.peels[0] == K::Vector_2(0, 1));
+  CHECK(greedy.pieces() == 4);
+  for(std::size_t restarts : {std::size_t(8), std::size_t(1000)}) {
+    INFO(restarts);
+    o.peel_restarts = restarts;
+    const auto ub = checked_grouped(pair, DP::Grouping::peel, o);
+    CHECK(ub.pieces() == 3);
+    CHECK(ub.components() == 0);
+    REQUIRE(ub.peels.size() == 3);
+    // first along one of the cavity's slanted sides
+    const K::Vector_2 d = ub.peels[0];
+    CHECK((CGAL::determinant(d, K::Vector_2(-1, 5)) == 0 || CGAL::determinant(d, K::Vector_2(1, 5)) == 0));
+    CHECK(d.y() > 0);
+  }
 }
 
 TEST_CASE("peeling: verified plans on the bundled shapes, the leaves, odd B, random polygons", "[upper][peel]")

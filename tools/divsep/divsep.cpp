@@ -578,6 +578,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
     ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid) | best (none, paper, peel and paths; fewest pieces)")
     ("path-seconds", po::value<double>()->default_value(10), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces, and so do the cell escapes after it (the plan then depends on the machine's speed; 0: neither)")
+    ("peel-restarts", po::value<long>()->default_value(8), "where the greedy peeling takes all of B: run it again from each of the N next best first peels, keep a run that takes all of B in fewer pieces (0: never)")
     ("simplify-above", po::value<long>()->default_value(400), "plan among the outer simplification of A when A has more than N vertices (0: never)")
     ("simplify", po::value<double>()->default_value(0.002), "the tolerance of that simplification, relative to the box side (greater than 0, at most 0.05)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
@@ -608,6 +609,9 @@ int command_upper_bound(const std::vector<std::string>& args)
   else throw Usage_error("--grouping must be none, paper, peel, paths or best, not '" + grouping + "'");
   o.path_seconds = vm["path-seconds"].as<double>();
   if(!(o.path_seconds >= 0) || !(o.path_seconds < 1e9)) throw Usage_error("--path-seconds must be >= 0 (and below 1e9)");
+  const long restarts = vm["peel-restarts"].as<long>();
+  if(restarts < 0 || restarts > 1000) throw Usage_error("--peel-restarts must be between 0 and 1000");
+  o.peel_restarts = static_cast<std::size_t>(restarts);
   const long above = vm["simplify-above"].as<long>();
   if(above < 0) throw Usage_error("--simplify-above must not be negative");
   o.simplify_above = static_cast<std::size_t>(above);

@@ -84,7 +84,8 @@ once (any point on that segment has the same property, so nothing left behind is
 remaining material minus the shadow of A (`shadow_2()`, `peel_2()`), one piece per connected
 region, moved one after another in an order where none blocks a later one (regions blocking each
 other in a cycle move together). The direction peeling the most area per region is taken,
-greedily, until no direction peels anything. What is left gets the grid plan above, or, if that
+greedily, until no direction peels anything; where that takes all of B, the greedy runs again
+from the `options.peel_restarts` next best first peels and keeps a run of fewer pieces. What is left gets the grid plan above, or, if that
 makes fewer pieces, grouped cells on its single grid (`Grid_grouping_rule::most_per_piece`, the
 peels' regions a landing place too) and the grid plan for the rest. With `paths`, path peeling
 (\ref secDPPathPeeling) follows the same peels, for at most `options.path_seconds`, and the

@@ -9,6 +9,7 @@
 #include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
 #include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/merge_pieces_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Cell_escape_plan_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Grid_plan_2.h>
@@ -27,6 +28,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -43,26 +45,46 @@ struct Stage_state
   std::vector<CGAL::Polygon_with_holes_2<K>> left;
 };
 
-// The peels (directional peeling, greedy over `directions`) of B, appended to `out.plan`; the
-// state after each of them (and before the first). Throws Time_limit_reached once `deadline`
+// The directions of the peeling, each with its translation beyond the box and A's shadow along
+// it within the box (made once, shared by the runs of peel_plan()). Throws Time_limit_reached
+// once `deadline` has passed (asked per direction).
+template <class K>
+struct Peel_directions_2
+{
+  std::vector<typename K::Vector_2> ds, long_ds;
+  std::vector<CGAL::Polygon_set_2<K>> shadows;
+  Peel_directions_2(const CGAL::Polygon_2<K>& atomic, const std::vector<typename K::Vector_2>& directions, const CGAL::Iso_rectangle_2<K>& box,
+                    std::chrono::steady_clock::time_point deadline)
+  {
+    for(const auto& d : directions) {
+      if(d == CGAL::NULL_VECTOR) continue;
+      check_deadline(deadline, "peeling (the shadows)");
+      ds.push_back(d);
+      long_ds.push_back(out_of_box<K>(d, box));
+      shadows.push_back(box_shadow_2(atomic, d, box)); // (B lies in the box)
+    }
+  }
+};
+
+// The peels (directional peeling, greedy over the directions `pd`) of B, appended to `out.plan`;
+// the state after each of them (and before the first). With `first`, the first peel is along
+// direction `first` of `pd` (if it peels anything); with `ranking`, the directions whose first
+// peel is not empty, the greedy's choice first, by its score. None once the peels have made
+// `fewer_than` pieces or more (the run is cut short). Throws Time_limit_reached once `deadline`
 // has passed (asked per direction).
 template <class K>
-std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair,
-                                      const std::vector<typename K::Vector_2>& directions, Upper_bound_2<K>& out,
-                                      std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>* cleared = nullptr,
-                                      std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
+std::optional<std::vector<Stage_state<K>>> peel_plan(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair, const Peel_directions_2<K>& pd,
+                                                     Upper_bound_2<K>& out,
+                                                     std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>* cleared = nullptr,
+                                                     std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
+                                                     std::optional<std::size_t> first = std::nullopt,
+                                                     std::size_t fewer_than = (std::numeric_limits<std::size_t>::max)(),
+                                                     std::vector<std::size_t>* ranking = nullptr)
 {
   typedef typename K::FT FT;
-  typedef typename K::Vector_2 Vector;
-  std::vector<Vector> ds, long_ds;
-  std::vector<CGAL::Polygon_set_2<K>> shadows;
-  for(const Vector& d : directions) {
-    if(d == CGAL::NULL_VECTOR) continue;
-    check_deadline(deadline, "peeling (the shadows)");
-    ds.push_back(d);
-    long_ds.push_back(out_of_box<K>(d, out.plan.box));
-    shadows.push_back(box_shadow_2(pair.atomic(), d, out.plan.box)); // (B lies in the box)
-  }
+  const auto& ds = pd.ds;
+  const auto& long_ds = pd.long_ds;
+  const auto& shadows = pd.shadows;
   CGAL::Polygon_set_2<K> remaining(pair.divisible());
   std::vector<Stage_state<K>> steps{{0, 0, 0, 0, 0, 0, {pair.divisible()}}};
   // per direction: the area of its last peel, which no later one exceeds (what is left only
@@ -70,11 +92,13 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
   // (a score is at most the area); none left: the direction is done
   std::vector<std::optional<FT>> last_area(ds.size());
   std::vector<char> done(ds.size(), 0);
-  while(!remaining.is_empty()) {
+  std::vector<std::tuple<FT, FT, std::size_t>> ranked; // at the first peel: score, area, direction
+  for(bool first_peel = true; !remaining.is_empty(); first_peel = false) {
+    if(out.peel_regions >= fewer_than) return std::nullopt;
     std::size_t best = ds.size();
     Peel_2<K> chosen;
     for(std::size_t k = 0; k < ds.size(); ++k) {
-      if(done[k]) continue;
+      if(done[k] || (first_peel && first && k != *first)) continue;
       if(best != ds.size() && last_area[k] && *last_area[k] <= chosen.area / FT(static_cast<double>(chosen.regions.size()))) continue;
       check_deadline(deadline, "peeling");
       Peel_2<K> p = peel_2(remaining, shadows[k], ds[k], long_ds[k]);
@@ -85,11 +109,19 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
       }
       // the most area per region (then the most area)
       const FT score = p.area / FT(static_cast<double>(p.regions.size()));
+      if(first_peel && ranking) ranked.emplace_back(score, p.area, k);
       const FT chosen_score = best == ds.size() ? FT(0) : chosen.area / FT(static_cast<double>(chosen.regions.size()));
       if(best == ds.size() || score > chosen_score || (score == chosen_score && p.area > chosen.area)) {
         best = k;
         chosen = std::move(p);
       }
+    }
+    if(first_peel && ranking) {
+      std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) {
+        return std::get<0>(x) > std::get<0>(y) || (std::get<0>(x) == std::get<0>(y) && std::get<1>(x) > std::get<1>(y));
+      });
+      ranking->clear();
+      for(const auto& r : ranked) ranking->push_back(std::get<2>(r));
     }
     if(best == ds.size()) break;
     // one plan entry per group, moved once by L d
@@ -113,6 +145,7 @@ std::vector<Stage_state<K>> peel_plan(const Separation_lower_bound_2::Interlocke
     remaining.polygons_with_holes(std::back_inserter(left));
     steps.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, 0, 0, std::move(left)});
   }
+  if(out.peel_regions >= fewer_than) return std::nullopt;
   return steps;
 }
 
@@ -231,8 +264,35 @@ Peeled_2<K> peeled_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair
   p.out.plan.atomic = pair.atomic();
   p.out.plan.divisible = pair.divisible();
   p.out.plan.box = planning_box_2(pair, options.margin);
-  p.states = peel_plan(pair, options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions, p.out,
-                       &p.cleared, options.deadline);
+  const Peel_directions_2<K> pd(pair.atomic(), options.peel_directions.empty() ? default_peel_directions(pair.atomic()) : options.peel_directions,
+                                p.out.plan.box, options.deadline);
+  const Upper_bound_2<K> blank = p.out;
+  std::vector<std::size_t> ranking;
+  p.states = *peel_plan(pair, pd, p.out, &p.cleared, options.deadline, std::nullopt, (std::numeric_limits<std::size_t>::max)(), &ranking);
+  // where the peels take all of B: the greedy again from the next best first peels; a run that
+  // takes all of B in fewer pieces (each run given up once it has made as many) is kept if it
+  // has fewer after merging too
+  if(p.states.back().left.empty()) {
+    std::optional<std::size_t> kept_merged; // the pieces of the run kept, after merging
+    auto merged_pieces = [&](const Upper_bound_2<K>& u) {
+      Upper_bound_2<K> m = u;
+      merged(m, options);
+      return m.pieces();
+    };
+    for(std::size_t r = 1; r < ranking.size() && r <= options.peel_restarts; ++r) {
+      Peeled_2<K> q;
+      q.out = blank;
+      std::optional<std::vector<Stage_state<K>>> st = peel_plan(pair, pd, q.out, &q.cleared, options.deadline, ranking[r], p.out.peel_regions);
+      if(!st || !st->back().left.empty()) continue;
+      if(!kept_merged) kept_merged = merged_pieces(p.out);
+      const std::size_t m = merged_pieces(q.out);
+      if(m >= *kept_merged) continue;
+      kept_merged = m;
+      p.out = std::move(q.out);
+      p.states = std::move(*st);
+      p.cleared = std::move(q.cleared);
+    }
+  }
   p.out.timings.peeling = std::chrono::duration<double>(Clock::now() - t).count();
   return p;
 }
