@@ -16,7 +16,7 @@ work=$(mktemp -d)
   echo "Each row: \`/usr/bin/time divsep upper-bound FILE --path-seconds S --time-limit 600\` (grouping best: every"
   echo "plan is verified exactly before it is printed). exit 1: no plan (the grid for what the stages leave is too"
   echo "fine); 'stopped': a stage ended at --path-seconds, so the plan depends on the machine's speed. simplified: the"
-  echo "vertices of the outer simplification of A the plan was made among (default --simplify-above 400 --simplify 0.002;"
+  echo "vertices of the outer simplification of A the plan was made among (default --simplify-above 400 --simplify 0.001;"
   echo "the slivers between it and A carried along, sent after their neighbours or planned on their own; the manual,"
   echo "\"Outlines of many vertices\")."
   echo

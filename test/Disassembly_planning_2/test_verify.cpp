@@ -2546,6 +2546,7 @@ TEST_CASE("planning among the simplified A: verified against A itself, the slive
   const SLB::Interlocked_pair_2<K> cup(wavy_cup());
   DP::Upper_bound_options<K> o;
   o.grouping = DP::Grouping::peel;
+  o.simplify_tolerance = 0.002; // (of a box side over 40: more than the wiggles are deep, 1/25)
   const DP::Upper_bound_2<K> ub = check(cup, o);
   CHECK(ub.simplified_vertices > 0);
   CHECK(ub.simplified_vertices < 40);

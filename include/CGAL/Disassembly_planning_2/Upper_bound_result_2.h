@@ -105,7 +105,7 @@ struct Upper_bound_options
   /// made among `outer_simplification_2()` of A, the slivers between the two carried along (0: never).
   std::size_t simplify_above = 400;
   /// The tolerance of that simplification, relative to the box side (at most this far from A's boundary).
-  double simplify_tolerance = 0.002;
+  double simplify_tolerance = 0.001;
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
   /*!
   The end of the whole computation, verification included. Every stage looks at the clock: the

@@ -142,7 +142,8 @@ std::optional<CGAL::Polygon_2<K>> outline_of(const std::vector<CGAL::Polygon_2<K
 // conservative). Otherwise breadth first through the triangles of a constrained triangulation
 // of the frame (as Translation_space_2's) minus the sum, from one at 0 to one on the frame,
 // through the midpoints of the edges crossed, pulled straight where a move stays free (each
-// move checked exactly: the parts' sweeps along it against A's convex parts, path_blockers()),
+// move checked exactly: the parts' sweeps along it against A's convex parts, their boxes and
+// enclosures made once per call (`Boxed`); the whole path again by path_blockers() at the end),
 // rounded (snapped_moves()) and lengthened beyond `box`. No value: none found this way, ask
 // Translation_space_2 (no outline, the sum cannot be made, 0 on no free triangle, a move not
 // free: it never returns a path that is not free).
@@ -163,14 +164,32 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   const std::optional<CGAL::Polygon_2<K>> p = outline_of(parts);
   if(!p) return std::nullopt;
   const Point o = CGAL::ORIGIN;
-  // is the move m of the parts placed at translation `from` free of A?
-  auto free_move = [&](const Point& from, const Vector& m) {
-    std::vector<CGAL::Polygon_2<K>> at;
-    for(const auto& part : parts) {
-      at.emplace_back();
-      for(const Point& q : part.vertices()) at.back().push_back(q + (from - o));
+  // A's parts and the others with their boxes and enclosures, made once for the many moves
+  // tested below, and the parts counter-clockwise
+  auto boxed = [](const std::vector<CGAL::Polygon_2<K>>& polygons) {
+    Boxed<K> b;
+    for(const auto& q : polygons) {
+      Convex<K> c(q.vertices_begin(), q.vertices_end());
+      if(q.orientation() == CGAL::CLOCKWISE) std::reverse(c.begin(), c.end());
+      b.add(std::move(c));
     }
-    return path_blockers<K>(at, {m}, atomic_parts).empty() && (others.empty() || path_blockers<K>(at, {m}, others).empty());
+    return b;
+  };
+  const Boxed<K> atomic_boxed = boxed(atomic_parts), others_boxed = boxed(others);
+  std::vector<Convex<K>> ccw_parts;
+  for(const auto& part : parts) {
+    ccw_parts.emplace_back(part.vertices_begin(), part.vertices_end());
+    if(part.orientation() == CGAL::CLOCKWISE) std::reverse(ccw_parts.back().begin(), ccw_parts.back().end());
+  }
+  // is the move m of the parts placed at translation `from` free of A (and the others)?
+  auto free_move = [&](const Point& from, const Vector& m) {
+    for(const Convex<K>& part : ccw_parts) {
+      Convex<K> at;
+      for(const Point& q : part) at.push_back(q + (from - o));
+      const Convex<K> sweep = swept_hull<K>(at, m);
+      if(atomic_boxed.meets(sweep) || others_boxed.meets(sweep)) return false;
+    }
+    return true;
   };
   // straight out from translation `from` along one of the lattice directions, if free: its move
   auto straight_out = [&](const Point& from) -> std::optional<Vector> {
