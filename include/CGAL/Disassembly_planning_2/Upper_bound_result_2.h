@@ -81,7 +81,8 @@ struct Upper_bound_options
   std::vector<typename K::Vector_2> peel_directions; ///< empty: `default_peel_directions()` of A
   /// Where the greedy peeling takes all of B (\ref secDPPeeling): it runs again from each of this
   /// many next best first peels (by the greedy's score), and a run that takes all of B in fewer
-  /// pieces is kept (a run is given up once it has made as many pieces as the best so far; 0: none).
+  /// pieces, before and after merging, is kept (a run is given up once it has made as many pieces
+  /// as the one kept; the runs end at `deadline`, the one kept stands; 0: none).
   std::size_t peel_restarts = 8;
   typename K::FT margin = 0;           ///< of the box, see `planning_box_2()`
   bool merge = true;                   ///< merge the triangles into larger convex polygons (Hertel-Mehlhorn)

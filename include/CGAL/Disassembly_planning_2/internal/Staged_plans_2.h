@@ -271,8 +271,8 @@ Peeled_2<K> peeled_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair
   p.states = *peel_plan(pair, pd, p.out, &p.cleared, options.deadline, std::nullopt, (std::numeric_limits<std::size_t>::max)(), &ranking);
   // where the peels take all of B: the greedy again from the next best first peels; a run that
   // takes all of B in fewer pieces (each run given up once it has made as many) is kept if it
-  // has fewer after merging too
-  if(p.states.back().left.empty()) {
+  // has fewer after merging too (the deadline ends the runs, the one kept stands)
+  if(p.states.back().left.empty()) try {
     std::optional<std::size_t> kept_merged; // the pieces of the run kept, after merging
     auto merged_pieces = [&](const Upper_bound_2<K>& u) {
       Upper_bound_2<K> m = u;
@@ -292,6 +292,7 @@ Peeled_2<K> peeled_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair
       p.states = std::move(*st);
       p.cleared = std::move(q.cleared);
     }
+  } catch(const Time_limit_reached&) {
   }
   p.out.timings.peeling = std::chrono::duration<double>(Clock::now() - t).count();
   return p;
