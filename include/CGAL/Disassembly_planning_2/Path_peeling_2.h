@@ -107,8 +107,7 @@ std::vector<std::size_t> path_blockers(const std::vector<CGAL::Polygon_2<K>>& pa
   std::vector<Convex<K>> sweeps;
   CGAL::Bbox_2 all;
   for(const auto& p : parts) {
-    Convex<K> at(p.vertices_begin(), p.vertices_end());
-    if(p.orientation() == CGAL::CLOCKWISE) std::reverse(at.begin(), at.end());
+    Convex<K> at = ccw_convex<K>(p);
     for(const auto& m : moves) {
       sweeps.push_back(swept_hull<K>(at, m));
       all += bbox_of<K>(sweeps.back());
@@ -121,8 +120,7 @@ std::vector<std::size_t> path_blockers(const std::vector<CGAL::Polygon_2<K>>& pa
   for(std::size_t o = 0; o < others.size(); ++o) {
     const CGAL::Bbox_2 b = others[o].bbox();
     if(!CGAL::do_overlap(b, all)) continue;
-    Convex<K> c(others[o].vertices_begin(), others[o].vertices_end());
-    if(others[o].orientation() == CGAL::CLOCKWISE) std::reverse(c.begin(), c.end());
+    const Convex<K> c = ccw_convex<K>(others[o]);
     for(std::size_t s = 0; s < sweeps.size(); ++s)
       if(CGAL::do_overlap(b, boxes[s]) && !interiors_disjoint<K>(sweeps[s], c)) {
         out.push_back(o);

@@ -215,9 +215,7 @@ private:
     for(const Point_2& q : p.vertices()) e.push_back(to_exact(q));
     if(e.size() < 3 || !e.is_simple() || !e.is_convex() || e.area() == 0)
       throw Separation_lower_bound_2::Invalid_input(std::string(what) + " is not a convex polygon of positive area");
-    Convex c(e.vertices_begin(), e.vertices_end());
-    if(e.orientation() == CGAL::CLOCKWISE) std::reverse(c.begin(), c.end());
-    return c;
+    return internal::ccw_convex<EK>(e);
   }
 
   static Polygon_2 back(const Convex& c)

@@ -345,16 +345,7 @@ private:
     if(m_atomic_parts.empty()) {
       m_atomic_parts = merged_convex_parts(m_plan.atomic);
       m_step = snap_step(m_plan.box);
-      if(!m_atomic_parts.empty()) { // (the vertex centroid of A's first convex part)
-        typedef typename K::FT FT;
-        const CGAL::Polygon_2<K>& first = m_atomic_parts.front();
-        FT sx = 0, sy = 0;
-        for(const auto& x : first.vertices()) {
-          sx += x.x();
-          sy += x.y();
-        }
-        m_inside_a = typename K::Point_2(sx / FT(static_cast<int>(first.size())), sy / FT(static_cast<int>(first.size())));
-      }
+      if(!m_atomic_parts.empty()) m_inside_a = vertex_centroid(m_atomic_parts.front()); // (inside A's first convex part)
     }
     std::vector<CGAL::Polygon_2<K>> parts = m_plan.pieces[p].parts;
     parts.insert(parts.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());

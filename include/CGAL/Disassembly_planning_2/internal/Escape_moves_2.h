@@ -168,19 +168,12 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   // tested below, and the parts counter-clockwise
   auto boxed = [](const std::vector<CGAL::Polygon_2<K>>& polygons) {
     Boxed<K> b;
-    for(const auto& q : polygons) {
-      Convex<K> c(q.vertices_begin(), q.vertices_end());
-      if(q.orientation() == CGAL::CLOCKWISE) std::reverse(c.begin(), c.end());
-      b.add(std::move(c));
-    }
+    for(const auto& q : polygons) b.add(ccw_convex<K>(q));
     return b;
   };
   const Boxed<K> atomic_boxed = boxed(atomic_parts), others_boxed = boxed(others);
   std::vector<Convex<K>> ccw_parts;
-  for(const auto& part : parts) {
-    ccw_parts.emplace_back(part.vertices_begin(), part.vertices_end());
-    if(part.orientation() == CGAL::CLOCKWISE) std::reverse(ccw_parts.back().begin(), ccw_parts.back().end());
-  }
+  for(const auto& part : parts) ccw_parts.push_back(ccw_convex<K>(part));
   // is the move m of the parts placed at translation `from` free of A (and the others)?
   auto free_move = [&](const Point& from, const Vector& m) {
     for(const Convex<K>& part : ccw_parts) {

@@ -87,12 +87,7 @@ std::vector<Path_candidate<K>> probe_polygons(const std::vector<CGAL::Polygon_2<
       if(hull.size() < 3) continue;
       p = CGAL::Polygon_2<K>(hull.begin(), hull.end());
     }
-    FT sx = 0, sy = 0;
-    for(const Point& q : p.vertices()) {
-      sx += q.x();
-      sy += q.y();
-    }
-    const Point c(sx / FT(static_cast<int>(p.size())), sy / FT(static_cast<int>(p.size())));
+    const Point c = vertex_centroid(p);
     if(chordal) {
       check_deadline(deadline, "path peeling (the probes' chordal paths)");
       if(const auto path = chordal->from(c)) {

@@ -61,6 +61,28 @@ CGAL::Polygon_with_holes_2<Exact_kernel> converted(const CGAL::Polygon_with_hole
 template <class K>
 using Convex = std::vector<typename K::Point_2>;
 
+/// The vertices of the convex polygon `p`, counter-clockwise (reversed if `p` is clockwise).
+template <class K>
+Convex<K> ccw_convex(const CGAL::Polygon_2<K>& p)
+{
+  Convex<K> c(p.vertices_begin(), p.vertices_end());
+  if(p.orientation() == CGAL::CLOCKWISE) std::reverse(c.begin(), c.end());
+  return c;
+}
+
+/// The mean of the vertices of `p` (inside it if `p` is convex), exact.
+template <class K>
+typename K::Point_2 vertex_centroid(const CGAL::Polygon_2<K>& p)
+{
+  typename K::FT sx = 0, sy = 0;
+  for(const auto& q : p.vertices()) {
+    sx += q.x();
+    sy += q.y();
+  }
+  const typename K::FT n(static_cast<int>(p.size()));
+  return typename K::Point_2(sx / n, sy / n);
+}
+
 /// Interval enclosures of the vertices of a convex polygon: the overlap tests filter their
 /// orientations on them (for exact rationals, converting a coordinate to an interval costs far
 /// more than the interval arithmetic).

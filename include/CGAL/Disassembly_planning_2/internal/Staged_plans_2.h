@@ -280,17 +280,17 @@ Peeled_2<K> peeled_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair
       return m.pieces();
     };
     for(std::size_t r = 1; r < ranking.size() && r <= options.peel_restarts; ++r) {
-      Peeled_2<K> q;
-      q.out = blank;
-      std::optional<std::vector<Stage_state<K>>> st = peel_plan(pair, pd, q.out, &q.cleared, options.deadline, ranking[r], p.out.peel_regions);
+      Upper_bound_2<K> out = blank;
+      std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>> cleared;
+      std::optional<std::vector<Stage_state<K>>> st = peel_plan(pair, pd, out, &cleared, options.deadline, ranking[r], p.out.peel_regions);
       if(!st || !st->back().left.empty()) continue;
       if(!kept_merged) kept_merged = merged_pieces(p.out);
-      const std::size_t m = merged_pieces(q.out);
+      const std::size_t m = merged_pieces(out);
       if(m >= *kept_merged) continue;
       kept_merged = m;
-      p.out = std::move(q.out);
+      p.out = std::move(out);
       p.states = std::move(*st);
-      p.cleared = std::move(q.cleared);
+      p.cleared = std::move(cleared);
     }
   } catch(const Time_limit_reached&) {
   }
