@@ -310,6 +310,14 @@ foreach(shape cavity dumbbell four_notch spiral mammoth)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_deterministic.cmake)
   endforeach()
 endforeach()
+# the path peeling and --grouping best on threads: the same plan with one thread and with two
+# (--path-seconds 1e8: the stage's end does not depend on the machine's speed)
+foreach(shape spiral mammoth real/kangaroo real/camel real/scorpion)
+  string(REPLACE "/" "_" name ${shape})
+  add_test(NAME cli_threads_upper-bound_${name} COMMAND ${CMAKE_COMMAND}
+    "-DCOMMAND=${DIVSEP}@@upper-bound@@${DIVSEP_DATA_DIR}/${shape}.wkt@@--path-seconds@@1e8" -DEXTRA_1=--threads@@1 -DEXTRA_2=--threads@@2
+    -DJSON=${OUT}/threads_upper_${name}.json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_deterministic.cmake)
+endforeach()
 # the line walk on threads: the same JSON, every maximal set included, with one thread and with three
 foreach(shape cavity spiral mammoth real/dolphin real/snail real/camel real/canada_mainland)
   string(REPLACE "/" "_" name ${shape})

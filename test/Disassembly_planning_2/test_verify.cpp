@@ -216,6 +216,21 @@ TEST_CASE("geometry: the planners' and the verifier's helpers agree", "[verify][
     const Ring sp = PG::swept_hull<K>(p, v), sv = VG::swept_hull<K>(p, v);
     REQUIRE(CGAL::Polygon_2<K>(sp.begin(), sp.end()).area() == CGAL::Polygon_2<K>(sv.begin(), sv.end()).area());
     REQUIRE(PG::interiors_disjoint<K>(sp, q) == VG::interiors_disjoint<K>(sv, q));
+    // the planners' sweep read off the edges: the same region from the polygon clockwise and
+    // with a collinear vertex on each edge, counter-clockwise and simple
+    Ring cw(p.rbegin(), p.rend()), collinear;
+    for(std::size_t i = 0; i < p.size(); ++i) {
+      collinear.push_back(p[i]);
+      collinear.push_back(CGAL::midpoint(p[i], p[(i + 1) % p.size()]));
+    }
+    for(const Ring& r : {cw, collinear}) {
+      const Ring s = PG::swept_hull<K>(r, v);
+      const CGAL::Polygon_2<K> sweep(s.begin(), s.end());
+      REQUIRE(sweep.is_simple());
+      REQUIRE(sweep.orientation() == CGAL::COUNTERCLOCKWISE);
+      REQUIRE(sweep.area() == CGAL::Polygon_2<K>(sv.begin(), sv.end()).area());
+      REQUIRE(PG::interiors_disjoint<K>(s, q) == VG::interiors_disjoint<K>(sv, q));
+    }
     const PG::Exact_box<K> bp(p);
     const VG::Exact_box<K> bv(p);
     REQUIRE((bp.x0 == bv.x0 && bp.y0 == bv.y0 && bp.x1 == bv.x1 && bp.y1 == bv.y1));
@@ -2288,6 +2303,21 @@ TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shap
     CHECK(none_made.path_regions == 0);
     CHECK(none_made.pieces() == paths.tried[1].second);
     CHECK(!paths.path_stopped); // the bundled shapes' path stages end long before 10 s
+    // on one thread and on two: the same plan (the stages end long before --path-seconds)
+    for(DP::Grouping g : {DP::Grouping::paths, DP::Grouping::best}) {
+      DP::Upper_bound_options<K> one, two;
+      one.grouping = two.grouping = g;
+      one.threads = 1;
+      two.threads = 2;
+      const auto a = DP::upper_bound_2(pair, one), b = DP::upper_bound_2(pair, two);
+      CHECK(b.verification.valid);
+      CHECK(a.tried == b.tried);
+      REQUIRE(a.plan.pieces.size() == b.plan.pieces.size());
+      for(std::size_t i = 0; i < a.plan.pieces.size(); ++i) CHECK(a.plan.pieces[i].parts == b.plan.pieces[i].parts);
+      REQUIRE(a.plan.moves.size() == b.plan.moves.size());
+      for(std::size_t i = 0; i < a.plan.moves.size(); ++i)
+        CHECK((a.plan.moves[i].piece == b.plan.moves[i].piece && a.plan.moves[i].translation == b.plan.moves[i].translation));
+    }
     // the spiral's chamber: every cell's path is blocked by the strip below it, which fits the
     // corridor where the cells do not; probes at the blockers let pieces go along paths
     if(std::string(name) == "spiral") {

@@ -579,6 +579,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid) | best (none, paper, peel and paths; fewest pieces)")
     ("path-seconds", po::value<double>()->default_value(10), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces, and so do the cell escapes after it (the plan then depends on the machine's speed; 0: neither)")
     ("peel-restarts", po::value<long>()->default_value(8), "where the greedy peeling takes all of B: run it again from each of the N next best first peels, keep a run that takes all of B in fewer pieces (0: never)")
+    ("threads", po::value<long>()->default_value(0), "threads of the path peeling and of --grouping best (0: one per hardware thread; 1: none); the plan does not depend on it where --path-seconds does not end a stage")
     ("simplify-above", po::value<long>()->default_value(400), "plan among the outer simplification of A when A has more than N vertices (0: never)")
     ("simplify", po::value<double>()->default_value(0.001), "the tolerance of that simplification, relative to the box side (greater than 0, at most 0.05)")
     ("box-margin", po::value<std::string>()->default_value("0"), "relative margin of the plan's square box around A and B, exact")
@@ -612,6 +613,9 @@ int command_upper_bound(const std::vector<std::string>& args)
   const long restarts = vm["peel-restarts"].as<long>();
   if(restarts < 0 || restarts > 1000) throw Usage_error("--peel-restarts must be between 0 and 1000");
   o.peel_restarts = static_cast<std::size_t>(restarts);
+  const long threads = vm["threads"].as<long>();
+  if(threads < 0 || threads > 256) throw Usage_error("--threads must be between 0 and 256");
+  o.threads = static_cast<std::size_t>(threads);
   const long above = vm["simplify-above"].as<long>();
   if(above < 0) throw Usage_error("--simplify-above must not be negative");
   o.simplify_above = static_cast<std::size_t>(above);

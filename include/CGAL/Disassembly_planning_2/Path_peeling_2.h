@@ -107,11 +107,14 @@ std::vector<std::size_t> path_blockers(const std::vector<CGAL::Polygon_2<K>>& pa
   std::vector<Convex<K>> sweeps;
   CGAL::Bbox_2 all;
   for(const auto& p : parts) {
-    Convex<K> at = ccw_convex<K>(p);
+    const Convex<K> base = ccw_convex<K>(p);
+    Convex<K> at = base;
+    typename K::Vector_2 by = CGAL::NULL_VECTOR; // (each placement one translation of the part: shallow lazy points)
     for(const auto& m : moves) {
       sweeps.push_back(swept_hull<K>(at, m));
       all += bbox_of<K>(sweeps.back());
-      for(auto& q : at) q = q + m;
+      by = by + m;
+      for(std::size_t i = 0; i < at.size(); ++i) at[i] = base[i] + by;
     }
   }
   std::vector<CGAL::Bbox_2> boxes;

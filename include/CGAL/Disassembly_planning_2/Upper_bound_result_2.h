@@ -107,6 +107,11 @@ struct Upper_bound_options
   std::size_t simplify_above = 400;
   /// The tolerance of that simplification, relative to the box side (at most this far from A's boundary).
   double simplify_tolerance = 0.001;
+  /// Threads of the path peeling's candidate evaluations and probes (\ref secDPPathPeeling) and
+  /// of the `best` grouping, which makes the `paper` plan beside the others (0, the default:
+  /// `std::thread::hardware_concurrency()`; 1: all on the calling thread). The plan is the same
+  /// for every number of threads, except where `path_seconds` or `deadline` end a stage.
+  std::size_t threads = 0;
   std::size_t grid_candidates = static_cast<std::size_t>(-1); ///< motions into cleared cells evaluated per round of `grid_grouping_2()` (the most promising first; all by default)
   /*!
   The end of the whole computation, verification included. Every stage looks at the clock: the

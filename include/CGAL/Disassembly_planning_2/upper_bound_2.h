@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <future>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -127,6 +128,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
       return internal::verified(std::move(*s), options);
     }
   }
+  const auto start = std::chrono::steady_clock::now(); // (the total: wall-clock seconds from here)
   // the plan without grouping first: its grid gives the grouped cells' width, its components
   // the grouped plans' budget (they fall back to no grouping at all where the grid gets too
   // fine); where its grid is too fine, only the peels can make a plan; only the plan kept is verified
@@ -147,53 +149,86 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
     grouped.deadline = options.deadline <= now ? now : now + (options.deadline - now) / 2;
   }
   std::optional<internal::Peeled_2<K>> peeled; // shared by `peel` and `paths`
-  double seconds = 0; // of every plan made or tried, the peels counted once
   bool path_stopped = false, cells_stopped = false;
+  // the plan of grouping g, merged; none if skipped (the time is up) or refused (`problem`)
+  struct Made
+  {
+    std::optional<Upper_bound_2<K>> plan;
+    bool skipped = false;
+    std::string problem;
+  };
+  auto make = [&](Grouping g, bool needed) {
+    Made m;
+    if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= grouped.deadline) {
+      m.skipped = true;
+      return m;
+    }
+    try {
+      if(g != Grouping::paper && !peeled) {
+        peeled.emplace(internal::peeled_2(pair, grouped));
+      }
+      m.plan = internal::plan_with(pair, grouped, g, have_none ? &none : nullptr, g == Grouping::paper ? nullptr : &*peeled, m.problem);
+    } catch(const Time_limit_reached&) {
+      if(needed) throw;
+      m.plan.reset();
+      m.skipped = true;
+      return m;
+    }
+    if(m.problem.empty()) internal::merged(*m.plan, grouped);
+    return m;
+  };
+  auto take = [&](Grouping g, Made m, bool needed) {
+    if(m.skipped) {
+      skipped.push_back(g);
+      return;
+    }
+    path_stopped = path_stopped || m.plan->path_stopped;
+    cells_stopped = cells_stopped || m.plan->cells_stopped;
+    if(!m.problem.empty()) {
+      problem = m.problem;
+      if(needed && have_none) throw std::length_error(problem); // the paper's single grid too fine
+      return;
+    }
+    tried.push_back({g, m.plan->pieces()});
+    plans.push_back(std::move(*m.plan));
+  };
   // (`paths` makes the `peel` plan too, see `Grouping`; the paper's single grid is no coarser
-  // than the grid of the plan without grouping)
+  // than the grid of the plan without grouping.) With `best` on more than one thread, the
+  // `paper` plan is made beside the others (it shares nothing with them but the input)
+  const bool beside = options.grouping == Grouping::best && have_none && internal::thread_count(options.threads) > 1;
+  std::future<Made> paper;
+  if(beside) paper = std::async(std::launch::async, [&] { return make(Grouping::paper, false); });
   for(Grouping g : {Grouping::paper, Grouping::peel, Grouping::paths})
     if(options.grouping == g || options.grouping == Grouping::best || (options.grouping == Grouping::paths && g == Grouping::peel)) {
-      if(g == Grouping::paper && !have_none) continue;
+      if(g == Grouping::paper && (!have_none || beside)) continue;
       const bool needed = options.grouping == g && plans.empty(); // no other plan to fall back on
-      if(options.grouping == Grouping::best && std::chrono::steady_clock::now() >= grouped.deadline) {
-        skipped.push_back(g);
-        continue;
-      }
-      Upper_bound_2<K> plan;
-      try {
-        if(g != Grouping::paper && !peeled) {
-          peeled.emplace(internal::peeled_2(pair, grouped));
-          seconds += peeled->out.timings.peeling;
-        }
-        plan = internal::plan_with(pair, grouped, g, have_none ? &none : nullptr, g == Grouping::paper ? nullptr : &*peeled, problem);
-      } catch(const Time_limit_reached&) {
-        if(needed) throw;
-        skipped.push_back(g);
-        continue;
-      }
-      path_stopped = path_stopped || plan.path_stopped;
-      cells_stopped = cells_stopped || plan.cells_stopped;
-      if(!problem.empty()) {
-        if(needed && have_none) throw std::length_error(problem); // the paper's single grid too fine
-        continue;
-      }
-      internal::merged(plan, grouped);
-      tried.push_back({g, plan.pieces()});
-      seconds += plan.timings.total;
-      plans.push_back(std::move(plan));
+      take(g, make(g, needed), needed);
     }
+  if(beside) {
+    // (first among the plans, as when made first)
+    std::vector<Upper_bound_2<K>> others = std::move(plans);
+    std::vector<std::pair<Grouping, std::size_t>> others_tried(tried.begin() + 1, tried.end());
+    std::vector<Grouping> others_skipped = std::move(skipped);
+    plans.clear();
+    tried.resize(1);
+    skipped.clear();
+    take(Grouping::paper, paper.get(), false);
+    for(auto& o : others) plans.push_back(std::move(o));
+    tried.insert(tried.end(), others_tried.begin(), others_tried.end());
+    skipped.insert(skipped.end(), others_skipped.begin(), others_skipped.end());
+  }
   if(!have_none && plans.empty()) throw std::length_error(none_problem); // the peels did not make the grid coarse enough
   if(have_none) {
     internal::merged(none, grouped); // after the others took its components as their budget
     tried.front().second = none.pieces();
   }
-  seconds += none.timings.total;
   if(plans.empty()) {
     none.tried = tried;
     none.skipped = skipped;
     none.pieces_without_grouping = none.pieces();
     none.path_stopped = path_stopped;
     none.cells_stopped = cells_stopped;
+    none.timings.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return internal::verified(std::move(none), options);
   }
   std::size_t best = 0;
@@ -204,7 +239,7 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
   kept.pieces_without_grouping = without;
   kept.tried = std::move(tried);
   kept.skipped = std::move(skipped);
-  kept.timings.total = seconds;
+  kept.timings.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   kept.path_stopped = path_stopped;
   kept.cells_stopped = cells_stopped;
   return internal::verified(std::move(kept), options);

@@ -14,6 +14,7 @@
 #include <CGAL/Disassembly_planning_2/internal/Chordal_paths_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Escape_moves_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
+#include <CGAL/Separation_lower_bound_2/internal/ordered_pipeline.h>
 
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/bounding_box.h>
@@ -28,12 +29,39 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <thread>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Disassembly_planning_2 {
 namespace internal {
+
+// The number of threads `threads` stands for (0: the hardware's)
+inline std::size_t thread_count(std::size_t threads)
+{
+  return threads ? threads : (std::max)(std::size_t(1), static_cast<std::size_t>(std::thread::hardware_concurrency()));
+}
+
+// The threads for_each_index() runs n calls on: `threads` (0: the hardware's), at most n
+inline std::size_t worker_count(std::size_t n, std::size_t threads)
+{
+  return (std::min)(thread_count(threads), n);
+}
+
+// Calls f(i, w) for i = 0, ..., n - 1 on worker_count(n, threads) threads (one: the calling
+// thread), each i once, w the number of the thread that runs it; f must only read what other
+// calls read and write what is its own (or its thread's). Throws Time_limit_reached (`what`)
+// once `deadline` has passed (asked before each call) and rethrows an exception of f on the
+// calling thread.
+template <class F>
+void for_each_index(std::size_t n, std::size_t threads, std::chrono::steady_clock::time_point deadline, const char* what, const F& f)
+{
+  const bool all = Separation_lower_bound_2::internal::run_ordered(
+      n, worker_count(n, threads), n, [](std::size_t w) { return w; }, [&](std::size_t i, std::size_t w, bool) { f(i, w); },
+      [](std::size_t) {}, [](std::size_t) { return true; }, [&] { return std::chrono::steady_clock::now() >= deadline; });
+  if(!all) throw Time_limit_reached(std::string("the time limit stopped the ") + what);
+}
 
 // A candidate path, with A's shadow along it (where the material it is for lies) and, once evaluated (not `stale`), the largest
 // piece found that can follow it now (none: blocked) and the box its regions and their sweeps
@@ -65,18 +93,20 @@ struct Polygon_less
   }
 };
 
-// Candidate paths for the convex polygons `polygons` as probe_paths() makes them for cells;
-// their shadows are A's within `shadow_box` (where the material they are for lies)
+// Candidate paths for the convex polygons `polygons` as probe_paths() makes them for cells, in
+// their order, on `threads` threads; their shadows are A's within `shadow_box` (where the material they are for lies)
 template <class K>
 std::vector<Path_candidate<K>> probe_polygons(const std::vector<CGAL::Polygon_2<K>>& atomic_parts, const std::vector<CGAL::Polygon_2<K>>& polygons,
                                               const CGAL::Iso_rectangle_2<K>& box, const CGAL::Iso_rectangle_2<K>& shadow_box,
-                                              std::chrono::steady_clock::time_point deadline, const Chordal_paths_2<K>* chordal = nullptr)
+                                              std::chrono::steady_clock::time_point deadline, const Chordal_paths_2<K>* chordal = nullptr,
+                                              std::size_t threads = 1)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
   const FT step = snap_step(box);
-  std::vector<Path_candidate<K>> out;
-  for(const CGAL::Polygon_2<K>& cp : polygons) {
+  std::vector<std::optional<Path_candidate<K>>> found(polygons.size());
+  auto probe = [&](std::size_t i) {
+    const CGAL::Polygon_2<K>& cp = polygons[i];
     // a cell of many vertices stands in for by the hull of its extreme vertices in x and y (in
     // the cell; the sums of a probe with A's parts grow with its vertices)
     CGAL::Polygon_2<K> p = cp;
@@ -84,7 +114,7 @@ std::vector<Path_candidate<K>> probe_polygons(const std::vector<CGAL::Polygon_2<
     if(p.size() > 8) {
       std::vector<Point> extreme{*p.left_vertex(), *p.bottom_vertex(), *p.right_vertex(), *p.top_vertex()}, hull;
       CGAL::ch_graham_andrew(extreme.begin(), extreme.end(), std::back_inserter(hull));
-      if(hull.size() < 3) continue;
+      if(hull.size() < 3) return;
       p = CGAL::Polygon_2<K>(hull.begin(), hull.end());
     }
     const Point c = vertex_centroid(p);
@@ -99,26 +129,31 @@ std::vector<Path_candidate<K>> probe_polygons(const std::vector<CGAL::Polygon_2<
           const FT grow = (CGAL::max)(cb.xmax() - cb.xmin(), cb.ymax() - cb.ymin());
           cand.window = CGAL::Iso_rectangle_2<K>(cb.xmin() - grow, cb.ymin() - grow, cb.xmax() + grow, cb.ymax() + grow);
           cand.shadow = windowed_path_shadow(atomic_parts, cand.moves, *cand.window);
-          out.push_back(std::move(cand));
+          found[i] = std::move(cand);
         }
       }
-      continue;
+      return;
     }
     FT f = 1;
     for(int k = 0; k < 4; ++k, f /= 2) {
       check_deadline(deadline, "path peeling (the probes' escape paths)");
-      CGAL::Polygon_2<K> probe;
-      for(const Point& q : p.vertices()) probe.push_back(c + (q - c) * f);
-      const auto moves = escape_moves({probe}, atomic_parts, {}, box, step, deadline, "path peeling (the probes' escape paths)");
+      CGAL::Polygon_2<K> shrunk;
+      for(const Point& q : p.vertices()) shrunk.push_back(c + (q - c) * f);
+      const auto moves = escape_moves({shrunk}, atomic_parts, {}, box, step, deadline, "path peeling (the probes' escape paths)");
       if(!moves) continue;
       if(moves->empty()) break;
       Path_candidate<K> cand;
       cand.moves = *moves;
       cand.shadow = windowed_path_shadow(atomic_parts, cand.moves, shadow_box);
-      out.push_back(std::move(cand));
+      found[i] = std::move(cand);
       break;
     }
-  }
+  };
+  // (a triangulation's point location is not for several threads: the chordal paths on one)
+  for_each_index(polygons.size(), chordal ? 1 : threads, deadline, "path peeling (the probes)", [&](std::size_t i, std::size_t) { probe(i); });
+  std::vector<Path_candidate<K>> out;
+  for(auto& c : found)
+    if(c) out.push_back(std::move(*c));
   return out;
 }
 
@@ -135,7 +170,7 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
                                            const std::vector<CGAL::Polygon_with_holes_2<K>>& left, const CGAL::Iso_rectangle_2<K>& box,
                                            const CGAL::Iso_rectangle_2<K>& shadow_box, std::size_t max_probes, std::set<std::vector<typename K::Point_2>, Polygon_less<K>>& probed,
                                            std::chrono::steady_clock::time_point deadline, std::size_t* cells_probed = nullptr,
-                                           const Chordal_paths_2<K>* chordal = nullptr)
+                                           const Chordal_paths_2<K>* chordal = nullptr, std::size_t threads = 1)
 {
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point;
@@ -150,7 +185,7 @@ std::vector<Path_candidate<K>> probe_paths(const CGAL::Polygon_2<K>& atomic, con
   if(cells_probed) *cells_probed = cells.size();
   std::vector<CGAL::Polygon_2<K>> polygons;
   for(const auto& cell : cells) polygons.push_back(dec.cells[cell.second].polygon);
-  return probe_polygons(atomic_parts, polygons, box, shadow_box, deadline, chordal);
+  return probe_polygons(atomic_parts, polygons, box, shadow_box, deadline, chordal, threads);
 }
 
 // The largest part of `region` (a region of `remaining` that follows `moves` among A) that can
@@ -174,10 +209,25 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
     // the rest of `remaining` in the piece's way, in convex parts: the triangles of what is left
     // in its way, those that meet the piece's box less the piece
     const CGAL::Bbox_2 piece_box = piece.outer_boundary().bbox();
+    std::vector<Convex<K>> piece_convex;
+    std::vector<CGAL::Bbox_2> piece_part_boxes;
+    for(const auto& t : piece_parts) {
+      piece_convex.push_back(ccw_convex<K>(t));
+      piece_part_boxes.push_back(t.bbox());
+    }
+    // does the triangle's interior miss the piece's? (then none of it is the piece)
+    auto misses_piece = [&](const CGAL::Polygon_2<K>& tri) {
+      const CGAL::Bbox_2 tb = tri.bbox();
+      if(!CGAL::do_overlap(tb, piece_box)) return true;
+      const Convex<K> tc = ccw_convex<K>(tri);
+      for(std::size_t i = 0; i < piece_convex.size(); ++i)
+        if(CGAL::do_overlap(tb, piece_part_boxes[i]) && !interiors_disjoint<K>(tc, piece_convex[i])) return false;
+      return true;
+    };
     std::vector<CGAL::Polygon_2<K>> in_the_way;
     for(std::size_t t : path_blockers(piece_parts, moves, remaining_triangles)) {
       const CGAL::Polygon_2<K>& tri = remaining_triangles[t];
-      if(!CGAL::do_overlap(tri.bbox(), piece_box)) {
+      if(misses_piece(tri)) {
         in_the_way.push_back(tri);
         continue;
       }
@@ -195,15 +245,13 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
     if(round == rounds) break;
     // the points of the piece whose path meets a blocker: the blockers swept backwards along the
     // path (those missing the piece's interior cut nothing off)
-    std::vector<Convex<K>> convex;
-    std::vector<CGAL::Bbox_2> part_boxes;
-    for(const auto& t : piece_parts) {
-      convex.emplace_back(t.vertices_begin(), t.vertices_end());
-      part_boxes.push_back(t.bbox());
-    }
+    const std::vector<Convex<K>>& convex = piece_convex;
+    const std::vector<CGAL::Bbox_2>& part_boxes = piece_part_boxes;
     std::vector<CGAL::Polygon_2<K>> shadows;
     for(const CGAL::Polygon_2<K>& b : in_the_way) {
-      Convex<K> at(b.vertices_begin(), b.vertices_end());
+      const Convex<K> base(b.vertices_begin(), b.vertices_end());
+      Convex<K> at = base;
+      Vector back = CGAL::NULL_VECTOR; // (each placement one translation of the blocker: shallow lazy points)
       for(const Vector& m : moves) {
         const Convex<K> s = swept_hull<K>(at, -m);
         const CGAL::Bbox_2 sb = bbox_of<K>(s);
@@ -212,7 +260,8 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
           for(std::size_t t = 0; t < convex.size() && !cuts; ++t)
             cuts = CGAL::do_overlap(sb, part_boxes[t]) && !interiors_disjoint<K>(s, convex[t]);
         if(cuts) shadows.push_back(CGAL::Polygon_2<K>(s.begin(), s.end()));
-        for(auto& q : at) q = q - m;
+        back = back - m;
+        for(std::size_t i = 0; i < at.size(); ++i) at[i] = base[i] + back;
       }
     }
     CGAL::Polygon_set_2<K> cut(piece);
@@ -316,7 +365,8 @@ std::vector<CGAL::Polygon_2<K>> blocker_probes(const std::vector<Path_candidate<
 // A candidate is evaluated again only where a piece left within its reach.
 // Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
 // `out.path_stopped`; the pieces made so far stay). Hands what is left of `material` to
-// `after_piece` (if any) after each piece. Throws Time_limit_reached once `deadline` has passed.
+// `after_piece` (if any) after each piece. The candidates are evaluated, and the probes
+// searched, on `threads` threads. Throws Time_limit_reached once `deadline` has passed.
 template <class K>
 void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
                     const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
@@ -324,7 +374,7 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
                     std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out,
                     std::chrono::steady_clock::time_point stage_end = (std::chrono::steady_clock::time_point::max)(),
                     const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {},
-                    std::size_t* escape_pieces = nullptr)
+                    std::size_t* escape_pieces = nullptr, std::size_t threads = 1)
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
   const auto limit = (std::min)(deadline, stage_end);
@@ -350,17 +400,21 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
   // (a piece goes, and what is left loses it, only between the evaluations that may stop)
   try {
   while(made < max_pieces && !remaining.is_empty()) {
-    std::vector<CGAL::Polygon_2<K>> triangles; // of what is left, once it is asked for
-    bool triangulated = false;
-    for(auto& c : cands)
-      if(c.stale) {
-        check_deadline(limit, "path peeling");
-        if(!triangulated)
-          for(const PWH& l : left())
-            for(auto& t : triangles_of(l)) triangles.push_back(std::move(t));
-        triangulated = true;
-        evaluate(c, remaining, triangles, max_regions, limit);
-      }
+    std::vector<std::size_t> stale;
+    for(std::size_t i = 0; i < cands.size(); ++i)
+      if(cands[i].stale) stale.push_back(i);
+    if(!stale.empty()) {
+      check_deadline(limit, "path peeling");
+      std::vector<CGAL::Polygon_2<K>> triangles; // of what is left
+      for(const PWH& l : left())
+        for(auto& t : triangles_of(l)) triangles.push_back(std::move(t));
+      // (an overlay marks the vertices of its operands: a copy of what is left per thread)
+      const std::size_t workers = worker_count(stale.size(), threads);
+      const std::vector<CGAL::Polygon_set_2<K>> copies(workers > 1 ? workers : 0, remaining);
+      for_each_index(stale.size(), workers, limit, "path peeling", [&](std::size_t i, std::size_t w) {
+        evaluate(cands[stale[i]], workers > 1 ? copies[w] : remaining, triangles, max_regions, limit);
+      });
+    }
     cands.erase(std::remove_if(cands.begin(), cands.end(), [](const Path_candidate<K>& c) { return c.dead; }), cands.end());
     std::size_t best = cands.size();
     for(std::size_t i = 0; i < cands.size(); ++i)
@@ -374,16 +428,16 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
       if(fresh && cells_probed == 0) break;
       check_deadline(limit, "path peeling (the probes' escape paths)");
       const std::vector<PWH> l = left();
-      std::vector<Path_candidate<K>> more = probe_paths(atomic, atomic_parts, l, box, shadow_box, max_probes, probed, limit, &cells_probed);
+      std::vector<Path_candidate<K>> more = probe_paths(atomic, atomic_parts, l, box, shadow_box, max_probes, probed, limit, &cells_probed, static_cast<const Chordal_paths_2<K>*>(nullptr), threads);
       if(cells_probed == 0) {
         if(probed_chordal.empty() && escape_pieces) *escape_pieces = made;
-        more = probe_paths(atomic, atomic_parts, l, box, shadow_box, max_probes, probed_chordal, limit, &cells_probed, &chordal);
+        more = probe_paths(atomic, atomic_parts, l, box, shadow_box, max_probes, probed_chordal, limit, &cells_probed, &chordal, threads);
       }
       if(cells_probed == 0) {
         // no cell left for either: escape paths for what blocks the candidates
         const std::vector<CGAL::Polygon_2<K>> probes = blocker_probes(cands, max_probes, probed_blockers);
         cells_probed = probes.size();
-        more = probe_polygons(atomic_parts, probes, box, shadow_box, limit);
+        more = probe_polygons(atomic_parts, probes, box, shadow_box, limit, static_cast<const Chordal_paths_2<K>*>(nullptr), threads);
       }
       for(auto& c : more) cands.push_back(std::move(c));
       fresh = true;

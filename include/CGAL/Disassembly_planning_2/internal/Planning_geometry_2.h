@@ -199,19 +199,53 @@ typename K::Vector_2 out_of_box(const typename K::Vector_2& d, const CGAL::Iso_r
   return d * (FT(2) * side / (CGAL::max)(CGAL::abs(d.x()), CGAL::abs(d.y())));
 }
 
-/// The region swept by the convex polygon `r` translated by `v`: the convex hull of `r` and
-/// its translate (Graham-Andrew).
+/// The region swept by the convex polygon `r` (either orientation) translated by `v`: the
+/// convex hull of `r` and its translate, counter-clockwise, read off `r`'s edges (those that `v`
+/// leaves behind stay, those it leads with move by `v`; no point sorting, so no exact
+/// comparisons of the translates); the Graham-Andrew hull where `r` is degenerate.
 template <class K>
 Convex<K> swept_hull(const Convex<K>& r, const typename K::Vector_2& v)
 {
-  Convex<K> points;
-  points.reserve(2 * r.size());
-  for(const auto& p : r) {
-    points.push_back(p);
-    points.push_back(p + v);
+  const std::size_t n = r.size();
+  auto graham = [&]() {
+    Convex<K> points;
+    points.reserve(2 * n);
+    for(const auto& p : r) {
+      points.push_back(p);
+      points.push_back(p + v);
+    }
+    Convex<K> hull;
+    CGAL::ch_graham_andrew(points.begin(), points.end(), std::back_inserter(hull));
+    return hull;
+  };
+  if(n < 3 || v == CGAL::NULL_VECTOR) return graham();
+  // r's orientation, at its lexicographically smallest vertex (a corner)
+  const std::size_t lo = static_cast<std::size_t>(std::min_element(r.begin(), r.end(), [](const auto& a, const auto& b) {
+                           return CGAL::compare_xy(a, b) == CGAL::SMALLER;
+                         }) - r.begin());
+  const CGAL::Orientation o = CGAL::orientation(r[(lo + n - 1) % n], r[lo], r[(lo + 1) % n]);
+  if(o == CGAL::COLLINEAR) return graham();
+  // per edge i (r[i] to r[i + 1]): 1 where v points to r's side of it (left behind), -1 where
+  // away (it leads), 0 along it; a zero-length edge is degenerate
+  std::vector<int> side(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const typename K::Vector_2 e = r[(i + 1) % n] - r[i];
+    side[i] = static_cast<int>(CGAL::orientation(e, v)) * static_cast<int>(o);
+    if(side[i] == 0 && e == CGAL::NULL_VECTOR) return graham();
   }
   Convex<K> hull;
-  CGAL::ch_graham_andrew(points.begin(), points.end(), std::back_inserter(hull));
+  hull.reserve(n + 2);
+  for(std::size_t i = 0; i < n; ++i) {
+    const int in = side[(i + n - 1) % n], out = side[i];
+    if(in < 0 && out > 0) { // from the leading side to the trailing one
+      hull.push_back(r[i] + v);
+      hull.push_back(r[i]);
+      continue;
+    }
+    if(in > 0 || out > 0) hull.push_back(r[i]);
+    if(in < 0 || out < 0) hull.push_back(r[i] + v);
+  }
+  if(o == CGAL::CLOCKWISE) std::reverse(hull.begin(), hull.end());
   return hull;
 }
 

@@ -340,7 +340,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
                         [&](std::vector<PWH> left) {
                           states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, 0, std::move(left)});
                         },
-                        &escape_pieces);
+                        &escape_pieces, options.threads);
       out.timings.path_peeling = since(tp);
     }
     if(mode == Grouping::paths && !states.back().left.empty() && options.path_seconds > 0) {
