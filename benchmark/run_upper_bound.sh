@@ -48,9 +48,9 @@ out=benchmark/RESULTS-upper-bound.md
   echo "grouped cells with multi-step paths if that makes fewer pieces, then the grid plan: regions in peels + grouped"
   echo "pieces + grid components); both followed by merging (a piece merges into an adjacent one it can follow, or the two leave together by a new way: one of 16 straight directions, the later one's moves, or at the later one's time, the earlier waiting; or along their union's escape path among A; the"
   echo "counts before merging, then how many pieces merged away; pieces = connected regions after merging);"
-  echo "with path peeling (\`--grouping paths\`, path peeling for at most 10 s after the same peels, then cell escapes for at most 10 s: the \`paths\` plan's own"
+  echo "with path peeling (\`--grouping paths\`, path peeling for at most 5 s after the same peels, then cell escapes for at most 5 s, on 2 threads (where the path pieces became smaller than the cells, the cell escapes also from there, the plan of fewer pieces kept): the \`paths\` plan's own"
   echo "count; where it has fewer pieces than \`peel\`: peel regions + pieces along paths + cell escapes + grouped + grid components;"
-  echo "\"stopped\": the 10 s ended path peeling or the cell escapes, the plan then depends on the machine's speed);"
+  echo "\"stopped\": the 5 s ended path peeling or the cell escapes, the plan then depends on the machine's speed);"
   echo "the best (what \`--grouping best\`, the default, keeps); the paper's Table II; our exact lower bound (package 1, strong model, K = 3); best / lower; seconds of"
   echo "each plan including its exact verification (the grouped ones include the plan without grouping they start from; \`paths\` the \`peel\` plan it makes too); all verified."
   echo

@@ -2,11 +2,11 @@
 # The upper bound at full resolution: `divsep upper-bound` (default --grouping best) on the outlines
 # of examples/data/real-hires (1,853-2,839 vertices), with the default --path-seconds (or those given);
 # wall time, peak memory, pieces, the seconds of each stage; writes benchmark/RESULTS-upper-bound-hires.md.
-#   bash benchmark/run_upper_bound_hires.sh [PATH_SECONDS...] (default: 10)
+#   bash benchmark/run_upper_bound_hires.sh [PATH_SECONDS...] (default: 5, the default of --path-seconds)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage_seconds=("$@")
-((${#stage_seconds[@]})) || stage_seconds=(10)
+((${#stage_seconds[@]})) || stage_seconds=(5)
 source benchmark/common.sh
 build_target divsep_cli
 out=benchmark/RESULTS-upper-bound-hires.md

@@ -2347,6 +2347,25 @@ TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shap
   CHECK(planned >= 15);
 }
 
+TEST_CASE("path peeling: where the path pieces become smaller than the cells, the plan from there on is tried too", "[upper][paths]")
+{
+  // the squirrel's curved corridors: its later path pieces are thin strips; at most 24 path
+  // pieces, no end by the clock (the plan does not depend on the machine's speed)
+  const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/real/squirrel.wkt");
+  DP::Upper_bound_options<K> o;
+  o.path_seconds = 1e9;
+  o.max_path_pieces = 24;
+  const auto p = checked_grouped(pair, DP::Grouping::paths, o); // (verified, its pieces recounted)
+  REQUIRE(p.path_small_from > 0);
+  REQUIRE(p.path_small_from < 24);
+  // the plan kept has no more pieces than the one whose path stage ends there
+  o.max_path_pieces = p.path_small_from;
+  const auto q = checked_grouped(pair, DP::Grouping::paths, o);
+  CHECK(q.path_small_from == p.path_small_from); // (the same stage up to there)
+  CHECK(p.pieces() <= q.pieces());
+  CHECK(p.grouping == DP::Grouping::paths);
+}
+
 TEST_CASE("cell escapes: halves of convex cells, the cells' order, verified plans, the stage's end", "[upper][paths][cells]")
 {
   // halves: convex, tiling the ring, each shorter than it (its farthest vertices cut apart)

@@ -98,7 +98,7 @@ struct Upper_bound_options
   /// keeping the pieces made so far (`Upper_bound_2::path_stopped`); what is left goes on as with
   /// `peel`. Where it ends, the plan depends on the machine's speed. 1e9 or more: no end but
   /// `max_path_pieces` and `deadline`.
-  double path_seconds = 10;
+  double path_seconds = 5;
   /// With `Grouping::paths`: a convex cell without a way out among A is halved at most this many
   /// times in the cell escapes (\ref secDPCellEscapes); what has no way out then goes to the grid plan.
   std::size_t max_halvings = 4;
@@ -166,6 +166,9 @@ struct Upper_bound_2
   std::vector<std::size_t> peel_region_counts; ///< per peel: its connected regions (pieces)
   std::size_t peel_regions = 0;                ///< pieces made by peeling (connected regions)
   std::size_t path_regions = 0;                ///< pieces made by path peeling (`Grouping::paths`), each one connected region
+  /// the path pieces made before the last four became smaller than the cells (see \ref secDPPathPeeling;
+  /// the later ones undone in the other plan tried; 0: not noted)
+  std::size_t path_small_from = 0;
   std::size_t cell_regions = 0;                ///< pieces made by cell escapes (`Grouping::paths`), each of one or more convex cells
   typename K::FT cell_width = 0;               ///< the width of the grouped grid cells (0: no grid grouping)
   std::vector<Grid_round_2> grid_rounds;       ///< the rounds of `grid_grouping_2()` kept

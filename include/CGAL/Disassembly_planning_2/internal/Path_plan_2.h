@@ -366,7 +366,11 @@ std::vector<CGAL::Polygon_2<K>> blocker_probes(const std::vector<Path_candidate<
 // Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
 // `out.path_stopped`; the pieces made so far stay). Hands what is left of `material` to
 // `after_piece` (if any) after each piece. The candidates are evaluated, and the probes
-// searched, on `threads` threads. Throws Time_limit_reached once `deadline` has passed.
+// searched, on `threads` threads. With `small_from`: the number of pieces made when the mean area
+// of the last four first fell below half the mean area of the full convex cells of what is left
+// (`convex_decomposition_2()`, asked after each piece until then; unchanged if never): from there
+// on the pieces are smaller than the cells the cell escapes start from. Throws Time_limit_reached
+// once `deadline` has passed.
 template <class K>
 void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
                     const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
@@ -374,7 +378,7 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
                     std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out,
                     std::chrono::steady_clock::time_point stage_end = (std::chrono::steady_clock::time_point::max)(),
                     const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {},
-                    std::size_t* escape_pieces = nullptr, std::size_t threads = 1)
+                    std::size_t* escape_pieces = nullptr, std::size_t threads = 1, std::size_t* small_from = nullptr)
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
   const auto limit = (std::min)(deadline, stage_end);
@@ -397,6 +401,8 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
   bool fresh = false; // probes searched since the last piece
   std::size_t cells_probed = 0; // by the last round of probes
   std::size_t made = 0;
+  std::vector<typename K::FT> areas; // of the pieces made, while `small_from` is asked for
+  bool small = false;
   // (a piece goes, and what is left loses it, only between the evaluations that may stop)
   try {
   while(made < max_pieces && !remaining.is_empty()) {
@@ -451,6 +457,24 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
     ++made;
     fresh = false;
     remaining.difference(piece_region);
+    if(small_from && !small) {
+      areas.push_back(cands[best].area);
+      constexpr std::size_t last = 4;
+      if(areas.size() >= last) {
+        const std::vector<PWH> l = left();
+        const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, l, box);
+        typename K::FT left_area = 0, recent = 0;
+        std::size_t full = 0;
+        for(const PWH& x : l) left_area += area_of(x);
+        for(const auto& c : dec.cells) full += c.full ? 1 : 0;
+        for(std::size_t i = areas.size() - last; i < areas.size(); ++i) recent += areas[i];
+        // (mean of the last four < half the cells' mean)
+        if(full > 0 && recent * typename K::FT(static_cast<double>(2 * full)) < left_area * typename K::FT(static_cast<double>(last))) {
+          small = true;
+          *small_from = made;
+        }
+      }
+    }
     if(after_piece) after_piece(left());
     const CGAL::Bbox_2 gone = piece_region.outer_boundary().bbox();
     for(auto& c : cands)

@@ -326,6 +326,20 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     std::vector<Stage_state<K>> states = peeled->states;
     constexpr std::size_t unknown = (std::numeric_limits<std::size_t>::max)();
     std::size_t escape_pieces = unknown; // path pieces before the first along a chordal path
+    std::size_t small_from = unknown;    // path pieces before they became smaller than the cells
+    // the plan `all` as it was at state `st`
+    auto truncated = [](const Upper_bound_2<K>& all, const Stage_state<K>& st) {
+      Upper_bound_2<K> u = all;
+      u.plan.pieces.resize(st.pieces);
+      u.plan.moves.resize(st.moves);
+      u.peels.resize(st.peels);
+      u.peel_region_counts.resize(st.peels);
+      u.peel_regions = st.peel_regions;
+      u.path_regions = st.path_regions;
+      u.cell_regions = st.cell_regions;
+      u.first_component = u.plan.pieces.size();
+      return u;
+    };
     // a stage started at `t` ends after `options.path_seconds` (1e9 or more: never)
     auto stage_end_from = [&](Clock::time_point t) {
       return options.path_seconds < 1e9 ? t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.path_seconds))
@@ -340,100 +354,125 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
                         [&](std::vector<PWH> left) {
                           states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, 0, std::move(left)});
                         },
-                        &escape_pieces, options.threads);
+                        &escape_pieces, options.threads, &small_from);
       out.timings.path_peeling = since(tp);
+      if(small_from != unknown) out.path_small_from = small_from;
     }
-    if(mode == Grouping::paths && !states.back().left.empty() && options.path_seconds > 0) {
-      // the convex cells of what is left, halved until they have ways out, as one more state
-      const auto tc = Clock::now();
-      std::vector<PWH> left;
-      cell_escape_plan<K>(pair.atomic(), states.back().left, options.max_halvings, options.deadline, stage_end_from(tc), out, left);
-      if(out.cell_regions > 0)
-        states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, out.cell_regions, std::move(left)});
-      out.timings.cell_escapes = since(tc);
-    }
-    // the grid plan for what is left. Slivers left by the stages can make its grid finer than
-    // the grid plan of the whole of B (its components: the budget), so states with stages undone
-    // are tried too: of the path pieces, the states with the last 1, 2, 4, ... undone, counted
-    // from the last piece and again from the last one along an escape path, and those after the
-    // first 1, 2, 4, ..., each within the budget of the fewest pieces so far; the plan with the
-    // fewest pieces is kept (as soon as one leaves nothing to the grid: that one). If none of
-    // them fits, the peels with the last ones undone, down to none, as for `peel`.
-    const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
-                                    : options.max_components;
-    Upper_bound_options<K> limited = options;
-    limited.max_components = budget;
-    const Upper_bound_2<K> all_stages = out;
-    const std::size_t first_path_state = peeled->states.size(); // states from here on: after a path piece
-    std::optional<Upper_bound_2<K>> kept;
-    const std::size_t escape_state = escape_pieces != unknown && escape_pieces > 0 ? first_path_state + escape_pieces - 1 : unknown;
-    std::size_t kept_state = 0, undo = 1, origin = states.size() - 1;
-    for(std::size_t k = states.size(); k-- > 0;) {
-      const bool after_path_piece = k >= first_path_state;
-      if(!after_path_piece && kept) break; // a grid plan after path pieces (the peels alone: the `peel` plan)
-      if(k == escape_state) { // counted back from here again
-        origin = k;
-        undo = 1;
-      } else if(after_path_piece && k < origin) {
-        const std::size_t made = k - first_path_state + 1;
-        if(origin - k >= undo) undo *= 2;
-        else if((made & (made - 1)) != 0) continue;
+    // the plan with the stages up to the grid plan made, for what the path stage left in
+    // `states` (false: the grid is too fine even without peels; `out` then incomplete)
+    auto finish = [&](Upper_bound_2<K>& plan, std::vector<Stage_state<K>>& sts, std::size_t escapes, std::string& why) -> bool {
+      if(mode == Grouping::paths && !sts.back().left.empty() && options.path_seconds > 0) {
+        // the convex cells of what is left, halved until they have ways out, as one more state
+        const auto tc = Clock::now();
+        std::vector<PWH> left;
+        cell_escape_plan<K>(pair.atomic(), sts.back().left, options.max_halvings, options.deadline, stage_end_from(tc), plan, left);
+        if(plan.cell_regions > 0)
+          sts.push_back({plan.plan.pieces.size(), plan.plan.moves.size(), plan.peels.size(), plan.peel_regions, plan.path_regions, plan.cell_regions, std::move(left)});
+        plan.timings.cell_escapes = since(tc);
       }
-      if(k == 0 && !none) { // the plan without grouping, which could not be made
-        if(!kept) problem = "the grid is too fine for B even after " + std::to_string(states.size() - 1) + " stages of peeling";
-        break;
-      }
-      const Stage_state<K>& st = states[k];
-      Upper_bound_2<K> attempt = all_stages;
-      attempt.plan.pieces.resize(st.pieces);
-      attempt.plan.moves.resize(st.moves);
-      attempt.peels.resize(st.peels);
-      attempt.peel_region_counts.resize(st.peels);
-      attempt.peel_regions = st.peel_regions;
-      attempt.path_regions = st.path_regions;
-      attempt.cell_regions = st.cell_regions;
-      attempt.first_component = attempt.plan.pieces.size();
-      // (the peels-only states come only while nothing is kept: their budget is the full one,
-      // as in the `peel` plan, which shares their grid plans)
-      Upper_bound_options<K> within = k == 0 ? options : limited;
-      if(kept) within.max_components = (std::min)(within.max_components, kept->pieces());
-      std::string p;
-      const auto cached = peeled->grid_plans.find(k);
-      if(!after_path_piece && cached != peeled->grid_plans.end()) {
-        p = cached->second.first;
-        if(p.empty()) {
-          attempt = cached->second.second;
-          attempt.path_stopped = all_stages.path_stopped;
-          attempt.timings.path_peeling = all_stages.timings.path_peeling;
+      // the grid plan for what is left. Slivers left by the stages can make its grid finer than
+      // the grid plan of the whole of B (its components: the budget), so states with stages undone
+      // are tried too: of the path pieces, the states with the last 1, 2, 4, ... undone, counted
+      // from the last piece and again from the last one along an escape path, and those after the
+      // first 1, 2, 4, ..., each within the budget of the fewest pieces so far; the plan with the
+      // fewest pieces is kept (as soon as one leaves nothing to the grid: that one). If none of
+      // them fits, the peels with the last ones undone, down to none, as for `peel`.
+      const std::size_t budget = none ? (std::min)(options.max_components, 4 * none->components() + 1000) // room for the estimate by polygon boxes
+                                      : options.max_components;
+      Upper_bound_options<K> limited = options;
+      limited.max_components = budget;
+      const Upper_bound_2<K> all_stages = plan;
+      const std::size_t first_path_state = peeled->states.size(); // states from here on: after a path piece
+      std::optional<Upper_bound_2<K>> kept;
+      const std::size_t escape_state = escapes != unknown && escapes > 0 ? first_path_state + escapes - 1 : unknown;
+      std::size_t kept_state = 0, undo = 1, origin = sts.size() - 1;
+      for(std::size_t k = sts.size(); k-- > 0;) {
+        const bool after_path_piece = k >= first_path_state;
+        if(!after_path_piece && kept) break; // a grid plan after path pieces (the peels alone: the `peel` plan)
+        if(k == escape_state) { // counted back from here again
+          origin = k;
+          undo = 1;
+        } else if(after_path_piece && k < origin) {
+          const std::size_t made = k - first_path_state + 1;
+          if(origin - k >= undo) undo *= 2;
+          else if((made & (made - 1)) != 0) continue;
         }
-      } else if(!st.left.empty()) {
-        p = grid_plan(pair.atomic(), st.left, within, attempt);
-        if(!after_path_piece) peeled->grid_plans.emplace(k, std::make_pair(p, p.empty() ? attempt : Upper_bound_2<K>()));
+        if(k == 0 && !none) { // the plan without grouping, which could not be made
+          if(!kept) why = "the grid is too fine for B even after " + std::to_string(sts.size() - 1) + " stages of peeling";
+          break;
+        }
+        const Stage_state<K>& st = sts[k];
+        Upper_bound_2<K> attempt = truncated(all_stages, st);
+        // (the peels-only states come only while nothing is kept: their budget is the full one,
+        // as in the `peel` plan, which shares their grid plans)
+        Upper_bound_options<K> within = k == 0 ? options : limited;
+        if(kept) within.max_components = (std::min)(within.max_components, kept->pieces());
+        std::string p;
+        const auto cached = peeled->grid_plans.find(k);
+        if(!after_path_piece && cached != peeled->grid_plans.end()) {
+          p = cached->second.first;
+          if(p.empty()) {
+            attempt = cached->second.second;
+            attempt.path_stopped = all_stages.path_stopped;
+            attempt.timings.path_peeling = all_stages.timings.path_peeling;
+          }
+        } else if(!st.left.empty()) {
+          p = grid_plan(pair.atomic(), st.left, within, attempt);
+          if(!after_path_piece) peeled->grid_plans.emplace(k, std::make_pair(p, p.empty() ? attempt : Upper_bound_2<K>()));
+        }
+        if(!p.empty() && !kept) why = p;
+        if(p.empty() && (!kept || attempt.pieces() < kept->pieces())) {
+          kept = std::move(attempt);
+          kept_state = k;
+          why.clear();
+        }
+        // (without the plan without grouping, fewer peels are not tried: with less of B gone, the
+        // grid is no coarser, and a failed grid plan at full resolution takes minutes)
+        if(st.left.empty() || (!after_path_piece && (kept || !none))) break;
       }
-      if(!p.empty() && !kept) problem = p;
-      if(p.empty() && (!kept || attempt.pieces() < kept->pieces())) {
-        kept = std::move(attempt);
-        kept_state = k;
+      if(!kept) return false; // too fine even without peels
+      plan = std::move(*kept);
+      // after all the stages: grouped cells with multi-step paths (into the cleared space, then
+      // on as what cleared it), on the single grid of what is left; kept if fewer pieces
+      if(kept_state + 1 == sts.size()) { // (no stage undone)
+        const std::vector<PWH>& left = sts.back().left;
+        if(!left.empty() && plan.components() > 1) {
+          Upper_bound_2<K> grouped = all_stages;
+          grouped.first_component = grouped.plan.pieces.size();
+          // (when the single grid is too fine, nothing is grouped)
+          if(grouped_grid_plan<K>(pair.atomic(), left, peeled->cleared, Grid_grouping_rule::most_per_piece, limited, grouped).empty() &&
+             grouped.pieces() < plan.pieces())
+            plan = std::move(grouped);
+        }
+      }
+      return true;
+    };
+    std::vector<Stage_state<K>> all_states = states;
+    const Upper_bound_2<K> path_stage = out;
+    const bool complete = finish(out, states, escape_pieces, problem);
+    // where the path pieces became smaller than the cells: from there on, cell escapes instead;
+    // the plan with fewer pieces is kept (where neither has twice the other's: after merging
+    // copies; on a tie the one with the path pieces)
+    auto fewer_pieces = [&](const Upper_bound_2<K>& a, const Upper_bound_2<K>& b) {
+      if(a.pieces() >= 2 * b.pieces() || b.pieces() >= 2 * a.pieces()) return a.pieces() < b.pieces();
+      Upper_bound_2<K> ma = a, mb = b;
+      merged(ma, options);
+      merged(mb, options);
+      return ma.pieces() < mb.pieces();
+    };
+    if(small_from != unknown && peeled->states.size() + small_from < all_states.size()) {
+      const std::size_t first_path_state = peeled->states.size();
+      std::vector<Stage_state<K>> fewer(all_states.begin(), all_states.begin() + first_path_state + small_from);
+      Upper_bound_2<K> alt = truncated(path_stage, fewer.back());
+      std::string alt_problem;
+      if(finish(alt, fewer, escape_pieces <= small_from ? escape_pieces : unknown, alt_problem) && (!complete || fewer_pieces(alt, out))) {
+        out = std::move(alt);
         problem.clear();
+      } else if(!complete) {
+        return out;
       }
-      // (without the plan without grouping, fewer peels are not tried: with less of B gone, the
-      // grid is no coarser, and a failed grid plan at full resolution takes minutes)
-      if(st.left.empty() || (!after_path_piece && (kept || !none))) break;
-    }
-    if(!kept) return out; // too fine even without peels
-    out = std::move(*kept);
-    // after all the stages: grouped cells with multi-step paths (into the cleared space, then
-    // on as what cleared it), on the single grid of what is left; kept if fewer pieces
-    if(kept_state + 1 == states.size()) { // (no stage undone)
-      const std::vector<PWH>& left = states.back().left;
-      if(!left.empty() && out.components() > 1) {
-        Upper_bound_2<K> grouped = all_stages;
-        grouped.first_component = grouped.plan.pieces.size();
-        // (when the single grid is too fine, nothing is grouped)
-        if(grouped_grid_plan<K>(pair.atomic(), left, peeled->cleared, Grid_grouping_rule::most_per_piece, limited, grouped).empty() &&
-           grouped.pieces() < out.pieces())
-          out = std::move(grouped);
-      }
+    } else if(!complete) {
+      return out;
     }
   }
   out.grouping = mode;
