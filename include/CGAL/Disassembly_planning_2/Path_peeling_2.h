@@ -109,12 +109,12 @@ std::vector<std::size_t> path_blockers(const std::vector<CGAL::Polygon_2<K>>& pa
   for(const auto& p : parts) {
     const Convex<K> base = ccw_convex<K>(p);
     Convex<K> at = base;
-    typename K::Vector_2 by = CGAL::NULL_VECTOR; // (each placement one translation of the part: shallow lazy points)
+    typename K::Vector_2 by = CGAL::NULL_VECTOR;
     for(const auto& m : moves) {
       sweeps.push_back(swept_hull<K>(at, m));
       all += bbox_of<K>(sweeps.back());
       by = by + m;
-      for(std::size_t i = 0; i < at.size(); ++i) at[i] = base[i] + by;
+      at = translated<K>(base, by);
     }
   }
   std::vector<CGAL::Bbox_2> boxes;

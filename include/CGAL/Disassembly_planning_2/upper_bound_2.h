@@ -12,6 +12,7 @@
 #include <CGAL/Disassembly_planning_2/verify_plan_2.h>
 #include <CGAL/Separation_lower_bound_2/Interlocked_pair_2.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <future>
@@ -170,7 +171,6 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
       m.plan = internal::plan_with(pair, grouped, g, have_none ? &none : nullptr, g == Grouping::paper ? nullptr : &*peeled, m.problem);
     } catch(const Time_limit_reached&) {
       if(needed) throw;
-      m.plan.reset();
       m.skipped = true;
       return m;
     }
@@ -205,17 +205,12 @@ Upper_bound_2<K> upper_bound_2(const Separation_lower_bound_2::Interlocked_pair_
       take(g, make(g, needed), needed);
     }
   if(beside) {
-    // (first among the plans, as when made first)
-    std::vector<Upper_bound_2<K>> others = std::move(plans);
-    std::vector<std::pair<Grouping, std::size_t>> others_tried(tried.begin() + 1, tried.end());
-    std::vector<Grouping> others_skipped = std::move(skipped);
-    plans.clear();
-    tried.resize(1);
-    skipped.clear();
+    // (first among the plans, the tried after the plan without grouping and the skipped, as when made first)
+    const std::size_t plans_before = plans.size(), tried_before = tried.size(), skipped_before = skipped.size();
     take(Grouping::paper, paper.get(), false);
-    for(auto& o : others) plans.push_back(std::move(o));
-    tried.insert(tried.end(), others_tried.begin(), others_tried.end());
-    skipped.insert(skipped.end(), others_skipped.begin(), others_skipped.end());
+    std::rotate(plans.begin(), plans.begin() + plans_before, plans.end());
+    std::rotate(tried.begin() + 1, tried.begin() + tried_before, tried.end());
+    std::rotate(skipped.begin(), skipped.begin() + skipped_before, skipped.end());
   }
   if(!have_none && plans.empty()) throw std::length_error(none_problem); // the peels did not make the grid coarse enough
   if(have_none) {

@@ -177,9 +177,7 @@ std::optional<std::optional<std::vector<typename K::Vector_2>>> escape_moves_amo
   // is the move m of the parts placed at translation `from` free of A (and the others)?
   auto free_move = [&](const Point& from, const Vector& m) {
     for(const Convex<K>& part : ccw_parts) {
-      Convex<K> at;
-      for(const Point& q : part) at.push_back(q + (from - o));
-      const Convex<K> sweep = swept_hull<K>(at, m);
+      const Convex<K> sweep = swept_hull<K>(translated<K>(part, from - o), m);
       if(atomic_boxed.meets(sweep) || others_boxed.meets(sweep)) return false;
     }
     return true;

@@ -245,23 +245,21 @@ std::optional<CGAL::Polygon_with_holes_2<K>> free_part(const std::vector<CGAL::P
     if(round == rounds) break;
     // the points of the piece whose path meets a blocker: the blockers swept backwards along the
     // path (those missing the piece's interior cut nothing off)
-    const std::vector<Convex<K>>& convex = piece_convex;
-    const std::vector<CGAL::Bbox_2>& part_boxes = piece_part_boxes;
     std::vector<CGAL::Polygon_2<K>> shadows;
     for(const CGAL::Polygon_2<K>& b : in_the_way) {
       const Convex<K> base(b.vertices_begin(), b.vertices_end());
       Convex<K> at = base;
-      Vector back = CGAL::NULL_VECTOR; // (each placement one translation of the blocker: shallow lazy points)
+      Vector back = CGAL::NULL_VECTOR;
       for(const Vector& m : moves) {
         const Convex<K> s = swept_hull<K>(at, -m);
         const CGAL::Bbox_2 sb = bbox_of<K>(s);
         bool cuts = false;
         if(CGAL::do_overlap(sb, piece_box))
-          for(std::size_t t = 0; t < convex.size() && !cuts; ++t)
-            cuts = CGAL::do_overlap(sb, part_boxes[t]) && !interiors_disjoint<K>(s, convex[t]);
+          for(std::size_t t = 0; t < piece_convex.size() && !cuts; ++t)
+            cuts = CGAL::do_overlap(sb, piece_part_boxes[t]) && !interiors_disjoint<K>(s, piece_convex[t]);
         if(cuts) shadows.push_back(CGAL::Polygon_2<K>(s.begin(), s.end()));
         back = back - m;
-        for(std::size_t i = 0; i < at.size(); ++i) at[i] = base[i] + back;
+        at = translated<K>(base, back);
       }
     }
     CGAL::Polygon_set_2<K> cut(piece);
@@ -457,11 +455,12 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
     ++made;
     fresh = false;
     remaining.difference(piece_region);
+    std::vector<PWH> l; // what is left, for the cells' test and `after_piece`
+    if(after_piece || (small_from && !small)) l = left();
     if(small_from && !small) {
       areas.push_back(cands[best].area);
       constexpr std::size_t last = 4;
       if(areas.size() >= last) {
-        const std::vector<PWH> l = left();
         const Convex_decomposition_2<K> dec = convex_decomposition_2(atomic, l, box);
         typename K::FT left_area = 0, recent = 0;
         std::size_t full = 0;
@@ -475,7 +474,7 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
         }
       }
     }
-    if(after_piece) after_piece(left());
+    if(after_piece) after_piece(std::move(l));
     const CGAL::Bbox_2 gone = piece_region.outer_boundary().bbox();
     for(auto& c : cands)
       for(const CGAL::Bbox_2& r : c.reach)

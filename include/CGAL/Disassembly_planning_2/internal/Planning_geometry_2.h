@@ -70,6 +70,17 @@ Convex<K> ccw_convex(const CGAL::Polygon_2<K>& p)
   return c;
 }
 
+/// `c` translated by `t`: each vertex one construction from `c`'s (a polygon moved along a path
+/// is placed from its first placement each time, so its lazy points stay shallow).
+template <class K>
+Convex<K> translated(const Convex<K>& c, const typename K::Vector_2& t)
+{
+  Convex<K> out;
+  out.reserve(c.size());
+  for(const auto& q : c) out.push_back(q + t);
+  return out;
+}
+
 /// The mean of the vertices of `p` (inside it if `p` is convex), exact.
 template <class K>
 typename K::Point_2 vertex_centroid(const CGAL::Polygon_2<K>& p)

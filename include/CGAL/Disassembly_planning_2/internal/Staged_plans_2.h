@@ -66,6 +66,15 @@ struct Peel_directions_2
   }
 };
 
+// the pieces of a merged copy of `u` (`merged()`), to compare plans as they will end
+template <class K>
+std::size_t merged_pieces(const Upper_bound_2<K>& u, const Upper_bound_options<K>& options)
+{
+  Upper_bound_2<K> m = u;
+  merged(m, options);
+  return m.pieces();
+}
+
 // The peels (directional peeling, greedy over the directions `pd`) of B, appended to `out.plan`;
 // the state after each of them (and before the first). With `first`, the first peel is along
 // direction `first` of `pd` (if it peels anything); with `ranking`, the directions whose first
@@ -274,18 +283,13 @@ Peeled_2<K> peeled_2(const Separation_lower_bound_2::Interlocked_pair_2<K>& pair
   // has fewer after merging too (the deadline ends the runs, the one kept stands)
   if(p.states.back().left.empty()) try {
     std::optional<std::size_t> kept_merged; // the pieces of the run kept, after merging
-    auto merged_pieces = [&](const Upper_bound_2<K>& u) {
-      Upper_bound_2<K> m = u;
-      merged(m, options);
-      return m.pieces();
-    };
     for(std::size_t r = 1; r < ranking.size() && r <= options.peel_restarts; ++r) {
       Upper_bound_2<K> out = blank;
       std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>> cleared;
       std::optional<std::vector<Stage_state<K>>> st = peel_plan(pair, pd, out, &cleared, options.deadline, ranking[r], p.out.peel_regions);
       if(!st || !st->back().left.empty()) continue;
-      if(!kept_merged) kept_merged = merged_pieces(p.out);
-      const std::size_t m = merged_pieces(out);
+      if(!kept_merged) kept_merged = merged_pieces(p.out, options);
+      const std::size_t m = merged_pieces(out, options);
       if(m >= *kept_merged) continue;
       kept_merged = m;
       p.out = std::move(out);
@@ -358,8 +362,8 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       out.timings.path_peeling = since(tp);
       if(small_from != unknown) out.path_small_from = small_from;
     }
-    // the plan with the stages up to the grid plan made, for what the path stage left in
-    // `states` (false: the grid is too fine even without peels; `out` then incomplete)
+    // `plan` with the stages up to the grid plan made, for what the path stage left in `sts`
+    // (false: the grid is too fine even without peels; `plan` then incomplete, `why` says so)
     auto finish = [&](Upper_bound_2<K>& plan, std::vector<Stage_state<K>>& sts, std::size_t escapes, std::string& why) -> bool {
       if(mode == Grouping::paths && !sts.back().left.empty() && options.path_seconds > 0) {
         // the convex cells of what is left, halved until they have ways out, as one more state
@@ -455,10 +459,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     // copies; on a tie the one with the path pieces)
     auto fewer_pieces = [&](const Upper_bound_2<K>& a, const Upper_bound_2<K>& b) {
       if(a.pieces() >= 2 * b.pieces() || b.pieces() >= 2 * a.pieces()) return a.pieces() < b.pieces();
-      Upper_bound_2<K> ma = a, mb = b;
-      merged(ma, options);
-      merged(mb, options);
-      return ma.pieces() < mb.pieces();
+      return merged_pieces(a, options) < merged_pieces(b, options);
     };
     if(small_from != unknown && peeled->states.size() + small_from < all_states.size()) {
       const std::size_t first_path_state = peeled->states.size();
