@@ -193,6 +193,7 @@ struct Upper_bound_2
   std::size_t sliver_regions = 0;              ///< pieces of slivers sent after the pieces next to them
   std::size_t merges = 0;                      ///< pieces merged into an adjacent one (`merge_pieces_2()`)
   std::size_t merged_regions = 0;              ///< connected regions fewer by merging than the stages' counts say (beyond the merged grid components)
+  bool merged = false;                         ///< the merging has run on the plan (`upper_bound_2()` merges each plan once)
   Plan_verdict verification;                   ///< of `plan` (not run when the options say so)
   /// Wall-clock seconds of the stages.
   struct Timings

@@ -691,10 +691,13 @@ void coarsen_parts(std::vector<CGAL::Polygon_2<K>>& parts)
 
 // merging on a plan of the planner (if small enough; escape paths among `escape_outline` if
 // given, see merge_pieces_2(); each piece's parts coarsened first), its counts kept exact: the merged grid
-// components leave the component lists, the regions fewer beyond them go to `merged_regions`
+// components leave the component lists, the regions fewer beyond them go to `merged_regions`.
+// Once per plan (`out.merged`).
 template <class K>
 void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options, const CGAL::Polygon_2<K>* escape_outline = nullptr)
 {
+  if(out.merged) return;
+  out.merged = true;
   if(out.plan.pieces.size() > options.max_merge_pieces || out.plan.pieces.size() < 2) return;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<bool> merged_away(out.plan.pieces.size(), false);

@@ -330,6 +330,7 @@ std::optional<Upper_bound_2<K>> simplified_plan(const Separation_lower_bound_2::
     return std::nullopt;
   }
   const auto t1 = Clock::now();
+  out.merged = false; // (merged again once the slivers are in)
   out.plan.atomic = atomic;
   out.plan.divisible = pair.divisible();
   out.simplified_vertices = simplified.size();

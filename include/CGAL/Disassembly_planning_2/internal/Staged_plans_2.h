@@ -22,9 +22,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <future>
 #include <iterator>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -362,6 +364,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       out.timings.path_peeling = since(tp);
       if(small_from != unknown) out.path_small_from = small_from;
     }
+    std::mutex grid_plans_lock; // (`finish` runs on two threads at once, see below)
     // `plan` with the stages up to the grid plan made, for what the path stage left in `sts`
     // (false: the grid is too fine even without peels; `plan` then incomplete, `why` says so)
     auto finish = [&](Upper_bound_2<K>& plan, std::vector<Stage_state<K>>& sts, std::size_t escapes, std::string& why) -> bool {
@@ -412,17 +415,25 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
         Upper_bound_options<K> within = k == 0 ? options : limited;
         if(kept) within.max_components = (std::min)(within.max_components, kept->pieces());
         std::string p;
-        const auto cached = peeled->grid_plans.find(k);
-        if(!after_path_piece && cached != peeled->grid_plans.end()) {
-          p = cached->second.first;
+        const std::pair<std::string, Upper_bound_2<K>>* cached = nullptr; // (a map's elements stay where they are)
+        if(!after_path_piece) {
+          std::lock_guard<std::mutex> lock(grid_plans_lock);
+          const auto c = peeled->grid_plans.find(k);
+          if(c != peeled->grid_plans.end()) cached = &c->second;
+        }
+        if(cached) {
+          p = cached->first;
           if(p.empty()) {
-            attempt = cached->second.second;
+            attempt = cached->second;
             attempt.path_stopped = all_stages.path_stopped;
             attempt.timings.path_peeling = all_stages.timings.path_peeling;
           }
         } else if(!st.left.empty()) {
           p = grid_plan(pair.atomic(), st.left, within, attempt);
-          if(!after_path_piece) peeled->grid_plans.emplace(k, std::make_pair(p, p.empty() ? attempt : Upper_bound_2<K>()));
+          if(!after_path_piece) {
+            std::lock_guard<std::mutex> lock(grid_plans_lock);
+            peeled->grid_plans.emplace(k, std::make_pair(p, p.empty() ? attempt : Upper_bound_2<K>()));
+          }
         }
         if(!p.empty() && !kept) why = p;
         if(p.empty() && (!kept || attempt.pieces() < kept->pieces())) {
@@ -451,26 +462,40 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       }
       return true;
     };
-    std::vector<Stage_state<K>> all_states = states;
-    const Upper_bound_2<K> path_stage = out;
+    // where the path pieces became smaller than the cells (`small_from`): the stages from there
+    // on made again without the later path pieces (cell escapes instead), on a second thread
+    // beside the plan with them; the plan with fewer pieces is kept (where neither has twice the
+    // other's: after merging both, which are then final; on a tie the one with the path pieces)
+    const std::size_t first_path_state = peeled->states.size();
+    const bool alternative = small_from != unknown && first_path_state + small_from < states.size();
+    const bool two_threads = thread_count(options.threads) > 1;
+    std::vector<Stage_state<K>> fewer;
+    Upper_bound_2<K> alt;
+    std::string alt_problem;
+    if(alternative) {
+      fewer.assign(states.begin(), states.begin() + static_cast<std::ptrdiff_t>(first_path_state + small_from));
+      alt = truncated(out, fewer.back());
+    }
+    auto finish_alt = [&] { return finish(alt, fewer, escape_pieces <= small_from ? escape_pieces : unknown, alt_problem); };
+    std::future<bool> alt_made;
+    if(alternative && two_threads) alt_made = std::async(std::launch::async, finish_alt);
     const bool complete = finish(out, states, escape_pieces, problem);
-    // where the path pieces became smaller than the cells: from there on, cell escapes instead;
-    // the plan with fewer pieces is kept (where neither has twice the other's: after merging
-    // copies; on a tie the one with the path pieces)
-    auto fewer_pieces = [&](const Upper_bound_2<K>& a, const Upper_bound_2<K>& b) {
-      if(a.pieces() >= 2 * b.pieces() || b.pieces() >= 2 * a.pieces()) return a.pieces() < b.pieces();
-      return merged_pieces(a, options) < merged_pieces(b, options);
-    };
-    if(small_from != unknown && peeled->states.size() + small_from < all_states.size()) {
-      const std::size_t first_path_state = peeled->states.size();
-      std::vector<Stage_state<K>> fewer(all_states.begin(), all_states.begin() + first_path_state + small_from);
-      Upper_bound_2<K> alt = truncated(path_stage, fewer.back());
-      std::string alt_problem;
-      if(finish(alt, fewer, escape_pieces <= small_from ? escape_pieces : unknown, alt_problem) && (!complete || fewer_pieces(alt, out))) {
+    const bool alt_complete = alternative && (two_threads ? alt_made.get() : finish_alt());
+    if(alt_complete) {
+      bool take = !complete;
+      if(complete && (alt.pieces() >= 2 * out.pieces() || out.pieces() >= 2 * alt.pieces())) {
+        take = alt.pieces() < out.pieces();
+      } else if(complete) {
+        std::future<void> alt_merged;
+        if(two_threads) alt_merged = std::async(std::launch::async, [&] { merged(alt, options); });
+        else merged(alt, options);
+        merged(out, options);
+        if(alt_merged.valid()) alt_merged.get();
+        take = alt.pieces() < out.pieces();
+      }
+      if(take) {
         out = std::move(alt);
         problem.clear();
-      } else if(!complete) {
-        return out;
       }
     } else if(!complete) {
       return out;
