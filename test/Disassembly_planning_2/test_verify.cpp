@@ -1442,6 +1442,19 @@ TEST_CASE("merging with new ways: valid, fewer pieces, on the leaves and the bun
     }
     for(const auto& m : made_of) // (a piece that waited for a later one)
       if(std::any_of(m.begin(), m.end(), [&](std::size_t j) { return j < m.front(); })) ++waited;
+    // with escape paths, looked for on one thread and on two: the same merges, the same moves
+    Plan one = plan, two = plan;
+    const auto never = (std::chrono::steady_clock::time_point::max)();
+    const auto made_one = DP::merge_pieces_2<K>(one, nullptr, never, nullptr, DP::default_peel_directions(pair.atomic()), true, nullptr, 1);
+    const auto made_two = DP::merge_pieces_2<K>(two, nullptr, never, nullptr, DP::default_peel_directions(pair.atomic()), true, nullptr, 2);
+    CHECK(made_one == made_two);
+    CHECK(made_one.size() <= made_of.size());
+    REQUIRE(one.moves.size() == two.moves.size());
+    for(std::size_t k = 0; k < one.moves.size(); ++k) {
+      CHECK(one.moves[k].piece == two.moves[k].piece);
+      CHECK(one.moves[k].translation == two.moves[k].translation);
+    }
+    CHECK(DP::verify_plan_2(two).valid);
   };
   for(int n = 5; n <= 8; ++n) {
     INFO("leaves " << n);

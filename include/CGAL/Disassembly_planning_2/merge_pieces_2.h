@@ -9,6 +9,7 @@
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Escape_moves_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Threads_2.h>
 
 #include <CGAL/Bbox_2.h>
 #include <CGAL/Cartesian_converter.h>
@@ -116,10 +117,11 @@ public:
   // `directions`: the straight moves two pieces may take together instead of their own;
   // `escape_paths`: their union's escape path among A too
   // `escape_outline`: a polygon containing A among which those paths are looked for (checked
-  // against A itself); not used unless simple and in the plan's box
+  // against A itself); not used unless simple and in the plan's box; `threads`: the paths of
+  // that many pairs looked for at once (the same merges on any number)
   explicit Piece_merger(Plan_2<K>& plan, const std::vector<typename K::Vector_2>& directions = {}, bool escape_paths = false,
-                        const CGAL::Polygon_2<K>* escape_outline = nullptr)
-    : m_plan(plan), n(plan.pieces.size()), m_made_of(n), m_escape(escape_paths)
+                        const CGAL::Polygon_2<K>* escape_outline = nullptr, std::size_t threads = 1)
+    : m_plan(plan), n(plan.pieces.size()), m_made_of(n), m_escape(escape_paths), m_threads(thread_count(threads))
   {
     if(escape_outline && escape_outline->size() >= 3 && escape_outline->is_simple() &&
        std::all_of(escape_outline->vertices_begin(), escape_outline->vertices_end(), [&](const typename K::Point_2& x) { return !plan.box.has_on_unbounded_side(x); })) {
@@ -200,9 +202,7 @@ public:
         for(std::size_t q = p + 1; q < n && !m_gone[p]; ++q) {
           if(m_gone[q] || !CGAL::do_overlap(m_piece_box[p], m_piece_box[q]) || !touch(p, q)) continue;
           if(escapes) {
-            // (a pair without an escape path is not tried again until p or q changes)
-            auto tried = m_escape_tried.find({p, q});
-            if(tried != m_escape_tried.end() && tried->second == std::make_pair(m_version[p], m_version[q])) continue;
+            if(escape_tried(p, q)) continue;
             if(escape_together(p, q, late)) {
               merge(p, q);
               grew = true;
@@ -338,6 +338,44 @@ private:
   // (escape_moves_among_atomic(): A's sum with the union's outline), if the sweeps of both
   // along it miss A and every piece present then and both end beyond one side of the box? If
   // so, p takes it.
+  // (a pair without an escape path is not tried again until p or q changes)
+  bool escape_tried(std::size_t p, std::size_t q) const
+  {
+    auto tried = m_escape_tried.find({p, q});
+    return tried != m_escape_tried.end() && tried->second == std::make_pair(m_version[p], m_version[q]);
+  }
+
+  // the escape path of the union of p and q among A (escape_moves_among_atomic()), if any
+  std::optional<std::vector<typename K::Vector_2>> union_way(std::size_t p, std::size_t q) const
+  {
+    std::vector<CGAL::Polygon_2<K>> parts = m_plan.pieces[p].parts;
+    parts.insert(parts.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
+    auto way = escape_moves_among_atomic(escape_obstacle(parts), m_atomic_parts, parts, m_plan.box, m_step);
+    if(!way || !*way || (*way)->empty()) return std::nullopt;
+    return std::move(**way);
+  }
+
+  // union_way(p, q), looked for with those of the next pairs of p the pass will try (up to
+  // `m_threads` of them, on as many threads) while p stays as it is
+  template <class Late>
+  std::optional<std::vector<typename K::Vector_2>> union_way_ahead(std::size_t p, std::size_t q, const Late& late)
+  {
+    if(m_ahead_piece != p || m_ahead_version != m_version[p] || !m_ahead.count(q)) {
+      m_ahead.clear();
+      m_ahead_piece = p;
+      m_ahead_version = m_version[p];
+      std::vector<std::size_t> batch{q};
+      for(std::size_t r = q + 1; r < n && batch.size() < m_threads; ++r)
+        if(!m_gone[r] && CGAL::do_overlap(m_piece_box[p], m_piece_box[r]) && touch(p, r) && !escape_tried(p, r)) batch.push_back(r);
+      std::vector<std::optional<std::vector<typename K::Vector_2>>> ways(batch.size());
+      for_each_index(batch.size(), m_threads, (std::chrono::steady_clock::time_point::max)(), "merging", [&](std::size_t i, std::size_t) {
+        if(!late()) ways[i] = union_way(p, batch[i]);
+      });
+      for(std::size_t i = 0; i < batch.size(); ++i) m_ahead[batch[i]] = std::move(ways[i]);
+    }
+    return m_ahead[q];
+  }
+
   template <class Late>
   bool escape_together(std::size_t p, std::size_t q, const Late& late)
   {
@@ -347,19 +385,17 @@ private:
       m_step = snap_step(m_plan.box);
       if(!m_atomic_parts.empty()) m_inside_a = vertex_centroid(m_atomic_parts.front()); // (inside A's first convex part)
     }
-    std::vector<CGAL::Polygon_2<K>> parts = m_plan.pieces[p].parts;
-    parts.insert(parts.end(), m_plan.pieces[q].parts.begin(), m_plan.pieces[q].parts.end());
-    const auto way = escape_moves_among_atomic(escape_obstacle(parts), m_atomic_parts, parts, m_plan.box, m_step);
-    if(!way || !*way || (*way)->empty()) return false;
+    const auto way = union_way_ahead(p, q, late);
+    if(!way || late()) return false;
     CGAL::Cartesian_converter<K, EK> to_exact;
     std::vector<Vector> exact;
     Vector total = CGAL::NULL_VECTOR;
-    for(const auto& m : **way) {
+    for(const auto& m : *way) {
       exact.push_back(to_exact(m));
       total = total + exact.back();
     }
     if(!sweeps_free(p, exact, p, q) || !sweeps_free(q, exact, p, q) || !ends_beyond_the_same_side(p, q, total)) return false;
-    take_way(p, **way, std::move(exact), total);
+    take_way(p, *way, std::move(exact), total);
     return true;
   }
 
@@ -597,6 +633,9 @@ private:
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t>> m_tried; // pairs without a new way, at their versions
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t>> m_escape_tried; // pairs without an escape path, at their versions
   bool m_escape;                             // escape_together() asked
+  std::size_t m_threads;                     // union_way_ahead()'s batch
+  std::map<std::size_t, std::optional<std::vector<typename K::Vector_2>>> m_ahead; // union_way(m_ahead_piece, q) at its version, per q
+  std::size_t m_ahead_piece = static_cast<std::size_t>(-1), m_ahead_version = 0;
   std::vector<CGAL::Polygon_2<K>> m_atomic_parts; // A in convex parts (once escape_together() asks)
   std::optional<CGAL::Polygon_2<K>> m_outline; // the escape outline, counter-clockwise
   typename K::Point_2 m_inside_a;             // a point inside A (once escape_together() asks)
@@ -632,15 +671,18 @@ the order of the pieces (as the planners make them); otherwise nothing is merged
 piece of the merged plan, the pieces of the input it is made of (the first one: its place in
 the order, and its moves unless it took a new way); adds to `regions_fewer`, if given, how many connected regions of
 material the merges joined. No piece is merged into after `deadline` (the merges made by then
-stand, each valid on its own; `*stopped`, if given, is set).
+stand, each valid on its own; `*stopped`, if given, is set). On `threads` threads (0: the
+hardware's) the escape paths of a piece's next pairs are looked for at once; the merges are the
+same on any number of threads.
 */
 template <class K>
 std::vector<std::vector<std::size_t>> merge_pieces_2(Plan_2<K>& plan, std::size_t* regions_fewer = nullptr,
                                                      std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
                                                      bool* stopped = nullptr, const std::vector<typename K::Vector_2>& directions = {},
-                                                     bool escape_paths = false, const CGAL::Polygon_2<K>* escape_outline = nullptr)
+                                                     bool escape_paths = false, const CGAL::Polygon_2<K>* escape_outline = nullptr,
+                                                     std::size_t threads = 1)
 {
-  internal::Piece_merger<K> merger(plan, directions, escape_paths, escape_outline);
+  internal::Piece_merger<K> merger(plan, directions, escape_paths, escape_outline, threads);
   if(!merger.read_moves()) return merger.unmerged();
   merger.set_up();
   // passes until one merges nothing; then, with `escape_paths`, a pass by escape paths, and
@@ -707,8 +749,9 @@ void merged(Upper_bound_2<K>& out, const Upper_bound_options<K>& options, const 
   // from A's edges made merging up to ten times slower for one merge more, on gecko and canada)
   std::vector<typename K::Vector_2> directions = default_peel_directions(out.plan.atomic);
   directions.resize((std::min)(directions.size(), std::size_t(16)));
-  for(auto& piece : out.plan.pieces) coarsen_parts(piece.parts);
-  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped, directions, true, escape_outline);
+  for_each_index(out.plan.pieces.size(), options.threads, (std::chrono::steady_clock::time_point::max)(), "merging",
+                 [&](std::size_t i, std::size_t) { coarsen_parts(out.plan.pieces[i].parts); });
+  const auto made_of = merge_pieces_2(out.plan, &fewer, options.deadline, &stopped, directions, true, escape_outline, options.threads);
   out.truncated = out.truncated || stopped;
   for(const auto& m : made_of)
     for(std::size_t k = 1; k < m.size(); ++k) {

@@ -71,7 +71,8 @@ std::pair<std::vector<typename K::Point_2>, std::vector<typename K::Point_2>> ha
 // way that meets neither A (`atomic`, in the convex parts `atomic_parts`) nor the rings present
 // then (those staying, those after it in the order not taken): the piece's own way, if the
 // ring's sweep along it is free, or the union's way among A (escape_moves_among_atomic()) if
-// that misses the rings present. The rings between keep their ways: they leave later than
+// that misses the rings present, or, where it meets some, the union's way among A and the rings
+// present (escape_moves_among_atomic_and()). The rings between keep their ways: they leave later than
 // before and meet fewer rings. Per piece, its parts and its way, in order. Nothing more grows
 // once `limit` has passed (the pieces made stand).
 template <class K>
@@ -129,10 +130,20 @@ grown_pieces(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2
         std::vector<CGAL::Polygon_2<K>> grown = parts;
         grown.push_back(rings[d]);
         std::optional<std::vector<Vector>> w;
-        if(path_blockers<K>({rings[d]}, way, obstacles).empty()) w = way;
-        else if(const auto among = escape_moves_among_atomic(atomic, atomic_parts, grown, box, step);
-                among && *among && !(*among)->empty() && path_blockers<K>(grown, **among, obstacles).empty())
-          w = **among;
+        if(path_blockers<K>({rings[d]}, way, obstacles).empty()) {
+          w = way;
+        } else if(const auto among = escape_moves_among_atomic(atomic, atomic_parts, grown, box, step); among && *among && !(*among)->empty()) {
+          if(path_blockers<K>(grown, **among, obstacles).empty()) {
+            w = **among;
+          } else { // (a way among A that meets rings present: a way among them too)
+            const std::vector<CGAL::Polygon_2<K>> others(obstacles.begin() + static_cast<std::ptrdiff_t>(atomic_parts.size()), obstacles.end());
+            try {
+              const auto with = escape_moves_among_atomic_and(atomic, atomic_parts, grown, others, box, step, limit, "cell escapes (growing)");
+              if(with && !with->empty() && path_blockers<K>(grown, *with, obstacles).empty()) w = *with;
+            } catch(const Time_limit_reached&) { // (nothing grows any more)
+            }
+          }
+        }
         if(!w) continue;
         taken[d] = 1;
         members.push_back(d);
