@@ -71,8 +71,8 @@ std::pair<std::vector<typename K::Point_2>, std::vector<typename K::Point_2>> ha
 // way that meets neither A (`atomic`, in the convex parts `atomic_parts`) nor the rings present
 // then (those staying, those after it in the order not taken): the piece's own way, if the
 // ring's sweep along it is free, or the union's way among A (escape_moves_among_atomic()) if
-// that misses the rings present, or, where it meets some, the union's way among A and the rings
-// present (escape_moves_among_atomic_and()). The rings between keep their ways: they leave later than
+// that misses the rings present; where no ring joins so, the union's way among A and the rings
+// present (escape_moves_among_atomic_and()) for a ring whose union's way among A met some. The rings between keep their ways: they leave later than
 // before and meet fewer rings. Per piece, its parts and its way, in order. Nothing more grows
 // once `limit` has passed (the pieces made stand).
 template <class K>
@@ -124,33 +124,45 @@ grown_pieces(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2
           if(!taken[d]) next.push_back(d);
       std::sort(next.begin(), next.end(), [&](std::size_t a, std::size_t b) { return at[a] < at[b]; });
       next.erase(std::unique(next.begin(), next.end()), next.end());
+      // (first by the piece's way or the union's way among A; only where neither joins any ring,
+      // by the union's way among A and the rings present, for the rings whose way among A met some)
+      std::vector<std::size_t> met;
+      auto join = [&](std::size_t d, std::vector<CGAL::Polygon_2<K>> grown, std::vector<Vector> w) {
+        taken[d] = 1;
+        members.push_back(d);
+        parts = std::move(grown);
+        way = std::move(w);
+        grew = true;
+      };
       for(std::size_t d : next) {
         if(std::chrono::steady_clock::now() >= limit) break;
         const std::vector<CGAL::Polygon_2<K>> obstacles = present(d);
         std::vector<CGAL::Polygon_2<K>> grown = parts;
         grown.push_back(rings[d]);
-        std::optional<std::vector<Vector>> w;
         if(path_blockers<K>({rings[d]}, way, obstacles).empty()) {
-          w = way;
-        } else if(const auto among = escape_moves_among_atomic(atomic, atomic_parts, grown, box, step); among && *among && !(*among)->empty()) {
-          if(path_blockers<K>(grown, **among, obstacles).empty()) {
-            w = **among;
-          } else { // (a way among A that meets rings present: a way among them too)
-            const std::vector<CGAL::Polygon_2<K>> others(obstacles.begin() + static_cast<std::ptrdiff_t>(atomic_parts.size()), obstacles.end());
-            try {
-              const auto with = escape_moves_among_atomic_and(atomic, atomic_parts, grown, others, box, step, limit, "cell escapes (growing)");
-              if(with && !with->empty() && path_blockers<K>(grown, *with, obstacles).empty()) w = *with;
-            } catch(const Time_limit_reached&) { // (nothing grows any more)
-            }
-          }
+          join(d, std::move(grown), way);
+          break;
         }
-        if(!w) continue;
-        taken[d] = 1;
-        members.push_back(d);
-        parts = std::move(grown);
-        way = std::move(*w);
-        grew = true;
-        break;
+        const auto among = escape_moves_among_atomic(atomic, atomic_parts, grown, box, step);
+        if(!among || !*among || (*among)->empty()) continue;
+        if(path_blockers<K>(grown, **among, obstacles).empty()) {
+          join(d, std::move(grown), **among);
+          break;
+        }
+        met.push_back(d);
+      }
+      for(std::size_t k = 0; !grew && k < met.size() && std::chrono::steady_clock::now() < limit; ++k) {
+        const std::size_t d = met[k];
+        const std::vector<CGAL::Polygon_2<K>> obstacles = present(d);
+        std::vector<CGAL::Polygon_2<K>> grown = parts;
+        grown.push_back(rings[d]);
+        const std::vector<CGAL::Polygon_2<K>> others(obstacles.begin() + static_cast<std::ptrdiff_t>(atomic_parts.size()), obstacles.end());
+        try {
+          const auto with = escape_moves_among_atomic_and(atomic, atomic_parts, grown, others, box, step, limit, "cell escapes (growing)");
+          if(with && !with->empty() && path_blockers<K>(grown, *with, obstacles).empty()) join(d, std::move(grown), *with);
+        } catch(const Time_limit_reached&) { // (nothing grows any more)
+          break;
+        }
       }
     }
     out.push_back({std::move(parts), std::move(way)});
