@@ -334,10 +334,6 @@ private:
     return true;
   }
 
-  // may p and q leave together at p's time along the escape path of their union among A alone
-  // (escape_moves_among_atomic(): A's sum with the union's outline), if the sweeps of both
-  // along it miss A and every piece present then and both end beyond one side of the box? If
-  // so, p takes it.
   // (a pair without an escape path is not tried again until p or q changes)
   bool escape_tried(std::size_t p, std::size_t q) const
   {
@@ -356,11 +352,12 @@ private:
   }
 
   // union_way(p, q), looked for with those of the next pairs of p the pass will try (up to
-  // `m_threads` of them, on as many threads) while p stays as it is
+  // `m_threads` of them, on as many threads) while p and they stay as they are
   template <class Late>
   std::optional<std::vector<typename K::Vector_2>> union_way_ahead(std::size_t p, std::size_t q, const Late& late)
   {
-    if(m_ahead_piece != p || m_ahead_version != m_version[p] || !m_ahead.count(q)) {
+    const auto known = m_ahead.find(q);
+    if(m_ahead_piece != p || m_ahead_version != m_version[p] || known == m_ahead.end() || known->second.first != m_version[q]) {
       m_ahead.clear();
       m_ahead_piece = p;
       m_ahead_version = m_version[p];
@@ -371,11 +368,15 @@ private:
       for_each_index(batch.size(), m_threads, (std::chrono::steady_clock::time_point::max)(), "merging", [&](std::size_t i, std::size_t) {
         if(!late()) ways[i] = union_way(p, batch[i]);
       });
-      for(std::size_t i = 0; i < batch.size(); ++i) m_ahead[batch[i]] = std::move(ways[i]);
+      for(std::size_t i = 0; i < batch.size(); ++i) m_ahead[batch[i]] = {m_version[batch[i]], std::move(ways[i])};
     }
-    return m_ahead[q];
+    return m_ahead[q].second;
   }
 
+  // may p and q leave together at p's time along the escape path of their union among A alone
+  // (escape_moves_among_atomic(): A's sum with the union's outline), if the sweeps of both
+  // along it miss A and every piece present then and both end beyond one side of the box? If
+  // so, p takes it.
   template <class Late>
   bool escape_together(std::size_t p, std::size_t q, const Late& late)
   {
@@ -634,7 +635,8 @@ private:
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t>> m_escape_tried; // pairs without an escape path, at their versions
   bool m_escape;                             // escape_together() asked
   std::size_t m_threads;                     // union_way_ahead()'s batch
-  std::map<std::size_t, std::optional<std::vector<typename K::Vector_2>>> m_ahead; // union_way(m_ahead_piece, q) at its version, per q
+  // per q: its version and union_way(m_ahead_piece, q), m_ahead_piece at m_ahead_version
+  std::map<std::size_t, std::pair<std::size_t, std::optional<std::vector<typename K::Vector_2>>>> m_ahead;
   std::size_t m_ahead_piece = static_cast<std::size_t>(-1), m_ahead_version = 0;
   std::vector<CGAL::Polygon_2<K>> m_atomic_parts; // A in convex parts (once escape_together() asks)
   std::optional<CGAL::Polygon_2<K>> m_outline; // the escape outline, counter-clockwise
