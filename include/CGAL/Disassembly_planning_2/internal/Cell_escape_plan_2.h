@@ -72,9 +72,10 @@ std::pair<std::vector<typename K::Point_2>, std::vector<typename K::Point_2>> ha
 // then (those staying, those after it in the order not taken): the piece's own way, if the
 // ring's sweep along it is free, or the union's way among A (escape_moves_among_atomic()) if
 // that misses the rings present; where no ring joins so, the union's way among A and the rings
-// present (escape_moves_among_atomic_and()) for a ring whose union's way among A met some. The rings between keep their ways: they leave later than
-// before and meet fewer rings. Per piece, its parts and its way, in order. Nothing more grows
-// once `limit` has passed (the pieces made stand).
+// present (escape_moves_among_atomic_and()) for a ring whose union's way among A met some. The
+// rings between keep their ways: they leave later than before and meet fewer rings. Per piece,
+// its parts and its way, in order. Nothing more grows once `limit` has passed (the pieces made
+// stand).
 template <class K>
 std::vector<std::pair<std::vector<CGAL::Polygon_2<K>>, std::vector<typename K::Vector_2>>>
 grown_pieces(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_2<K>>& atomic_parts, const std::vector<CGAL::Polygon_2<K>>& rings,
