@@ -200,7 +200,7 @@ public:
       for(bool grew = true; grew;) {
         grew = false;
         for(std::size_t q = p + 1; q < n && !m_gone[p]; ++q) {
-          if(m_gone[q] || !CGAL::do_overlap(m_piece_box[p], m_piece_box[q]) || !touch(p, q)) continue;
+          if(!touching(p, q)) continue;
           if(escapes) {
             if(escape_tried(p, q)) continue;
             if(escape_together(p, q, late)) {
@@ -334,6 +334,12 @@ private:
     return true;
   }
 
+  // is q still there and touching p (boxes first)?
+  bool touching(std::size_t p, std::size_t q) const
+  {
+    return !m_gone[q] && CGAL::do_overlap(m_piece_box[p], m_piece_box[q]) && touch(p, q);
+  }
+
   // (a pair without an escape path is not tried again until p or q changes)
   bool escape_tried(std::size_t p, std::size_t q) const
   {
@@ -363,7 +369,7 @@ private:
       m_ahead_version = m_version[p];
       std::vector<std::size_t> batch{q};
       for(std::size_t r = q + 1; r < n && batch.size() < m_threads; ++r)
-        if(!m_gone[r] && CGAL::do_overlap(m_piece_box[p], m_piece_box[r]) && touch(p, r) && !escape_tried(p, r)) batch.push_back(r);
+        if(touching(p, r) && !escape_tried(p, r)) batch.push_back(r);
       std::vector<std::optional<std::vector<typename K::Vector_2>>> ways(batch.size());
       for_each_index(batch.size(), m_threads, (std::chrono::steady_clock::time_point::max)(), "merging", [&](std::size_t i, std::size_t) {
         if(!late()) ways[i] = union_way(p, batch[i]);

@@ -365,6 +365,7 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       if(small_from != unknown) out.path_small_from = small_from;
     }
     std::mutex grid_plans_lock; // (`finish` runs on two threads at once, see below)
+    const std::size_t first_path_state = peeled->states.size(); // states from here on: after a path piece
     // `plan` with the stages up to the grid plan made, for what the path stage left in `sts`
     // (false: the grid is too fine even without peels; `plan` then incomplete, `why` says so)
     auto finish = [&](Upper_bound_2<K>& plan, std::vector<Stage_state<K>>& sts, std::size_t escapes, std::string& why) -> bool {
@@ -389,7 +390,6 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       Upper_bound_options<K> limited = options;
       limited.max_components = budget;
       const Upper_bound_2<K> all_stages = plan;
-      const std::size_t first_path_state = peeled->states.size(); // states from here on: after a path piece
       std::optional<Upper_bound_2<K>> kept;
       const std::size_t escape_state = escapes != unknown && escapes > 0 ? first_path_state + escapes - 1 : unknown;
       std::size_t kept_state = 0, undo = 1, origin = sts.size() - 1;
@@ -466,7 +466,6 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
     // on made again without the later path pieces (cell escapes instead), on a second thread
     // beside the plan with them; the plan with fewer pieces is kept (where neither has twice the
     // other's: after merging both, which are then final; on a tie the one with the path pieces)
-    const std::size_t first_path_state = peeled->states.size();
     const bool alternative = small_from != unknown && first_path_state + small_from < states.size();
     const bool two_threads = thread_count(options.threads) > 1;
     std::vector<Stage_state<K>> fewer;
