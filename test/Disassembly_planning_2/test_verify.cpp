@@ -1112,6 +1112,10 @@ TEST_CASE("grouped cells: the cells' classification equals the one by Boolean op
     const FT w = (box.xmax() - box.xmin()) / FT(7 + k % 5) + FT(1) / FT(1000 + k); // cells beyond the box too
     const auto g = DP::cell_grid_2(pair->atomic(), {pair->divisible()}, box, w, 10000);
     REQUIRE(g.n * g.n == static_cast<long>(g.size()));
+    // the rows on two threads: the same classification
+    const auto g2 = DP::cell_grid_2(pair->atomic(), {pair->divisible()}, box, w, 10000, 2);
+    CHECK(g2.kind == g.kind);
+    CHECK(g2.a_free == g.a_free);
     REQUIRE(FT(static_cast<double>(g.n)) * w >= box.xmax() - box.xmin());
     CGAL::Polygon_set_2<K> a_set(pair->atomic()), b_set(pair->divisible());
     for(long j = 0; j < g.n; ++j)
@@ -1134,6 +1138,46 @@ TEST_CASE("grouped cells: the cells' classification equals the one by Boolean op
       }
   }
   CHECK(tested >= 8);
+}
+
+TEST_CASE("grouped cells: the same rounds on one thread and on two", "[upper][grid]")
+{
+  std::mt19937 rng(23);
+  int tested = 0;
+  std::size_t into_cleared = 0; // rounds moving into cleared cells (the batched candidates)
+  for(int k = 0; k < 10; ++k) {
+    const std::string wkt = k % 2 ? divsep_test::random_star(rng, 6 + k) : divsep_test::random_histogram(rng, 3 + k % 4);
+    INFO(wkt);
+    const auto pair = divsep_test::random_pair<K>(wkt);
+    if(!pair) continue;
+    ++tested;
+    DP::Plan_2<K> one = empty_plan(*pair), two = empty_plan(*pair);
+    const std::vector<std::vector<CGAL::Polygon_2<K>>>* no_parts = nullptr;
+    const FT w = (one.box.xmax() - one.box.xmin()) / FT(24 + k);
+    for(DP::Grid_grouping_rule rule : {DP::Grid_grouping_rule::paper, DP::Grid_grouping_rule::most_per_piece}) {
+      one.pieces.clear(), one.moves.clear(), two.pieces.clear(), two.moves.clear();
+      const auto a = DP::grid_grouping_2(pair->atomic(), {pair->divisible()}, w, rule, one, {}, 100000, no_parts, static_cast<std::size_t>(-1),
+                                         (std::chrono::steady_clock::time_point::max)(), 1);
+      const auto b = DP::grid_grouping_2(pair->atomic(), {pair->divisible()}, w, rule, two, {}, 100000, no_parts, static_cast<std::size_t>(-1),
+                                         (std::chrono::steady_clock::time_point::max)(), 2);
+      CHECK(a.moved_cells == b.moved_cells);
+      REQUIRE(a.rounds.size() == b.rounds.size());
+      for(std::size_t r = 0; r < a.rounds.size(); ++r) {
+        CHECK(a.rounds[r].direction == b.rounds[r].direction);
+        CHECK(a.rounds[r].steps == b.rounds[r].steps);
+        CHECK(a.rounds[r].groups == b.rounds[r].groups);
+        CHECK(a.rounds[r].cells == b.rounds[r].cells);
+        into_cleared += a.rounds[r].steps > 0 ? 1 : 0;
+      }
+      REQUIRE(one.pieces.size() == two.pieces.size());
+      for(std::size_t i = 0; i < one.pieces.size(); ++i) CHECK(one.pieces[i].parts == two.pieces[i].parts);
+      REQUIRE(one.moves.size() == two.moves.size());
+      for(std::size_t i = 0; i < one.moves.size(); ++i)
+        CHECK((one.moves[i].piece == two.moves[i].piece && one.moves[i].translation == two.moves[i].translation));
+    }
+  }
+  CHECK(tested >= 7);
+  CHECK(into_cleared > 0);
 }
 
 TEST_CASE("grouped cells: the rounds on an aligned grid, computed by hand", "[upper][grid]")
@@ -2316,8 +2360,9 @@ TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shap
     CHECK(none_made.path_regions == 0);
     CHECK(none_made.pieces() == paths.tried[1].second);
     CHECK(!paths.path_stopped); // the bundled shapes' path stages end long before 10 s
-    // on one thread and on two: the same plan (the stages end long before --path-seconds)
-    for(DP::Grouping g : {DP::Grouping::paths, DP::Grouping::best}) {
+    // on one thread and on two: the same plan (the stages end long before --path-seconds; the
+    // grid's components, the grouped cells' grids and rounds on two threads too)
+    for(DP::Grouping g : {DP::Grouping::none, DP::Grouping::paper, DP::Grouping::paths, DP::Grouping::best}) {
       DP::Upper_bound_options<K> one, two;
       one.grouping = two.grouping = g;
       one.threads = 1;

@@ -6,6 +6,7 @@
 
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Threads_2.h>
 
 #include <CGAL/Bbox_2.h>
 #include <CGAL/Cartesian_converter.h>
@@ -14,6 +15,7 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -227,7 +229,7 @@ void classify_untouched(Cell_grid_2<K>& g, const CGAL::Polygon_2<K>& a, const st
 // The cell grid in the kernel of the input (exact constructions needed).
 template <class K>
 Cell_grid_2<K> cell_grid_exact(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
-                               const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells)
+                               const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells, std::size_t threads)
 {
   typedef typename K::FT FT;
   Cell_grid_2<K> g;
@@ -254,11 +256,14 @@ Cell_grid_2<K> cell_grid_exact(const CGAL::Polygon_2<K>& a, const std::vector<CG
     for(auto h = m.holes_begin(); h != m.holes_end(); ++h) add_ring(*h, -1, 1);
   }
   const std::vector<unsigned char> touched = touched_cells(g, f);
+  std::vector<long> rows; // with touched cells (each row's cells classified on one thread)
   for(long j = 0; j < n; ++j) {
     bool any = false;
     for(long i = 0; i < n && !any; ++i) any = touched[g.index(i, j)] != 0;
-    if(any) classify_row(g, f, touched, j);
+    if(any) rows.push_back(j);
   }
+  for_each_index(rows.size(), threads, (std::chrono::steady_clock::time_point::max)(), "cell grid",
+                 [&](std::size_t k, std::size_t) { classify_row(g, f, touched, rows[k]); });
   classify_untouched(g, a, material, f, touched);
   return g;
 }
@@ -319,15 +324,16 @@ connected set; the others by their exact areas of intersection (Sutherland-Hodgm
 each ring to the cell's row, then to the cell: the signed area of the clipped ring is the area
 of the intersection, even for non-convex rings).
 \throws std::invalid_argument if `w` is not positive.
+The rows of cells met by edges are classified on `threads` threads (0: the hardware's).
 \throws std::length_error if there would be more than `max_cells` cells (`cell_grid_fits()`).
 */
 template <class K>
 Cell_grid_2<K> cell_grid_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
-                           const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells)
+                           const CGAL::Iso_rectangle_2<K>& box, const typename K::FT& w, std::size_t max_cells, std::size_t threads = 1)
 {
   typedef internal::Exact_kernel EK;
   if constexpr(std::is_same<K, EK>::value) {
-    return internal::cell_grid_exact(a, material, box, w, max_cells);
+    return internal::cell_grid_exact(a, material, box, w, max_cells, threads);
   } else {
     // in eager exact rationals: many of the comparisons are equalities (grid lines through
     // vertices, whole cells), which a lazy kernel can only decide exactly, one at a time
@@ -335,7 +341,7 @@ Cell_grid_2<K> cell_grid_2(const CGAL::Polygon_2<K>& a, const std::vector<CGAL::
     std::vector<CGAL::Polygon_with_holes_2<EK>> m;
     for(const auto& p : material) m.push_back(internal::converted(p));
     if(!(w > 0)) throw std::invalid_argument("cell_grid_2: the width must be positive");
-    const auto e = internal::cell_grid_exact<EK>(internal::converted(a), m, CGAL::Iso_rectangle_2<EK>(c(box.min()), c(box.max())), c(w), max_cells);
+    const auto e = internal::cell_grid_exact<EK>(internal::converted(a), m, CGAL::Iso_rectangle_2<EK>(c(box.min()), c(box.max())), c(w), max_cells, threads);
     Cell_grid_2<K> g;
     g.x0 = box.xmin();
     g.y0 = box.ymin();

@@ -8,6 +8,7 @@
 #include <CGAL/Disassembly_planning_2/Peeling_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
+#include <CGAL/Disassembly_planning_2/internal/Threads_2.h>
 
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Polygon_2.h>
@@ -87,10 +88,10 @@ public:
   typedef std::vector<std::pair<std::vector<PWH>, Vector>> Cleared;
 
   Grid_grouper(const CGAL::Polygon_2<K>& a, const std::vector<PWH>& material, const FT& w, Plan_2<K>& plan, const Cleared& cleared,
-               std::size_t max_cells, const std::vector<std::vector<Polygon>>* parts_by_cell)
-    : m_plan(plan)
+               std::size_t max_cells, const std::vector<std::vector<Polygon>>* parts_by_cell, std::size_t threads = 1)
+    : m_plan(plan), m_threads(threads)
   {
-    m_out.grid = cell_grid_2(a, material, plan.box, w, max_cells);
+    m_out.grid = cell_grid_2(a, material, plan.box, w, max_cells, threads);
     n = g().n;
     cells = g().size();
     present.assign(cells, 0);
@@ -177,8 +178,11 @@ private:
     Boxed<EK> a_triangles;
     const CGAL::Polygon_2<EK> ea = converted(a);
     for(auto& tri : odd_depth_triangles<EK>({Convex<EK>(ea.vertices_begin(), ea.vertices_end())})) a_triangles.add(std::move(tri));
-    for(std::size_t c = 0; c < cells; ++c) {
-      if(g().a_free[c] || g().kind[c] == G::empty) continue;
+    std::vector<std::size_t> with_a; // (each cell's reach on one thread)
+    for(std::size_t c = 0; c < cells; ++c)
+      if(!g().a_free[c] && g().kind[c] != G::empty) with_a.push_back(c);
+    for_each_index(with_a.size(), m_threads, (std::chrono::steady_clock::time_point::max)(), "grid grouping", [&](std::size_t x, std::size_t) {
+      const std::size_t c = with_a[x];
       std::vector<Convex<EK>> ps;
       for(const auto& p : parts[c]) {
         const auto q = converted(p);
@@ -205,7 +209,7 @@ private:
         }
         reach[c][d] = lo;
       }
-    }
+    });
   }
 
   // one index per distinct sequence of moves (a group may land on the cells of several pieces
@@ -224,7 +228,7 @@ private:
     owner.assign(cells, none);
     for(const auto& c : cleared) {
       if(c.first.empty()) continue;
-      const Cell_grid_2<K> left_by = cell_grid_2(a, c.first, m_plan.box, w, max_cells);
+      const Cell_grid_2<K> left_by = cell_grid_2(a, c.first, m_plan.box, w, max_cells, m_threads);
       const std::size_t id = control_id({c.second});
       for(std::size_t x = 0; x < cells; ++x)
         if(left_by.kind[x] == G::whole && !present[x]) owner[x] = id;
@@ -457,22 +461,33 @@ private:
   }
 
   // the motion of the next round (no cells: none is left)
+  // (the candidates are evaluated on the threads, a batch at a time, and compared in order: the
+  // motion taken is the same on any number of threads)
   Candidate best_motion(Grid_grouping_rule rule, std::size_t max_candidates) const
   {
+    const auto never = (std::chrono::steady_clock::time_point::max)();
     Candidate best;
-    for(int d = 0; d < 4; ++d) {
-      Candidate c = evaluate_out(d);
+    std::vector<Candidate> out(4);
+    for_each_index(4, m_threads, never, "grid grouping", [&](std::size_t d, std::size_t) { out[d] = evaluate_out(static_cast<int>(d)); });
+    for(Candidate& c : out)
       if(better(c, best, rule == Grid_grouping_rule::paper)) best = std::move(c);
-    }
     if(best.cells.empty() || rule == Grid_grouping_rule::most_per_piece) {
       const auto counts = landing_counts();
       const std::vector<std::size_t> landings = landing_cells();
-      for(std::size_t e = 0; e < counts.size() && e < max_candidates; ++e) {
-        const auto& c = counts[e];
-        // a motion moving at most c.first cells cannot have more cells per group than the best
-        if(!best.cells.empty() && static_cast<double>(c.first) * static_cast<double>(best.groups.size()) <= static_cast<double>(best.cells.size())) break;
-        Candidate x = evaluate_landing(c.second.first, c.second.second, landings);
-        if(better(x, best, false)) best = std::move(x);
+      const std::size_t batch = thread_count(m_threads), last = (std::min)(counts.size(), max_candidates);
+      // a motion moving at most c.first cells cannot have more cells per group than the best
+      auto hopeless = [&](std::size_t e) {
+        return !best.cells.empty() && static_cast<double>(counts[e].first) * static_cast<double>(best.groups.size()) <= static_cast<double>(best.cells.size());
+      };
+      for(std::size_t e0 = 0; e0 < last && !hopeless(e0); e0 += batch) {
+        std::vector<Candidate> xs((std::min)(batch, last - e0));
+        for_each_index(xs.size(), m_threads, never, "grid grouping", [&](std::size_t i, std::size_t) {
+          xs[i] = evaluate_landing(counts[e0 + i].second.first, counts[e0 + i].second.second, landings);
+        });
+        for(std::size_t i = 0; i < xs.size(); ++i) {
+          if(hopeless(e0 + i)) break; // (the counts fall: the rest too)
+          if(better(xs[i], best, false)) best = std::move(xs[i]);
+        }
       }
     }
     return best;
@@ -524,6 +539,7 @@ private:
   }
 
   Plan_2<K>& m_plan;
+  std::size_t m_threads;
   Grid_grouping_2<K> m_out;
   long n = 0;
   std::size_t cells = 0;
@@ -560,6 +576,8 @@ material (as the components of the grid plan on the same grid are); else they ar
 Of the motions into cleared cells, at most `max_candidates` per round are evaluated, those that
 could move the most cells (an upper bound counted first) first. No round starts after
 `deadline` (`Grid_grouping_2::stopped`; the moves made until then are valid as they stand).
+On `threads` threads (0: the hardware's) the grids are classified and the candidate motions of
+a round evaluated, a batch at a time; the rounds are the same on any number of threads.
 \throws std::length_error if the grid would have more than `max_cells` cells.
 */
 template <class K>
@@ -569,9 +587,10 @@ Grid_grouping_2<K> grid_grouping_2(const CGAL::Polygon_2<K>& a, const std::vecto
                                    std::size_t max_cells = 4000000,
                                    const std::vector<std::vector<CGAL::Polygon_2<K>>>* parts_by_cell = nullptr,
                                    std::size_t max_candidates = static_cast<std::size_t>(-1),
-                                   std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)())
+                                   std::chrono::steady_clock::time_point deadline = (std::chrono::steady_clock::time_point::max)(),
+                                   std::size_t threads = 1)
 {
-  return internal::Grid_grouper<K>(a, material, w, plan, cleared, max_cells, parts_by_cell).run(rule, max_candidates, deadline);
+  return internal::Grid_grouper<K>(a, material, w, plan, cleared, max_cells, parts_by_cell, threads).run(rule, max_candidates, deadline);
 }
 
 } // namespace Disassembly_planning_2

@@ -7,6 +7,7 @@
 #include <CGAL/Disassembly_planning_2/Convex_decomposition_2.h>
 #include <CGAL/Disassembly_planning_2/Grid_grouping_2.h>
 #include <CGAL/Disassembly_planning_2/Plan_2.h>
+#include <CGAL/Disassembly_planning_2/Time_limit_reached.h>
 #include <CGAL/Disassembly_planning_2/Transit_square_2.h>
 
 #include <algorithm>
@@ -19,28 +20,6 @@
 
 namespace CGAL {
 namespace Disassembly_planning_2 {
-
-/*!
-\ingroup PkgDisassemblyPlanning2Ref
-Thrown by `upper_bound_2()` when `Upper_bound_options::deadline` passes before a plan is made
-and verified: nothing is proven. `what()` names the stage it stopped.
-*/
-class Time_limit_reached : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
-
-namespace internal {
-
-// throws Time_limit_reached naming `stage` once `deadline` has passed
-inline void check_deadline(std::chrono::steady_clock::time_point deadline, const char* stage)
-{
-  if(deadline != (std::chrono::steady_clock::time_point::max)() && std::chrono::steady_clock::now() >= deadline)
-    throw Time_limit_reached(std::string("the time limit stopped the ") + stage);
-}
-
-} // namespace internal
 
 /*!
 \ingroup PkgDisassemblyPlanning2Ref
@@ -107,7 +86,8 @@ struct Upper_bound_options
   std::size_t simplify_above = 400;
   /// The tolerance of that simplification, relative to the box side (at most this far from A's boundary).
   double simplify_tolerance = 0.001;
-  /// Threads of the path peeling's candidate evaluations and probes (\ref secDPPathPeeling) and
+  /// Threads of the path peeling's candidate evaluations and probes (\ref secDPPathPeeling), of
+  /// the merging, of the grid plan's components and the grouped cells' grids and rounds, and
   /// of the `best` grouping, which makes the `paper` plan beside the others (0, the default:
   /// `std::thread::hardware_concurrency()`; 1: all on the calling thread). The plan is the same
   /// for every number of threads, except where `path_seconds` or `deadline` end a stage.

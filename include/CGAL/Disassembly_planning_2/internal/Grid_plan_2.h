@@ -240,36 +240,57 @@ private:
   }
 
   // the components of every full polygon: its grid cells clipped to it, cut along S_P; false
-  // if there would be more than `max_components`
+  // if there would be more than `max_components`. Where the polygons' grid boxes hold at most
+  // that many cells together, the polygons are cut on the threads, each on one.
   bool cut_components()
   {
     const auto& polys = m_out.decomposition.cells;
     m_components.assign(polys.size(), {});
-    std::size_t total = 0;
+    struct Span { Ring poly; long i0, i1, j0, j1; };
+    std::vector<Span> spans(polys.size());
+    std::vector<std::size_t> full;
+    double bound = 0; // cells of the grid boxes
     for(std::size_t p = 0; p < polys.size(); ++p) {
       if(!polys[p].full) continue;
-      check_deadline(m_options.deadline, "grid plan (its components)");
+      const Frame& f = m_frames[p];
+      Span& s = spans[p];
+      s.poly = cleaned<K>(Ring(polys[p].polygon.vertices_begin(), polys[p].polygon.vertices_end()));
+      const Exact_box<K> bb(s.poly);
+      s.i0 = floor_to_long((bb.x0 - f.ox) / f.w), s.i1 = -floor_to_long((f.ox - bb.x1) / f.w); // floor, ceil
+      s.j0 = floor_to_long((bb.y0 - f.oy) / f.w), s.j1 = -floor_to_long((f.oy - bb.y1) / f.w);
+      bound += static_cast<double>(s.i1 - s.i0) * static_cast<double>(s.j1 - s.j0);
+      full.push_back(p);
+    }
+    // polygon p's components (its frame's grid lines cached in its own frame)
+    auto cut = [&](std::size_t p) {
+      const Span& s = spans[p];
       Frame& f = m_frames[p];
-      const Ring poly = cleaned<K>(Ring(polys[p].polygon.vertices_begin(), polys[p].polygon.vertices_end()));
       const Square& up = squares()[m_out.parent_square[p]];
       const Ring sp(up.mirror.begin(), up.mirror.end());
-      const Exact_box<K> bb(poly);
-      const long i0 = floor_to_long((bb.x0 - f.ox) / f.w), i1 = -floor_to_long((f.ox - bb.x1) / f.w); // floor, ceil
-      const long j0 = floor_to_long((bb.y0 - f.oy) / f.w), j1 = -floor_to_long((f.oy - bb.y1) / f.w);
-      if(static_cast<double>(i1 - i0) * static_cast<double>(j1 - j0) + static_cast<double>(total) > static_cast<double>(m_options.max_components))
-        return too_fine();
-      for(long i = i0; i < i1; ++i)
-        for(long j = j0; j < j1; ++j) {
+      for(long i = s.i0; i < s.i1; ++i)
+        for(long j = s.j0; j < s.j1; ++j) {
           const Grid_cell_2 c{i, j};
           const Ring g = square_ring(f, c);
           Ring piece = g;
-          if(!all_inside_convex<K>(poly, g)) {
-            for(std::size_t e = 0; e < poly.size() && !piece.empty(); ++e) piece = clip_left<K>(piece, poly[e], poly[(e + 1) % poly.size()]);
+          if(!all_inside_convex<K>(s.poly, g)) {
+            for(std::size_t e = 0; e < s.poly.size() && !piece.empty(); ++e) piece = clip_left<K>(piece, s.poly[e], s.poly[(e + 1) % s.poly.size()]);
             piece = cleaned<K>(std::move(piece));
             if(piece.empty()) continue;
           }
           cut_along(sp, std::move(piece), c, m_components[p]);
         }
+    };
+    if(bound <= static_cast<double>(m_options.max_components)) {
+      for_each_index(full.size(), m_options.threads, m_options.deadline, "grid plan (its components)", [&](std::size_t k, std::size_t) { cut(full[k]); });
+      return true;
+    }
+    std::size_t total = 0;
+    for(std::size_t p : full) {
+      check_deadline(m_options.deadline, "grid plan (its components)");
+      const Span& s = spans[p];
+      if(static_cast<double>(s.i1 - s.i0) * static_cast<double>(s.j1 - s.j0) + static_cast<double>(total) > static_cast<double>(m_options.max_components))
+        return too_fine();
+      cut(p);
       total += m_components[p].size();
     }
     return true;

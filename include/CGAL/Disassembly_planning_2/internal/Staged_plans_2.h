@@ -213,7 +213,8 @@ std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vecto
     }
   }
   const Grid_grouping_2<K> gg = grid_grouping_2(atomic, material, w, rule, out.plan, cleared, options.max_grid_cells,
-                                                parts_by_cell.empty() ? nullptr : &parts_by_cell, options.grid_candidates, options.deadline);
+                                                parts_by_cell.empty() ? nullptr : &parts_by_cell, options.grid_candidates, options.deadline,
+                                                options.threads);
   out.truncated = out.truncated || gg.stopped;
   out.timings.grouping = std::chrono::duration<double>(Clock::now() - t).count();
   out.cell_width = gg.grid.w;

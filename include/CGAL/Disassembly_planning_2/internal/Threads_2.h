@@ -6,7 +6,7 @@
 
 // Calls on several threads (`Upper_bound_options::threads`), over package 1's ordered pipeline.
 
-#include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
+#include <CGAL/Disassembly_planning_2/Time_limit_reached.h>
 #include <CGAL/Separation_lower_bound_2/internal/ordered_pipeline.h>
 
 #include <algorithm>
