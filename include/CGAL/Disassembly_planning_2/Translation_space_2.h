@@ -12,7 +12,6 @@
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Constrained_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
-#include <CGAL/Constrained_triangulation_plus_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Iso_rectangle_2.h>
 #include <CGAL/Polygon_2.h>
@@ -204,7 +203,7 @@ private:
   typedef CGAL::Triangulation_face_base_with_info_2<int, EK> Fbi;
   typedef CGAL::Constrained_triangulation_face_base_2<EK, Fbi> Fb;
   typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
-  typedef CGAL::Constrained_triangulation_plus_2<CGAL::Constrained_triangulation_2<EK, Tds, CGAL::Exact_intersections_tag>> CT;
+  typedef CGAL::Constrained_triangulation_2<EK, Tds, CGAL::Exact_intersections_tag> CT;
   typedef typename CT::Face_handle Face_handle;
   typedef typename CT::Vertex_handle Vertex_handle;
 
