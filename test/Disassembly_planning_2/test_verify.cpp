@@ -1140,47 +1140,6 @@ TEST_CASE("grouped cells: the cells' classification equals the one by Boolean op
   CHECK(tested >= 8);
 }
 
-TEST_CASE("grid plan: the plan of some cells is the plan of all of them restricted to those", "[upper][grid]")
-{
-  typedef typename DP::internal::Grid_planner<K>::Need Need;
-  // (the grouped cells' plan asks first for the cells the polygons' boundaries cross, without
-  // moves, then for the cells grouping left)
-  const Need some = [](std::size_t p, const DP::Grid_cell_2& c, bool) { return (c.i + 2 * c.j + static_cast<long>(p)) % 3 != 0; };
-  for(const char* name : {"cavity", "spiral", "dumbbell", "mammoth"}) {
-    INFO(name);
-    const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_DATA_DIR) + "/" + name + ".wkt");
-    const DP::Upper_bound_options<K> o;
-    for(bool single : {false, true}) {
-      DP::Upper_bound_2<K> all, part, bare;
-      all.plan.box = part.plan.box = bare.plan.box = DP::planning_box_2(pair, o.margin);
-      REQUIRE(DP::internal::grid_plan(pair.atomic(), {pair.divisible()}, o, all, single).empty());
-      REQUIRE(DP::internal::grid_plan(pair.atomic(), {pair.divisible()}, o, part, single, &some, true).empty());
-      REQUIRE(DP::internal::grid_plan(pair.atomic(), {pair.divisible()}, o, bare, single, &some, false).empty());
-      std::vector<std::size_t> kept;
-      for(std::size_t c = 0; c < all.components(); ++c)
-        if(some(all.component_polygon[c], all.component_cell[c], false)) kept.push_back(c);
-      REQUIRE(!kept.empty());
-      REQUIRE(kept.size() < all.components());
-      auto moves_of = [](const DP::Upper_bound_2<K>& u, std::size_t piece) {
-        std::vector<K::Vector_2> m;
-        for(const auto& x : u.plan.moves)
-          if(x.piece == piece) m.push_back(x.translation);
-        return m;
-      };
-      REQUIRE(part.components() == kept.size());
-      REQUIRE(bare.components() == kept.size());
-      CHECK(bare.plan.moves.empty());
-      for(std::size_t k = 0; k < kept.size(); ++k) {
-        CHECK(part.component_polygon[k] == all.component_polygon[kept[k]]);
-        CHECK(part.component_cell[k] == all.component_cell[kept[k]]);
-        CHECK(part.plan.pieces[k].parts == all.plan.pieces[kept[k]].parts);
-        CHECK(bare.plan.pieces[k].parts == all.plan.pieces[kept[k]].parts);
-        CHECK(moves_of(part, k) == moves_of(all, kept[k]));
-      }
-    }
-  }
-}
-
 TEST_CASE("grouped cells: the same rounds on one thread and on two", "[upper][grid]")
 {
   std::mt19937 rng(23);

@@ -572,8 +572,7 @@ while anything moves. The moves are appended to `plan` (one entry per group; par
 its whole cells, the triangles of the material of its other cells); the material left is for
 the grid plan of Algorithm 1. A group's material counts as as many pieces as it has connected
 regions. `parts_by_cell`, if given, holds per cell convex parts whose union is the cell's
-material (as the components of the grid plan on the same grid are), read only for the cells
-the material covers in part; else they are computed.
+material (as the components of the grid plan on the same grid are); else they are computed.
 Of the motions into cleared cells, at most `max_candidates` per round are evaluated, those that
 could move the most cells (an upper bound counted first) first. No round starts after
 `deadline` (`Grid_grouping_2::stopped`; the moves made until then are valid as they stand).

@@ -11,7 +11,6 @@
 #include <CGAL/Disassembly_planning_2/Upper_bound_result_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Exact_clipping_2.h>
 #include <CGAL/Disassembly_planning_2/internal/Planning_geometry_2.h>
-#include <CGAL/Disassembly_planning_2/internal/Threads_2.h>
 #include <CGAL/Separation_lower_bound_2/Invalid_input.h>
 
 #include <CGAL/Iso_rectangle_2.h>
@@ -24,7 +23,6 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
-#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -49,18 +47,9 @@ public:
   typedef std::vector<Point> Ring;
   typedef Transit_square_2<K> Square;
 
-  // which grid cells of a polygon its caller needs: need(p, cell, inside) (inside: the cell
-  // lies in polygon p); the others may be left out (they are where the polygons' grid boxes hold
-  // at most `max_components` cells together: see cut_components())
-  typedef std::function<bool(std::size_t, const Grid_cell_2&, bool)> Need;
-
-  // With `moves` false, the components become pieces without moves, in the plan's order (the
-  // plan is not complete).
   Grid_planner(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
-               const Upper_bound_options<K>& options, Upper_bound_2<K>& out, bool single_grid, const Need* need = nullptr,
-               bool moves = true)
-    : m_atomic(atomic), m_bs(bs), m_options(options), m_out(out), m_single_grid(single_grid), m_box(out.plan.box), m_need(need),
-      m_moves(moves)
+               const Upper_bound_options<K>& options, Upper_bound_2<K>& out, bool single_grid)
+    : m_atomic(atomic), m_bs(bs), m_options(options), m_out(out), m_single_grid(single_grid), m_box(out.plan.box)
   {}
 
   // (throws Time_limit_reached once the options' deadline has passed, between stages and polygons)
@@ -252,8 +241,7 @@ private:
 
   // the components of every full polygon: its grid cells clipped to it, cut along S_P; false
   // if there would be more than `max_components`. Where the polygons' grid boxes hold at most
-  // that many cells together, the polygons are cut on the threads, each on one, and only the
-  // cells `m_need` asks for (all without it).
+  // that many cells together, the polygons are cut on the threads, each on one.
   bool cut_components()
   {
     const auto& polys = m_out.decomposition.cells;
@@ -274,7 +262,7 @@ private:
       full.push_back(p);
     }
     // polygon p's components (its frame's grid lines cached in its own frame)
-    auto cut = [&](std::size_t p, bool all) {
+    auto cut = [&](std::size_t p) {
       const Span& s = spans[p];
       Frame& f = m_frames[p];
       const Square& up = squares()[m_out.parent_square[p]];
@@ -284,9 +272,7 @@ private:
           const Grid_cell_2 c{i, j};
           const Ring g = square_ring(f, c);
           Ring piece = g;
-          const bool inside = all_inside_convex<K>(s.poly, g);
-          if(!all && !(*m_need)(p, c, inside)) continue;
-          if(!inside) {
+          if(!all_inside_convex<K>(s.poly, g)) {
             for(std::size_t e = 0; e < s.poly.size() && !piece.empty(); ++e) piece = clip_left<K>(piece, s.poly[e], s.poly[(e + 1) % s.poly.size()]);
             piece = cleaned<K>(std::move(piece));
             if(piece.empty()) continue;
@@ -295,7 +281,7 @@ private:
         }
     };
     if(bound <= static_cast<double>(m_options.max_components)) {
-      for_each_index(full.size(), m_options.threads, m_options.deadline, "grid plan (its components)", [&](std::size_t k, std::size_t) { cut(full[k], !m_need); });
+      for_each_index(full.size(), m_options.threads, m_options.deadline, "grid plan (its components)", [&](std::size_t k, std::size_t) { cut(full[k]); });
       return true;
     }
     std::size_t total = 0;
@@ -304,7 +290,7 @@ private:
       const Span& s = spans[p];
       if(static_cast<double>(s.i1 - s.i0) * static_cast<double>(s.j1 - s.j0) + static_cast<double>(total) > static_cast<double>(m_options.max_components))
         return too_fine();
-      cut(p, true);
+      cut(p);
       total += m_components[p].size();
     }
     return true;
@@ -353,7 +339,7 @@ private:
     m_out.component_polygon.push_back(p);
     m_out.component_cell.push_back(c.cell);
     auto go = [&](const Vector& v) {
-      if(m_moves && v != CGAL::NULL_VECTOR) m_out.plan.moves.push_back({id, v});
+      if(v != CGAL::NULL_VECTOR) m_out.plan.moves.push_back({id, v});
     };
     for(const Vector& v : first) go(v);
     for(std::size_t k = 0; k < way.stops.size(); ++k) {
@@ -456,8 +442,6 @@ private:
   Upper_bound_2<K>& m_out;
   const bool m_single_grid;
   const CGAL::Iso_rectangle_2<K> m_box;
-  const Need* m_need;
-  const bool m_moves;
   std::vector<Frame> m_frames;
   std::vector<std::vector<Component>> m_components;
   std::string m_problem;

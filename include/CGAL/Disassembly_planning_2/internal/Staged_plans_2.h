@@ -164,10 +164,9 @@ std::optional<std::vector<Stage_state<K>>> peel_plan(const Separation_lower_boun
 // for the options' limits
 template <class K>
 std::string grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& bs,
-                      const Upper_bound_options<K>& options, Upper_bound_2<K>& out, bool single_grid = false,
-                      const typename Grid_planner<K>::Need* need = nullptr, bool moves = true)
+                      const Upper_bound_options<K>& options, Upper_bound_2<K>& out, bool single_grid = false)
 {
-  Grid_planner<K> planner(atomic, bs, options, out, single_grid, need, moves);
+  Grid_planner<K> planner(atomic, bs, options, out, single_grid);
   return planner.run() ? std::string() : planner.problem();
 }
 
@@ -175,9 +174,6 @@ std::string grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::
 // components not inside a moved cell follow as in that plan (less material present can only
 // free their ways), appended to `out` (its peels, if any, already in): the paper's Algorithm 2
 // with its fallback to Algorithm 1. Empty, or why the grid is too fine for the options' limits.
-// (The grid plan is made twice: first the components of the cells its polygons' boundaries
-// cross, the parts of the cells grouping takes apart, without moves; then, after grouping, the
-// plan of the components of the cells it left, the same as in the plan of all of them.)
 template <class K>
 std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vector<CGAL::Polygon_with_holes_2<K>>& material,
                        const std::vector<std::pair<std::vector<CGAL::Polygon_with_holes_2<K>>, typename K::Vector_2>>& cleared,
@@ -185,17 +181,15 @@ std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vecto
 {
   typedef std::chrono::steady_clock Clock;
   typedef typename K::FT FT;
-  typedef typename Grid_planner<K>::Need Need;
   Upper_bound_2<K> alg1;
   alg1.plan.box = out.plan.box;
   Upper_bound_options<K> limited = options; // more components than that: more cells than grouped
   limited.max_components = (std::min)(options.max_components, 2 * options.max_grid_cells);
-  const Need crossed = [](std::size_t, const Grid_cell_2&, bool inside) { return !inside; }; // (a cell inside a full polygon is whole)
-  const std::string problem = grid_plan(atomic, material, limited, alg1, true, &crossed, false);
+  const std::string problem = grid_plan(atomic, material, limited, alg1, true);
   if(!problem.empty()) return problem;
   const auto t = Clock::now();
   // the cells' material in convex parts: the components in them
-  const FT w = alg1.grid.width;
+  const FT& w = alg1.grid.width;
   const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
   const long n = internal::cells_across(box, w);
   std::vector<std::pair<long, long>> offset; // per polygon: its grid's cells in the single grid
@@ -229,24 +223,13 @@ std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vecto
   out.grid_cells = gg.moved_cells.size();
   std::vector<unsigned char> moved(gg.grid.size(), 0);
   for(std::size_t c : gg.moved_cells) moved[c] = 1;
-  // the grid plan of the components left (the same grid: the same polygons, squares and origins)
-  auto in_moved = [&](std::size_t p, const Grid_cell_2& c) {
-    const long i = c.i + offset[p].first, j = c.j + offset[p].second;
-    return i >= 0 && j >= 0 && i < gg.grid.n && j < gg.grid.n && moved[gg.grid.index(i, j)];
-  };
-  const Need left = [&](std::size_t p, const Grid_cell_2& c, bool) { return !in_moved(p, c); };
-  const double first_components = alg1.timings.components, first_plan = alg1.timings.plan;
-  alg1 = Upper_bound_2<K>();
-  alg1.plan.box = out.plan.box;
-  const std::string left_problem = grid_plan(atomic, material, limited, alg1, true, &left, true);
-  if(!left_problem.empty()) return left_problem;
-  if(alg1.polygon_origin.size() != offset.size()) throw std::logic_error("internal error: the grid plan changed its polygons");
   // the components left, with their moves (each piece's moves are consecutive in the plan)
   out.first_component = out.plan.pieces.size();
   std::vector<std::size_t> new_id(alg1.plan.pieces.size(), static_cast<std::size_t>(-1));
   for(std::size_t c = 0; c < alg1.components(); ++c) {
     const std::size_t p = alg1.component_polygon[c];
-    if(in_moved(p, alg1.component_cell[c])) continue;
+    const auto [i, j] = cell_of(c);
+    if(i >= 0 && j >= 0 && i < gg.grid.n && j < gg.grid.n && moved[gg.grid.index(i, j)]) continue;
     new_id[c] = out.plan.pieces.size();
     out.plan.pieces.push_back({new_id[c], alg1.plan.pieces[c].parts});
     out.component_polygon.push_back(p);
@@ -265,8 +248,8 @@ std::string grouped_grid_plan(const CGAL::Polygon_2<K>& atomic, const std::vecto
   out.timings.decomposition = s.decomposition;
   out.timings.transit_squares = s.transit_squares;
   out.timings.grid = s.grid;
-  out.timings.components = first_components + s.components;
-  out.timings.plan = first_plan + s.plan;
+  out.timings.components = s.components;
+  out.timings.plan = s.plan;
   return {};
 }
 
