@@ -322,9 +322,9 @@ Classifies the cells of width `w` over `box` against A and the material (polygon
 inside the box). Cells met by no edge are classified by flood fill and one point location per
 connected set; the others by their exact areas of intersection (Sutherland-Hodgman clipping of
 each ring to the cell's row, then to the cell: the signed area of the clipped ring is the area
-of the intersection, even for non-convex rings).
+of the intersection, even for non-convex rings). The rows of cells met by edges are classified
+on `threads` threads (0: the hardware's).
 \throws std::invalid_argument if `w` is not positive.
-The rows of cells met by edges are classified on `threads` threads (0: the hardware's).
 \throws std::length_error if there would be more than `max_cells` cells (`cell_grid_fits()`).
 */
 template <class K>

@@ -246,7 +246,7 @@ private:
   {
     const auto& polys = m_out.decomposition.cells;
     m_components.assign(polys.size(), {});
-    struct Span { Ring poly; long i0, i1, j0, j1; };
+    struct Span { Ring poly; long i0, i1, j0, j1; double cells; }; // cells: of its grid box
     std::vector<Span> spans(polys.size());
     std::vector<std::size_t> full;
     double bound = 0; // cells of the grid boxes
@@ -258,7 +258,8 @@ private:
       const Exact_box<K> bb(s.poly);
       s.i0 = floor_to_long((bb.x0 - f.ox) / f.w), s.i1 = -floor_to_long((f.ox - bb.x1) / f.w); // floor, ceil
       s.j0 = floor_to_long((bb.y0 - f.oy) / f.w), s.j1 = -floor_to_long((f.oy - bb.y1) / f.w);
-      bound += static_cast<double>(s.i1 - s.i0) * static_cast<double>(s.j1 - s.j0);
+      s.cells = static_cast<double>(s.i1 - s.i0) * static_cast<double>(s.j1 - s.j0);
+      bound += s.cells;
       full.push_back(p);
     }
     // polygon p's components (its frame's grid lines cached in its own frame)
@@ -287,9 +288,7 @@ private:
     std::size_t total = 0;
     for(std::size_t p : full) {
       check_deadline(m_options.deadline, "grid plan (its components)");
-      const Span& s = spans[p];
-      if(static_cast<double>(s.i1 - s.i0) * static_cast<double>(s.j1 - s.j0) + static_cast<double>(total) > static_cast<double>(m_options.max_components))
-        return too_fine();
+      if(spans[p].cells + static_cast<double>(total) > static_cast<double>(m_options.max_components)) return too_fine();
       cut(p);
       total += m_components[p].size();
     }
