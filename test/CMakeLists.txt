@@ -60,7 +60,7 @@ set_tests_properties(example_algebraic_lower_bound_2 PROPERTIES
 # package 2 on the mammoth: a verified plan (the example exits 1 if the verifier rejects it)
 add_test(NAME example_upper_bound_2 COMMAND upper_bound_2)
 set_tests_properties(example_upper_bound_2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "[0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?\ngrouping (none|paper|peel) .[0-9]+ pieces without.\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
+  PASS_REGULAR_EXPRESSION "[0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?\ngrouping (none|paper|peel|paths) .[0-9]+ pieces without.\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
 
 # one piece of the cavity's pocket: its path out in at least two moves, valid (else exit 1)
 add_test(NAME example_escape_path_2 COMMAND escape_path_2)
@@ -221,8 +221,8 @@ divsep_cli_test(upper_bound_peel 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-
 divsep_cli_test(verify_peeled 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/dumbbell.wkt ${OUT}/peel.json)
 set_tests_properties(cli_verify_peeled PROPERTIES DEPENDS cli_upper_bound_peel)
 divsep_cli_test(upper_bound_paths 0 "-DSTDOUT_MATCH=pieces per stage: peeling [0-9]+ .in [0-9]+ peels.* path peeling [0-9]+, cell escapes [0-9]+, grid components [0-9]+.*grouping: paths .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+..upper bound: [0-9]+ pieces, [0-9]+ moves.verified: yes"
-  "-DEXPECT_FILES=${OUT}/paths.json" -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --json ${OUT}/paths.json)
-divsep_cli_test(verify_paths 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/mammoth.wkt ${OUT}/paths.json)
+  "-DEXPECT_FILES=${OUT}/paths.json" -- upper-bound ${DIVSEP_DATA_DIR}/spiral.wkt --grouping paths --json ${OUT}/paths.json)
+divsep_cli_test(verify_paths 0 "-DSTDOUT_MATCH=valid: yes" -- verify ${DIVSEP_DATA_DIR}/spiral.wkt ${OUT}/paths.json)
 set_tests_properties(cli_verify_paths PROPERTIES DEPENDS cli_upper_bound_paths)
 # real outlines where the paths plan is kept (on chile the merged peel plan has fewer pieces):
 # pieces along paths, verified

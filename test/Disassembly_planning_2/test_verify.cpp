@@ -2334,6 +2334,76 @@ TEST_CASE("path peeling: chordal paths through an L-shaped channel, the shadow w
   CHECK(!chordal.from(Point(20, 20)));
 }
 
+TEST_CASE("path peeling: a chamber behind a slot empties in bands beside the piece through the slot", "[upper][paths]")
+{
+  // A: a block with a chamber [2, 22] x [2, 8] and a slot [19, 21] x [8, 24] up from it; B: the
+  // chamber and the slot
+  const CGAL::Polygon_2<K> a = polygon({Point(0, 0), Point(24, 0), Point(24, 24), Point(21, 24), Point(21, 8), Point(22, 8), Point(22, 2),
+                                        Point(2, 2), Point(2, 8), Point(19, 8), Point(19, 24), Point(0, 24)});
+  const CGAL::Polygon_2<K> pocket = polygon({Point(2, 2), Point(22, 2), Point(22, 8), Point(21, 8), Point(21, 24), Point(19, 24), Point(19, 8), Point(2, 8)});
+  const CGAL::Iso_rectangle_2<K> box(Point(-1, -1), Point(25, 25));
+  const FT step = DP::internal::snap_step(box);
+  Plan plan;
+  plan.atomic = a;
+  plan.divisible = CGAL::Polygon_with_holes_2<K>(pocket);
+  plan.box = box;
+  CGAL::Polygon_set_2<K> left(pocket);
+  // the largest region of the path peel of what is left along `moves` leaves along it
+  auto take = [&](const std::vector<Vector>& moves) {
+    const DP::Path_peel_2<K> peel = DP::path_peel_2(left, DP::path_shadow_2(a, moves), moves);
+    REQUIRE(!peel.regions.empty());
+    const CGAL::Polygon_with_holes_2<K> r = peel.regions.front();
+    left.difference(r);
+    plan.pieces.push_back({plan.pieces.size(), DP::convex_parts_2(r)});
+    for(const Vector& m : moves) plan.moves.push_back({plan.pieces.back().id, m});
+    return r;
+  };
+  auto same_rect = [](const CGAL::Polygon_with_holes_2<K>& r, const CGAL::Polygon_2<K>& q) {
+    return same_set(CGAL::Polygon_set_2<K>(r), CGAL::Polygon_set_2<K>(q));
+  };
+  // straight up: the slot and the chamber's strip below it
+  const std::vector<Vector> up{Vector(0, 32)};
+  const auto slot = take(up);
+  CHECK(same_rect(slot, rect(19, 2, 21, 24)));
+  // beside it, bands as wide as it: across to where it was, then up; one to each side
+  const auto beside = DP::internal::band_paths<K>(slot, up, {}, step);
+  REQUIRE(beside == (std::vector<std::vector<Vector>>{{Vector(-2, 0), Vector(0, 32)}, {Vector(2, 0), Vector(0, 32)}}));
+  // the right one: the chamber's last unit; the band beyond it holds nothing
+  const auto right = take(beside[0]);
+  CHECK(same_rect(right, rect(21, 2, 22, 8)));
+  const auto beyond = DP::internal::band_paths<K>(right, beside[0], up, step);
+  REQUIRE(beyond == (std::vector<std::vector<Vector>>{{Vector(-3, 0), Vector(0, 32)}}));
+  CHECK(DP::path_peel_2(left, DP::path_shadow_2(a, beyond[0]), beyond[0]).regions.empty());
+  // to the left, band after band, each moving two further across first, outwards only
+  std::vector<Vector> moves = beside[1];
+  for(int k = 1; k <= 9; ++k) {
+    INFO("band " << k);
+    const auto band = take(moves);
+    CHECK(same_rect(band, rect((std::max)(2, 19 - 2 * k), 2, 21 - 2 * k, 8)));
+    CHECK(moves == (std::vector<Vector>{Vector(2 * k, 0), Vector(0, 32)}));
+    const auto next = DP::internal::band_paths<K>(band, moves, up, step);
+    REQUIRE(next.size() == 1);
+    moves = next[0];
+  }
+  CHECK(left.is_empty());
+  // eleven pieces: 20 / 2 bands of the chamber (one of them the slot's strip), the last two one unit wide
+  CHECK(plan.pieces.size() == 11);
+  const DP::Plan_verdict v = DP::verify_plan_2(plan);
+  INFO(v.problem);
+  CHECK(v.valid);
+  // the path stage on its own (greedy, from the probes' escape paths; here in far more pieces
+  // than the bands above) takes the whole pocket, and its plan verifies
+  DP::Upper_bound_2<K> staged;
+  staged.plan.atomic = a;
+  staged.plan.divisible = plan.divisible;
+  staged.plan.box = box;
+  DP::internal::path_peel_plan<K>(a, {plan.divisible}, 1000, 64, 3, (std::chrono::steady_clock::time_point::max)(), staged);
+  CHECK(staged.path_regions == staged.plan.pieces.size());
+  const DP::Plan_verdict sv = DP::verify_plan_2(staged.plan);
+  INFO(sv.problem);
+  CHECK(sv.valid);
+}
+
 TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shapes, the leaves, odd B, random polygons", "[upper][paths]")
 {
   for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {

@@ -53,7 +53,48 @@ struct Path_candidate
   typename K::FT region_area = 0; // of the region of the path peel the piece was cut from
   std::vector<CGAL::Bbox_2> reach; // per region looked at, per move: the box of its sweep
   std::vector<CGAL::Polygon_2<K>> blockers; // the material in the way of the regions looked at, convex
+  // of a band candidate (band_paths()): the path it is a band of (its first move leads there)
+  std::vector<typename K::Vector_2> base;
+  typename K::FT beside = 0; // of a band candidate: the area of the piece it was made beside
 };
+
+// The band paths beside a piece `region` that left along `moves` (\ref secDPPathPeeling): the
+// material next to it across the first move of `base` (the path `moves` is a band of, see
+// band_paths(); empty: `moves` itself), in a band as wide as the piece there, can go where the
+// piece was and then along `base`. A path per side (for a band, the side away from `base` only:
+// the bands nearer it have gone), its first move the way back to `base` (rounded to multiples of
+// `step`), then the moves of `base`. The path peel along it finds the band exactly: a pocket
+// behind a neck empties in bands parallel to the path through the neck, where the escape paths
+// of its cells fan out from the neck in thin wedges.
+template <class K>
+std::vector<std::vector<typename K::Vector_2>> band_paths(const CGAL::Polygon_with_holes_2<K>& region, const std::vector<typename K::Vector_2>& moves,
+                                                          const std::vector<typename K::Vector_2>& base, const typename K::FT& step)
+{
+  typedef typename K::FT FT;
+  typedef typename K::Vector_2 Vector;
+  const std::vector<Vector>& along = base.empty() ? moves : base;
+  const Vector offset = base.empty() ? CGAL::NULL_VECTOR : -moves.front(); // of `region` from the piece of `along`
+  const Vector n(-along.front().y(), along.front().x());
+  std::optional<FT> lo, hi; // of the region across the first move, in multiples of n . n
+  for(const auto& v : region.outer_boundary().vertices()) {
+    const FT t = (v - CGAL::ORIGIN) * n;
+    if(!lo || t < *lo) lo = t;
+    if(!hi || t > *hi) hi = t;
+  }
+  std::vector<std::vector<Vector>> out;
+  if(!lo) return out;
+  const FT w = (*hi - *lo) / (n * n);
+  for(const FT sense : {FT(-1), FT(1)}) {
+    const Vector side = n * (w * sense);
+    if(offset != CGAL::NULL_VECTOR && side * offset < 0) continue;
+    const Vector at = snapped<K>(CGAL::ORIGIN + offset + side, step) - CGAL::ORIGIN;
+    if(at == CGAL::NULL_VECTOR) continue;
+    std::vector<Vector> path{-at};
+    path.insert(path.end(), along.begin(), along.end());
+    out.push_back(std::move(path));
+  }
+  return out;
+}
 
 // exact polygons in a std::set: lexicographic on their vertices
 template <class K>
@@ -332,7 +373,8 @@ std::vector<CGAL::Polygon_2<K>> blocker_probes(const std::vector<Path_candidate<
 // cells of what is left (`probe_paths()`), more of them (in cells not probed yet) when none
 // moves anything, then, when no cell is left for escape paths, chordal paths of the cells
 // (the number of pieces made before the first round of those in `escape_pieces`, if given),
-// then escape paths for the material in the candidates' way (`Path_candidate::blockers`).
+// then escape paths for the material in the candidates' way (`Path_candidate::blockers`); and
+// after each piece, the band paths beside it (band_paths()).
 // A candidate is evaluated again only where a piece left within its reach.
 // Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
 // `out.path_stopped`; the pieces made so far stay). Hands what is left of `material` to
@@ -356,6 +398,7 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
   const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
   const std::vector<CGAL::Polygon_2<K>> atomic_parts = merged_convex_parts(atomic);
   const Chordal_paths_2<K> chordal(atomic, box);
+  const typename K::FT step = snap_step(box);
   CGAL::Polygon_set_2<K> remaining;
   remaining.join(material.begin(), material.end());
   // (what is left stays in the box of the material: A's shadows are needed there only)
@@ -456,6 +499,21 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
           break;
         }
     cands[best].stale = true;
+    // the bands beside the piece, as candidates (not beside a piece cut within a window: its
+    // shadow lies there only; beside a band only if it has at least half the area of the piece
+    // it was made beside: a chain of ever thinner bands would keep the probes of new cells, and
+    // their larger pieces, waiting)
+    if(!cands[best].window && (cands[best].base.empty() || cands[best].area * 2 >= cands[best].beside)) {
+      const std::vector<typename K::Vector_2> base = cands[best].base.empty() ? cands[best].moves : cands[best].base;
+      for(auto& moves : band_paths(piece_region, cands[best].moves, cands[best].base, step)) {
+        Path_candidate<K> b;
+        b.moves = std::move(moves);
+        b.base = base;
+        b.beside = cands[best].area;
+        b.shadow = windowed_path_shadow(atomic_parts, b.moves, shadow_box);
+        cands.push_back(std::move(b));
+      }
+    }
   }
   } catch(const Time_limit_reached&) {
     if(std::chrono::steady_clock::now() >= deadline) throw;
