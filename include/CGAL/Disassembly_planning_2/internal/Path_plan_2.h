@@ -59,9 +59,9 @@ struct Path_candidate
 };
 
 // The band paths beside a piece `region` that left along `moves` (\ref secDPPathPeeling): the
-// material next to it across the first move of `base` (the path `moves` is a band of, see
-// band_paths(); empty: `moves` itself), in a band as wide as the piece there, can go where the
-// piece was and then along `base`. A path per side (for a band, the side away from `base` only:
+// material next to it across the first move of `base` (when `moves` is itself a band path: the
+// path it is a band of; empty: `moves` itself), in a band as wide as the piece there, can go
+// where the piece was and then along `base`. A path per side (for a band, the side away from `base` only:
 // the bands nearer it have gone), its first move the way back to `base` (rounded to multiples of
 // `step`), then the moves of `base`. The path peel along it finds the band exactly: a pocket
 // behind a neck empties in bands parallel to the path through the neck, where the escape paths
