@@ -60,7 +60,7 @@ set_tests_properties(example_algebraic_lower_bound_2 PROPERTIES
 # package 2 on the mammoth: a verified plan (the example exits 1 if the verifier rejects it)
 add_test(NAME example_upper_bound_2 COMMAND upper_bound_2)
 set_tests_properties(example_upper_bound_2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "[0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?\ngrouping (none|paper|peel|paths) .[0-9]+ pieces without.\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
+  PASS_REGULAR_EXPRESSION "([0-9]+ convex polygons, [0-9]+ transit squares, grid width [0-9]+(/[0-9]+)?|no grid plan: the stages before it took all of B)\ngrouping (none|paper|peel|paths) .[0-9]+ pieces without.\nupper bound [0-9]+ pieces, [0-9]+ moves, valid: yes")
 
 # one piece of the cavity's pocket: its path out in at least two moves, valid (else exit 1)
 add_test(NAME example_escape_path_2 COMMAND escape_path_2)
