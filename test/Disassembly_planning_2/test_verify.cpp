@@ -2366,12 +2366,12 @@ TEST_CASE("path peeling: a chamber behind a slot empties in bands beside the pie
   const auto slot = take(up);
   CHECK(same_rect(slot, rect(19, 2, 21, 24)));
   // beside it, bands as wide as it: across to where it was, then up; one to each side
-  const auto beside = DP::internal::band_paths<K>(slot, up, {}, step);
+  const auto beside = DP::internal::band_paths<K>(slot, up, false, step);
   REQUIRE(beside == (std::vector<std::vector<Vector>>{{Vector(-2, 0), Vector(0, 32)}, {Vector(2, 0), Vector(0, 32)}}));
   // the right one: the chamber's last unit; the band beyond it holds nothing
   const auto right = take(beside[0]);
   CHECK(same_rect(right, rect(21, 2, 22, 8)));
-  const auto beyond = DP::internal::band_paths<K>(right, beside[0], up, step);
+  const auto beyond = DP::internal::band_paths<K>(right, beside[0], true, step);
   REQUIRE(beyond == (std::vector<std::vector<Vector>>{{Vector(-3, 0), Vector(0, 32)}}));
   CHECK(DP::path_peel_2(left, DP::path_shadow_2(a, beyond[0]), beyond[0]).regions.empty());
   // to the left, band after band, each moving two further across first, outwards only
@@ -2381,7 +2381,7 @@ TEST_CASE("path peeling: a chamber behind a slot empties in bands beside the pie
     const auto band = take(moves);
     CHECK(same_rect(band, rect((std::max)(2, 19 - 2 * k), 2, 21 - 2 * k, 8)));
     CHECK(moves == (std::vector<Vector>{Vector(2 * k, 0), Vector(0, 32)}));
-    const auto next = DP::internal::band_paths<K>(band, moves, up, step);
+    const auto next = DP::internal::band_paths<K>(band, moves, true, step);
     REQUIRE(next.size() == 1);
     moves = next[0];
   }

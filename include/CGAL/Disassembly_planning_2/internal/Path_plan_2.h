@@ -53,27 +53,27 @@ struct Path_candidate
   typename K::FT region_area = 0; // of the region of the path peel the piece was cut from
   std::vector<CGAL::Bbox_2> reach; // per region looked at, per move: the box of its sweep
   std::vector<CGAL::Polygon_2<K>> blockers; // the material in the way of the regions looked at, convex
-  // of a band candidate (band_paths()): the path it is a band of (its first move leads there)
-  std::vector<typename K::Vector_2> base;
+  // a band candidate (band_paths()): its moves after the first are the path it is a band of
+  bool band = false;
   typename K::FT beside = 0; // of a band candidate: the area of the piece it was made beside
 };
 
-// The band paths beside a piece `region` that left along `moves` (\ref secDPPathPeeling): the
-// material next to it across the first move of `base` (when `moves` is itself a band path: the
-// path it is a band of; empty: `moves` itself), in a band as wide as the piece there, can go
-// where the piece was and then along `base`. A path per side (for a band, the side away from `base` only:
-// the bands nearer it have gone), its first move the way back to `base` (rounded to multiples of
-// `step`), then the moves of `base`. The path peel along it finds the band exactly: a pocket
-// behind a neck empties in bands parallel to the path through the neck, where the escape paths
-// of its cells fan out from the neck in thin wedges.
+// The band paths beside a piece `region` that left along `moves` (\ref secDPPathPeeling), with
+// `base` the path `moves` is a band of (when `band`: the moves after the first; else `moves`
+// itself): the material next to the piece across the first move of `base`, in a band as wide as
+// the piece there, can go where the piece was and then along `base`. A path per side (for a
+// band, the side away from `base` only: the bands nearer it have gone), its first move the way
+// back to `base` (rounded to multiples of `step`), then the moves of `base`. The path peel along
+// it finds the band exactly: a pocket behind a neck empties in bands parallel to the path
+// through the neck, where the escape paths of its cells fan out from the neck in thin wedges.
 template <class K>
 std::vector<std::vector<typename K::Vector_2>> band_paths(const CGAL::Polygon_with_holes_2<K>& region, const std::vector<typename K::Vector_2>& moves,
-                                                          const std::vector<typename K::Vector_2>& base, const typename K::FT& step)
+                                                          bool band, const typename K::FT& step)
 {
   typedef typename K::FT FT;
   typedef typename K::Vector_2 Vector;
-  const std::vector<Vector>& along = base.empty() ? moves : base;
-  const Vector offset = base.empty() ? CGAL::NULL_VECTOR : -moves.front(); // of `region` from the piece of `along`
+  const std::vector<Vector> along(band ? std::next(moves.begin()) : moves.begin(), moves.end()); // `base`
+  const Vector offset = band ? -moves.front() : CGAL::NULL_VECTOR; // of `region` from the piece of `along`
   const Vector n(-along.front().y(), along.front().x());
   std::optional<FT> lo, hi; // of the region across the first move, in multiples of n . n
   for(const auto& v : region.outer_boundary().vertices()) {
@@ -503,12 +503,11 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
     // shadow lies there only; beside a band only if it has at least half the area of the piece
     // it was made beside: a chain of ever thinner bands would keep the probes of new cells, and
     // their larger pieces, waiting)
-    if(!cands[best].window && (cands[best].base.empty() || cands[best].area * 2 >= cands[best].beside)) {
-      const std::vector<typename K::Vector_2> base = cands[best].base.empty() ? cands[best].moves : cands[best].base;
-      for(auto& moves : band_paths(piece_region, cands[best].moves, cands[best].base, step)) {
+    if(!cands[best].window && (!cands[best].band || cands[best].area * 2 >= cands[best].beside)) {
+      for(auto& moves : band_paths(piece_region, cands[best].moves, cands[best].band, step)) {
         Path_candidate<K> b;
         b.moves = std::move(moves);
-        b.base = base;
+        b.band = true;
         b.beside = cands[best].area;
         b.shadow = windowed_path_shadow(atomic_parts, b.moves, shadow_box);
         cands.push_back(std::move(b));
