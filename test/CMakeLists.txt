@@ -234,6 +234,10 @@ endforeach()
 # without paths)
 divsep_cli_test(upper_bound_cells_snail 0 "-DSTDOUT_MATCH=cell escapes [1-9][0-9]*, .*grouping: paths .*upper bound: [0-9][0-9]?[0-9]? pieces.*verified: yes"
   -- upper-bound ${DIVSEP_DATA_DIR}/real/snail.wkt --grouping paths)
+# a chamber behind a slot (test/data/shapes/chamber_slot.wkt): with bands beside the peels, the
+# slot's strip goes up, then the chamber in bands 2 wide beside it: 1 + 9 + 1 pieces
+divsep_cli_test(upper_bound_bands_beside_peels 0 "-DSTDOUT_MATCH=grouping: [a-z]+ .pieces: none [0-9]+ peel [0-9]+ paths 11.\nupper bound: 11 pieces.*verified: yes"
+  -- upper-bound ${DIVSEP_TEST_DATA}/shapes/chamber_slot.wkt --grouping paths --bands-beside-peels)
 divsep_cli_test(upper_bound_path_seconds_zero 0 "-DSTDOUT_MATCH=grouping: peel .pieces: none [0-9]+ peel [0-9]+ paths [0-9]+.; path peeling ended at --path-seconds"
   -- upper-bound ${DIVSEP_DATA_DIR}/mammoth.wkt --grouping paths --path-seconds 0)
 divsep_cli_test(upper_bound_simplified 0 "-DSTDOUT_MATCH=simplified A: 64 -> [0-9]+ vertices .*upper bound: [0-9]+ pieces.*verified: yes"

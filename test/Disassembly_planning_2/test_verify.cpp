@@ -2404,6 +2404,65 @@ TEST_CASE("path peeling: a chamber behind a slot empties in bands beside the pie
   CHECK(sv.valid);
 }
 
+TEST_CASE("path peeling with bands beside the peels: the chamber behind a slot leaves in bands", "[upper][paths]")
+{
+  // the chamber and slot of the test above, from test/data/shapes/chamber_slot.wkt
+  const auto pair = SLB::read_interlocked_pair_wkt_file<K>(std::string(DIVSEP_TEST_DATA) + "/shapes/chamber_slot.wkt");
+  const CGAL::Polygon_2<K>& a = pair.atomic();
+  DP::Upper_bound_2<K> out;
+  out.plan.atomic = a;
+  out.plan.divisible = pair.divisible();
+  out.plan.box = CGAL::Iso_rectangle_2<K>(Point(-1, -1), Point(25, 25));
+  // the slot's strip has left straight up (a peel of B): what is left, and the peel's region
+  const std::vector<Vector> up{Vector(0, 32)};
+  const CGAL::Polygon_with_holes_2<K> slot(rect(19, 2, 21, 24));
+  out.plan.pieces.push_back({0, DP::convex_parts_2(slot)});
+  out.plan.moves.push_back({0, up.front()});
+  CGAL::Polygon_set_2<K> rest(pair.divisible());
+  rest.difference(slot);
+  std::vector<CGAL::Polygon_with_holes_2<K>> left;
+  rest.polygons_with_holes(std::back_inserter(left));
+  REQUIRE(left.size() == 2);
+  // by hand: the chamber's [2, 19] x [2, 8] in bands 2 wide (the last 1 wide), each across to
+  // the slot's strip and up; its [21, 22] x [2, 8] across the other way and up
+  DP::internal::path_peel_plan<K>(a, left, 1000, 64, 3, (std::chrono::steady_clock::time_point::max)(), out, (std::chrono::steady_clock::time_point::max)(), {},
+                                  nullptr, 1, nullptr, {{slot, up.front()}});
+  CHECK(out.path_regions == 10);
+  REQUIRE(out.plan.pieces.size() == 11);
+  std::vector<std::vector<Vector>> moves(out.plan.pieces.size());
+  for(const auto& m : out.plan.moves) moves[m.piece].push_back(m.translation);
+  FT area = 0;
+  for(std::size_t p = 1; p < out.plan.pieces.size(); ++p) {
+    INFO("piece " << p);
+    REQUIRE(moves[p].size() == 2);
+    CHECK(moves[p][0].y() == 0); // across
+    CHECK(moves[p][0].x() != 0);
+    CHECK(moves[p][1] == up.front()); // then the slot's way
+    CGAL::Polygon_set_2<K> piece;
+    for(const auto& part : out.plan.pieces[p].parts) {
+      CGAL::Polygon_2<K> c = part;
+      if(c.orientation() == CGAL::CLOCKWISE) c.reverse_orientation();
+      piece.join(c);
+      area += CGAL::abs(part.area());
+    }
+    CHECK(piece.number_of_polygons_with_holes() == 1);
+  }
+  CHECK(area == 6 * 18); // all of the chamber beside the strip
+  const DP::Plan_verdict v = DP::verify_plan_2(out.plan);
+  INFO(v.problem);
+  CHECK(v.valid);
+  // from upper_bound_2(): the paths plan in as many pieces (the peel plan's grouped cells make
+  // as many; the peel plan is kept on a tie), verified
+  DP::Upper_bound_options<K> o;
+  o.grouping = DP::Grouping::paths;
+  o.bands_beside_peels = true;
+  const auto r = DP::upper_bound_2(pair, o);
+  CHECK(r.verification.valid);
+  REQUIRE(r.tried.size() == 3);
+  CHECK(r.tried[2] == std::make_pair(DP::Grouping::paths, std::size_t(11)));
+  CHECK(r.pieces() == 11);
+}
+
 TEST_CASE("path peeling: verified plans with Grouping::paths on the bundled shapes, the leaves, odd B, random polygons", "[upper][paths]")
 {
   for(const char* name : {"cavity", "spiral", "dumbbell", "four_notch", "mammoth"}) {

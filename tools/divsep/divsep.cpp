@@ -578,6 +578,7 @@ int command_upper_bound(const std::vector<std::string>& args)
     ("animate", po::value<std::string>(), "write an SVG animation (SMIL) of the plan, for a web browser")
     ("grouping", po::value<std::string>()->default_value("best"), "none (one piece per grid component) | paper (grouped grid cells, Algorithm 2) | peel (directional peeling, then grouped cells, then the grid) | paths (peel with path peeling before the grid) | best (none, paper, peel and paths; fewest pieces)")
     ("path-seconds", po::value<double>()->default_value(5), "with --grouping paths or best: path peeling ends after S seconds, keeping its pieces, and so do the cell escapes after it (the plan then depends on the machine's speed; 0: neither)")
+    ("bands-beside-peels", "with --grouping paths or best: the path stage starts with the bands beside the straight peels' narrow regions among its candidates (fewer pieces on some shapes, more on others)")
     ("peel-restarts", po::value<long>()->default_value(8), "where the greedy peeling takes all of B: run it again from each of the N next best first peels, keep a run that takes all of B in fewer pieces (0: never)")
     ("threads", po::value<long>()->default_value(0), "threads of the path peeling, the merging, the grid plan's components, the grouped cells and --grouping best (0: one per hardware thread; 1: none); the plan does not depend on it where --path-seconds does not end a stage")
     ("simplify-above", po::value<long>()->default_value(400), "plan among the outer simplification of A when A has more than N vertices (0: never)")
@@ -609,6 +610,7 @@ int command_upper_bound(const std::vector<std::string>& args)
   else if(grouping == "best") o.grouping = DP::Grouping::best;
   else throw Usage_error("--grouping must be none, paper, peel, paths or best, not '" + grouping + "'");
   o.path_seconds = vm["path-seconds"].as<double>();
+  o.bands_beside_peels = vm.count("bands-beside-peels") > 0;
   if(!(o.path_seconds >= 0) || !(o.path_seconds < 1e9)) throw Usage_error("--path-seconds must be >= 0 (and below 1e9)");
   const long restarts = vm["peel-restarts"].as<long>();
   if(restarts < 0 || restarts > 1000) throw Usage_error("--peel-restarts must be between 0 and 1000");

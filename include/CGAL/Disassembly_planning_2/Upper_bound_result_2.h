@@ -78,6 +78,11 @@ struct Upper_bound_options
   /// `peel`. Where it ends, the plan depends on the machine's speed. 1e9 or more: no end but
   /// `max_path_pieces` and `deadline`.
   double path_seconds = 5;
+  /// With `Grouping::paths` (and `best`): the path stage starts with the band paths beside the
+  /// straight peels' narrow regions (at most 1/8 of the box side across their translation) among
+  /// its candidates, and a first round of probes (\ref secDPPathPeeling). Off by default: it
+  /// makes fewer pieces on some shapes, more on others.
+  bool bands_beside_peels = false;
   /// With `Grouping::paths`: a convex cell without a way out among A is halved at most this many
   /// times in the cell escapes (\ref secDPCellEscapes); what has no way out then goes to the grid plan.
   std::size_t max_halvings = 4;

@@ -66,6 +66,22 @@ struct Path_candidate
 // back to `base` (rounded to multiples of `step`), then the moves of `base`. The path peel along
 // it finds the band exactly: a pocket behind a neck empties in bands parallel to the path
 // through the neck, where the escape paths of its cells fan out from the neck in thin wedges.
+// The extent of `region` across `d`: the least and the greatest (v - O) . n over its outer
+// boundary's vertices v, n = d turned by a quarter (in multiples of |d|; none if no vertex)
+template <class K>
+std::optional<std::pair<typename K::FT, typename K::FT>> extent_across(const CGAL::Polygon_with_holes_2<K>& region, const typename K::Vector_2& d)
+{
+  const typename K::Vector_2 n(-d.y(), d.x());
+  std::optional<std::pair<typename K::FT, typename K::FT>> out;
+  for(const auto& v : region.outer_boundary().vertices()) {
+    const typename K::FT t = (v - CGAL::ORIGIN) * n;
+    if(!out) out.emplace(t, t);
+    else if(t < out->first) out->first = t;
+    else if(t > out->second) out->second = t;
+  }
+  return out;
+}
+
 template <class K>
 std::vector<std::vector<typename K::Vector_2>> band_paths(const CGAL::Polygon_with_holes_2<K>& region, const std::vector<typename K::Vector_2>& moves,
                                                           bool band, const typename K::FT& step)
@@ -75,15 +91,10 @@ std::vector<std::vector<typename K::Vector_2>> band_paths(const CGAL::Polygon_wi
   const std::vector<Vector> along(band ? std::next(moves.begin()) : moves.begin(), moves.end()); // `base`
   const Vector offset = band ? -moves.front() : CGAL::NULL_VECTOR; // of `region` from the piece of `along`
   const Vector n(-along.front().y(), along.front().x());
-  std::optional<FT> lo, hi; // of the region across the first move, in multiples of n . n
-  for(const auto& v : region.outer_boundary().vertices()) {
-    const FT t = (v - CGAL::ORIGIN) * n;
-    if(!lo || t < *lo) lo = t;
-    if(!hi || t > *hi) hi = t;
-  }
+  const auto across = extent_across(region, along.front()); // (of the region across the first move)
   std::vector<std::vector<Vector>> out;
-  if(!lo) return out;
-  const FT w = (*hi - *lo) / (n * n);
+  if(!across) return out;
+  const FT w = (across->second - across->first) / (n * n);
   for(const FT sense : {FT(-1), FT(1)}) {
     const Vector side = n * (w * sense);
     if(offset != CGAL::NULL_VECTOR && side * offset < 0) continue;
@@ -374,7 +385,9 @@ std::vector<CGAL::Polygon_2<K>> blocker_probes(const std::vector<Path_candidate<
 // moves anything, then, when no cell is left for escape paths, chordal paths of the cells
 // (the number of pieces made before the first round of those in `escape_pieces`, if given),
 // then escape paths for the material in the candidates' way (`Path_candidate::blockers`); and
-// after each piece, the band paths beside it (band_paths()).
+// after each piece, the band paths beside it (band_paths()); with `beside_peels` (regions of
+// the straight peels, each with its translation), the band paths beside each of them too, as
+// candidates from the start, after a first round of probes.
 // A candidate is evaluated again only where a piece left within its reach.
 // Ends after `max_pieces` pieces, when no cell is left to probe, or at `stage_end` (then
 // `out.path_stopped`; the pieces made so far stay). Hands what is left of `material` to
@@ -391,7 +404,8 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
                     std::chrono::steady_clock::time_point deadline, Upper_bound_2<K>& out,
                     std::chrono::steady_clock::time_point stage_end = (std::chrono::steady_clock::time_point::max)(),
                     const std::function<void(std::vector<CGAL::Polygon_with_holes_2<K>>)>& after_piece = {},
-                    std::size_t* escape_pieces = nullptr, std::size_t threads = 1, std::size_t* small_from = nullptr)
+                    std::size_t* escape_pieces = nullptr, std::size_t threads = 1, std::size_t* small_from = nullptr,
+                    const std::vector<std::pair<CGAL::Polygon_with_holes_2<K>, typename K::Vector_2>>& beside_peels = {})
 {
   typedef CGAL::Polygon_with_holes_2<K> PWH;
   const auto limit = (std::min)(deadline, stage_end);
@@ -417,6 +431,18 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
   std::size_t made = 0;
   std::vector<typename K::FT> areas; // of the pieces made, while `small_from` is asked for
   bool small = false;
+  // the bands beside the peels' regions: candidates as if each region had left along its path
+  auto add_bands = [&](const PWH& region, const std::vector<typename K::Vector_2>& moves, bool band, const typename K::FT& area) {
+    for(auto& m : band_paths(region, moves, band, step)) {
+      Path_candidate<K> b;
+      b.moves = std::move(m);
+      b.band = true;
+      b.beside = area;
+      b.shadow = windowed_path_shadow(atomic_parts, b.moves, shadow_box);
+      cands.push_back(std::move(b));
+    }
+  };
+  for(const auto& [region, translation] : beside_peels) add_bands(region, {translation}, false, typename K::FT(0));
   // (a piece goes, and what is left loses it, only between the evaluations that may stop)
   try {
   while(made < max_pieces && !remaining.is_empty()) {
@@ -443,7 +469,9 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
     // does not go: the cells not probed yet get probes, and if those find nothing better the
     // stage ends (slivers cut from slivers grow ever thinner, their coordinates ever longer)
     const bool sliver = best < cands.size() && cands[best].area * 8 < cands[best].region_area;
-    if(best == cands.size() || sliver) {
+    // (with bands beside the peels, a first round of probes before any piece: the bands are
+    // there from the start, and the probes' pieces are to compete with them)
+    if(best == cands.size() || sliver || (!beside_peels.empty() && made == 0 && !fresh)) {
       // nothing (or only a sliver) can go: probes in the cells not probed yet, until none is left
       if(fresh && cells_probed == 0) break;
       check_deadline(limit, "path peeling (the probes' escape paths)");
@@ -504,14 +532,8 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
     // it was made beside: a chain of ever thinner bands would keep the probes of new cells, and
     // their larger pieces, waiting)
     if(!cands[best].window && (!cands[best].band || cands[best].area * 2 >= cands[best].beside)) {
-      for(auto& moves : band_paths(piece_region, cands[best].moves, cands[best].band, step)) {
-        Path_candidate<K> b;
-        b.moves = std::move(moves);
-        b.band = true;
-        b.beside = cands[best].area;
-        b.shadow = windowed_path_shadow(atomic_parts, b.moves, shadow_box);
-        cands.push_back(std::move(b));
-      }
+      const std::vector<typename K::Vector_2> moves = cands[best].moves; // (cands grows)
+      add_bands(piece_region, moves, cands[best].band, cands[best].area);
     }
   }
   } catch(const Time_limit_reached&) {

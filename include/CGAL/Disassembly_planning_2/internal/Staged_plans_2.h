@@ -356,12 +356,25 @@ Upper_bound_2<K> plan_with(const Separation_lower_bound_2::Interlocked_pair_2<K>
       // pieces along escape paths for what the straight peels leave, as one more stage
       const auto tp = Clock::now();
       const auto stage_end = stage_end_from(tp);
+      // the peels' narrow regions, for the bands beside them (at most 1/8 of the box side
+      // across their translation)
+      std::vector<std::pair<PWH, typename K::Vector_2>> beside;
+      if(options.bands_beside_peels) {
+        const CGAL::Iso_rectangle_2<K>& box = out.plan.box;
+        const typename K::FT side = (CGAL::max)(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+        for(const auto& [regions, d] : peeled->cleared)
+          for(const PWH& r : regions)
+            if(const auto across = extent_across(r, d)) {
+              const typename K::FT w = across->second - across->first; // (times |d|)
+              if(w * w * 64 <= side * side * (d * d)) beside.push_back({r, d});
+            }
+      }
       // (a state after each piece: the grid plan may need some of them undone)
       path_peel_plan<K>(pair.atomic(), states.back().left, options.max_path_pieces, options.path_probes, 3, options.deadline, out, stage_end,
                         [&](std::vector<PWH> left) {
                           states.push_back({out.plan.pieces.size(), out.plan.moves.size(), out.peels.size(), out.peel_regions, out.path_regions, 0, std::move(left)});
                         },
-                        &escape_pieces, options.threads, &small_from);
+                        &escape_pieces, options.threads, &small_from, beside);
       out.timings.path_peeling = since(tp);
       if(small_from != unknown) out.path_small_from = small_from;
     }
