@@ -431,7 +431,10 @@ void path_peel_plan(const CGAL::Polygon_2<K>& atomic,
   std::size_t made = 0;
   std::vector<typename K::FT> areas; // of the pieces made, while `small_from` is asked for
   bool small = false;
-  // the bands beside the peels' regions: candidates as if each region had left along its path
+  // the band candidates beside `region`, which left along `moves` (`area`: their
+  // Path_candidate::beside); beside each peel's region as if it had left along its translation,
+  // their `beside` 0: the region may reach far beyond the material next to it (a slot's strip
+  // beyond the chamber behind it), so its area does not limit the chain of bands
   auto add_bands = [&](const PWH& region, const std::vector<typename K::Vector_2>& moves, bool band, const typename K::FT& area) {
     for(auto& m : band_paths(region, moves, band, step)) {
       Path_candidate<K> b;
