@@ -610,8 +610,8 @@ int command_upper_bound(const std::vector<std::string>& args)
   else if(grouping == "best") o.grouping = DP::Grouping::best;
   else throw Usage_error("--grouping must be none, paper, peel, paths or best, not '" + grouping + "'");
   o.path_seconds = vm["path-seconds"].as<double>();
-  o.bands_beside_peels = vm.count("bands-beside-peels") > 0;
   if(!(o.path_seconds >= 0) || !(o.path_seconds < 1e9)) throw Usage_error("--path-seconds must be >= 0 (and below 1e9)");
+  o.bands_beside_peels = vm.count("bands-beside-peels") > 0;
   const long restarts = vm["peel-restarts"].as<long>();
   if(restarts < 0 || restarts > 1000) throw Usage_error("--peel-restarts must be between 0 and 1000");
   o.peel_restarts = static_cast<std::size_t>(restarts);

@@ -58,14 +58,6 @@ struct Path_candidate
   typename K::FT beside = 0; // of a band candidate: the area of the piece it was made beside
 };
 
-// The band paths beside a piece `region` that left along `moves` (\ref secDPPathPeeling), with
-// `base` the path `moves` is a band of (when `band`: the moves after the first; else `moves`
-// itself): the material next to the piece across the first move of `base`, in a band as wide as
-// the piece there, can go where the piece was and then along `base`. A path per side (for a
-// band, the side away from `base` only: the bands nearer it have gone), its first move the way
-// back to `base` (rounded to multiples of `step`), then the moves of `base`. The path peel along
-// it finds the band exactly: a pocket behind a neck empties in bands parallel to the path
-// through the neck, where the escape paths of its cells fan out from the neck in thin wedges.
 // The extent of `region` across `d`: the least and the greatest (v - O) . n over its outer
 // boundary's vertices v, n = d turned by a quarter (in multiples of |d|; none if no vertex)
 template <class K>
@@ -82,6 +74,14 @@ std::optional<std::pair<typename K::FT, typename K::FT>> extent_across(const CGA
   return out;
 }
 
+// The band paths beside a piece `region` that left along `moves` (\ref secDPPathPeeling), with
+// `base` the path `moves` is a band of (when `band`: the moves after the first; else `moves`
+// itself): the material next to the piece across the first move of `base`, in a band as wide as
+// the piece there, can go where the piece was and then along `base`. A path per side (for a
+// band, the side away from `base` only: the bands nearer it have gone), its first move the way
+// back to `base` (rounded to multiples of `step`), then the moves of `base`. The path peel along
+// it finds the band exactly: a pocket behind a neck empties in bands parallel to the path
+// through the neck, where the escape paths of its cells fan out from the neck in thin wedges.
 template <class K>
 std::vector<std::vector<typename K::Vector_2>> band_paths(const CGAL::Polygon_with_holes_2<K>& region, const std::vector<typename K::Vector_2>& moves,
                                                           bool band, const typename K::FT& step)
